@@ -1,0 +1,1 @@
+"""stochgram: stochastic empirical observability Gramians."""

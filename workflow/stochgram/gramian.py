@@ -1,0 +1,288 @@
+"""Empirical (and stochastic empirical) observability Gramians.
+
+For states of interest ``i = 1..m`` the initial state is perturbed by ``+eps_i e_i``
+and ``-eps_i e_i`` and the system simulated, giving outputs ``y^{+i}, y^{-i}``. On the
+output grid ``t_k = t_0 + k dt``, ``k = 0..N``,
+
+    W_ij = dt / (4 eps_i eps_j) * sum_k (y^{+i}_k - y^{-i}_k)^T (y^{+j}_k - y^{-j}_k),
+
+the rectangle-rule form of ``(1/4 eps^2) int Phi^T Phi dt`` (``quadrature="trapezoid"``
+halves the two end samples instead). For a stochastic build (``Q`` given) each of the
+``2m`` simulations has its own, independent noise sequence (the "2n-simulation"
+method of the paper), so every build is positive semi-definite by construction. A
+Monte Carlo ensemble of ``builds`` such Gramians is returned; build ``b`` draws its
+noise from child ``b`` of ``SeedSequence(seed)``, so it does not depend on how many
+builds are computed together.
+
+W is accumulated while stepping, in blocks of output samples, so memory does not grow
+with the horizon.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import xarray as xr
+
+from .simulate import Dynamics, diffusion_factor, iterate, noise_streams
+
+__all__ = ["empirical_gramian", "perturbed_initial_states"]
+
+Output = Callable[[np.ndarray], np.ndarray]
+
+
+def _state_indices(states, n: int, state_names: Sequence[str] | None) -> list[int]:
+    if states is None:
+        return list(range(n))
+    idx = []
+    for s in states:
+        if isinstance(s, str):
+            if state_names is None or s not in state_names:
+                raise ValueError(f"unknown state of interest {s!r}; state names: {state_names}")
+            idx.append(list(state_names).index(s))
+        else:
+            i = int(s)
+            if not 0 <= i < n:
+                raise ValueError(f"state of interest index {i} is outside 0..{n - 1}")
+            idx.append(i)
+    if len(set(idx)) != len(idx):
+        raise ValueError(f"states of interest repeat: {list(states)}")
+    if not idx:
+        raise ValueError("states of interest must not be empty")
+    return idx
+
+
+def perturbed_initial_states(x0: np.ndarray, idx: Sequence[int], eps: np.ndarray) -> np.ndarray:
+    """Return the ``(2m, n)`` initial states ``x0 + eps_i e_i`` (even rows), ``x0 - eps_i e_i``.
+
+    Parameters
+    ----------
+    x0 : (n,) ndarray
+        Nominal initial state.
+    idx : sequence of int
+        Indices of the ``m`` states of interest.
+    eps : (m,) ndarray
+        Perturbation sizes, in the units of the corresponding states.
+    """
+    m = len(idx)
+    X = np.tile(np.asarray(x0, dtype=float), (2 * m, 1))
+    for j, i in enumerate(idx):
+        X[2 * j, i] += eps[j]
+        X[2 * j + 1, i] -= eps[j]
+    return X
+
+
+def _quadrature_weights(t: np.ndarray, quadrature: str) -> np.ndarray:
+    if t.size > 1:
+        dt = np.diff(t)
+        if not np.allclose(dt, dt[0], rtol=1e-9, atol=0.0):
+            raise ValueError("the output grid t must be uniformly spaced")
+        dt = dt[0]
+    else:
+        dt = 1.0
+    w = np.full(t.size, dt)
+    if quadrature == "trapezoid" and t.size > 1:
+        w[0] = w[-1] = 0.5 * dt
+    elif quadrature not in ("rectangle", "trapezoid"):
+        raise ValueError(f"quadrature must be 'rectangle' or 'trapezoid', got {quadrature!r}")
+    return w
+
+
+def empirical_gramian(
+    f: Dynamics,
+    h: Output,
+    x0,
+    t,
+    eps,
+    *,
+    states: Sequence[int | str] | None = None,
+    u=None,
+    G=None,
+    Q=None,
+    builds: int = 1,
+    seed=0,
+    method: str = "euler",
+    substeps: int = 1,
+    state_names: Sequence[str] | None = None,
+    quadrature: str = "rectangle",
+    first_build: int = 0,
+    block: int = 256,
+) -> xr.DataArray:
+    """Empirical observability Gramian, deterministic or as a stochastic ensemble.
+
+    Parameters
+    ----------
+    f : callable
+        Drift ``f(x, u, t) -> dx/dt`` vectorised over the leading axes of ``x`` (…, n).
+    h : callable
+        Output map ``h(x) -> y`` vectorised over leading axes, returning (…, p).
+    x0 : (n,) array_like
+        Nominal initial state at ``t[0]``.
+    t : (N + 1,) array_like
+        Uniform output grid (time unit of ``f``); the sum runs over all its samples.
+    eps : float or (m,) array_like
+        Perturbation size(s) > 0, in the units of the states of interest.
+    states : sequence of int or str, optional
+        States of interest (indices, or names from ``state_names``); all by default.
+    u : None, callable or array
+        Input, as in :func:`stochgram.simulate.iterate`.
+    G : (n, q) array_like, optional
+        Noise input matrix; identity if None.
+    Q : (q, q) array_like, optional
+        Wiener covariance rate (symmetric PSD); None or 0 for the deterministic Gramian.
+    builds : int
+        Number of stochastic builds ``K`` (ignored work-wise when deterministic: the one
+        Gramian is repeated).
+    seed : int, sequence of int or SeedSequence
+        Root seed of the noise streams; build ``b`` uses child ``first_build + b``.
+    method : {"euler", "rk4"}
+        Euler--Maruyama, or RK4 (deterministic only).
+    substeps : int
+        Integration steps per output interval.
+    state_names : sequence of str, optional
+        Names of all ``n`` states (used for the coordinates).
+    quadrature : {"rectangle", "trapezoid"}
+        Weights of the output samples (rectangle: ``dt`` each, as in the definition).
+    first_build : int
+        Index of the first build's noise stream (to split an ensemble into chunks).
+    block : int
+        Output samples accumulated per batched matrix product.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dims ``("build", "row", "col")``, shape ``(builds, m, m)``; units of
+        output^2 * time / state^2. Attributes record eps, Q, dt, t0, t1, seed, states,
+        method, substeps and quadrature.
+
+    Raises
+    ------
+    ValueError
+        For eps <= 0, wrong shapes, a non-PSD ``Q``, an output of the wrong shape, or a
+        non-uniform grid. ``FloatingPointError`` if a trajectory becomes non-finite
+        (the message names the build and output step).
+    """
+    x0 = np.asarray(x0, dtype=float)
+    if x0.ndim != 1:
+        raise ValueError(f"x0 must be a 1-D state vector (n,), got shape {x0.shape}")
+    n = x0.size
+    if state_names is not None and len(state_names) != n:
+        raise ValueError(f"state_names has {len(state_names)} names for a state of size {n}")
+    idx = _state_indices(states, n, state_names)
+    m = len(idx)
+    eps = np.broadcast_to(np.asarray(eps, dtype=float), (m,)).copy()
+    if not np.all(np.isfinite(eps)) or np.any(eps <= 0):
+        raise ValueError(f"eps must be > 0 for every state of interest, got {eps.tolist()}")
+    builds = int(builds)
+    if builds < 1:
+        raise ValueError(f"builds must be >= 1, got {builds}")
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 1:
+        raise ValueError(f"t must be a 1-D array of output times, got shape {t.shape}")
+    w = _quadrature_weights(t, quadrature)
+    stochastic = diffusion_factor(Q, G, n) is not None
+    K = builds if stochastic else 1
+
+    X0 = np.broadcast_to(perturbed_initial_states(x0, idx, eps), (K, 2 * m, n)).copy()
+    y0 = np.asarray(h(X0))
+    if y0.ndim < 3 or y0.shape[:2] != (K, 2 * m):
+        raise ValueError(
+            f"h(x) must map states of shape (..., n) to outputs (..., p); for x of shape "
+            f"{X0.shape} it returned shape {y0.shape}"
+        )
+    p = y0.shape[-1]
+    rngs = None
+    if stochastic:
+        ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+        rngs = noise_streams(ss, first_build + K)[first_build:]
+
+    scale = 1.0 / (2.0 * eps)  # Phi_i / (2 eps_i)
+    sqrt_w = np.sqrt(w)
+    block = max(1, min(int(block), t.size))
+    xbuf = np.empty((block, K, 2 * m, n))  # states of one block of output samples
+    W = np.zeros((K, m, m))
+    max_y = float(np.abs(y0).max())
+
+    def flush(count: int, k_last: int) -> None:
+        """Add the block's output samples k_last-count+1 .. k_last to W."""
+        nonlocal max_y
+        ks = np.arange(k_last - count + 1, k_last + 1)
+        y = np.asarray(h(xbuf[:count]))  # (count, K, 2m, p)
+        if y.shape != (count, *y0.shape):
+            raise ValueError(
+                f"h(x) returned shape {y.shape} for states of shape "
+                f"{xbuf[:count].shape}; expected {(count, *y0.shape)}"
+            )
+        diff = y[:, :, 0::2] - y[:, :, 1::2]  # (count, K, m, p)
+        diff *= scale[:, None] * sqrt_w[ks, None, None, None]
+        B = diff.transpose(1, 2, 0, 3).reshape(K, m, count * p)
+        inc = B @ B.transpose(0, 2, 1)
+        if not np.all(np.isfinite(inc)):
+            j, b = np.argwhere(~np.all(np.isfinite(y), axis=(2, 3)))[0]
+            raise FloatingPointError(
+                f"state or output is non-finite in build {first_build + int(b)} at output "
+                f"step {int(ks[j])} (t = {t[ks[j]]:.6g})"
+            )
+        W[...] += inc
+        max_y = max(max_y, float(np.abs(y[-1]).max()))
+
+    fill = 0
+    for k, _, x in iterate(
+        f, X0, t, u=u, G=G, Q=Q, rngs=rngs, substeps=substeps, method=method,
+        check_finite=False,
+    ):
+        xbuf[fill] = x
+        fill += 1
+        if fill == block:
+            flush(fill, k)
+            fill = 0
+    if fill:
+        flush(fill, t.size - 1)
+
+    # Round-off check: RMS output difference per state (from W's diagonal) vs |y|.
+    rms_diff = 2.0 * eps * np.sqrt(np.clip(W.diagonal(axis1=1, axis2=2).mean(axis=0), 0, None)
+                                   / w.sum())
+    ratio = rms_diff / max(max_y, np.finfo(float).tiny)
+    small = (ratio > 0) & (ratio < 1e-8)
+    if np.any(small):
+        warnings.warn(
+            f"eps may be too small: for states {[idx[i] for i in np.flatnonzero(small)]} the "
+            f"RMS output difference is below 1e-8 of the output magnitude, so round-off "
+            f"can dominate the Gramian",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    W = 0.5 * (W + W.transpose(0, 2, 1))
+    if K != builds:
+        W = np.repeat(W, builds, axis=0)
+
+    names = [state_names[i] if state_names is not None else f"x{i}" for i in idx]
+    attrs = {
+        "long_name": "empirical observability Gramian",
+        "units": "output^2 s / state^2",
+        "eps": eps,
+        "Q": "none" if not stochastic else repr(np.asarray(Q, dtype=float).tolist()),
+        "dt": float(w[0] if quadrature == "rectangle" else (t[1] - t[0] if t.size > 1 else 1.0)),
+        "t0": float(t[0]),
+        "t1": float(t[-1] - t[0]),
+        "seed": repr(seed.entropy if isinstance(seed, np.random.SeedSequence) else seed),
+        "states": names,
+        "method": method,
+        "substeps": int(substeps),
+        "quadrature": quadrature,
+        "stochastic": int(stochastic),
+        "first_build": int(first_build),
+    }
+    return xr.DataArray(
+        W,
+        dims=("build", "row", "col"),
+        coords={
+            "build": np.arange(first_build, first_build + builds),
+            "row": names,
+            "col": names,
+        },
+        attrs=attrs,
+        name="W",
+    )

@@ -1,0 +1,152 @@
+"""NetCDF (and small text) I/O with atomic writes.
+
+Every writer first writes a temporary file in the target's directory and then renames
+it onto the target (``os.replace``, atomic on POSIX), so an interrupted job never
+leaves a half-written file under its final name.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+__all__ = ["atomic_path", "read_netcdf", "write_json", "write_netcdf", "write_text"]
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; rename it onto ``path`` on success.
+
+    On any exception the temporary file is removed and ``path`` is left untouched.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    tmp = Path(tmp)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _netcdf_attr(value):
+    """Convert an attribute to a type netCDF stores natively."""
+    if isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if value is None:
+        return "none"
+    if isinstance(value, dict):
+        return json.dumps(value, sort_keys=True)
+    if isinstance(value, (list, tuple, np.ndarray)):
+        arr = np.asarray(value)
+        if arr.ndim == 1 and arr.dtype.kind in "iuf":
+            return arr
+        if arr.ndim == 1 and arr.dtype.kind in "U":
+            return [str(v) for v in arr]
+        return json.dumps(arr.tolist())
+    return value
+
+
+def _clean_attrs(obj: xr.Dataset | xr.DataArray) -> None:
+    obj.attrs = {k: _netcdf_attr(v) for k, v in obj.attrs.items()}
+    for var in getattr(obj, "variables", {}).values():
+        var.attrs = {k: _netcdf_attr(v) for k, v in var.attrs.items()}
+
+
+def write_netcdf(
+    obj: xr.Dataset | xr.DataArray,
+    path: str | os.PathLike,
+    *,
+    attrs: dict | None = None,
+    compress: bool = True,
+) -> None:
+    """Write a Dataset or named DataArray to NetCDF-4, atomically.
+
+    Parameters
+    ----------
+    obj : xarray.Dataset or xarray.DataArray
+        Data; a DataArray must have a ``name`` (the variable name in the file).
+    path : path-like
+        Target file.
+    attrs : dict, optional
+        Global attributes added to the file (e.g. the run's parameters). Lists of
+        numbers become 1-D attributes, dicts and nested lists JSON strings, bools ints.
+    compress : bool
+        zlib-compress numeric variables (lossless).
+    """
+    if isinstance(obj, xr.DataArray):
+        if obj.name is None:
+            raise ValueError("a DataArray needs a name to be written to NetCDF")
+        ds = obj.to_dataset(promote_attrs=False)
+    else:
+        ds = obj.copy()
+    if attrs:
+        ds.attrs.update(attrs)
+    _clean_attrs(ds)
+    encoding = {}
+    if compress:
+        for name, var in ds.data_vars.items():
+            if var.dtype.kind in "iuf":
+                encoding[name] = {"zlib": True, "complevel": 4}
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
+
+
+def read_netcdf(path: str | os.PathLike, variables: list[str] | None = None) -> xr.Dataset:
+    """Read a NetCDF file fully into memory and close it.
+
+    Parameters
+    ----------
+    path : path-like
+        File to read.
+    variables : list of str, optional
+        Variables that must be present.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    ValueError
+        If the file is not readable NetCDF (corrupt or truncated) or lacks a variable.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"no such NetCDF file: {path}")
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            ds = ds.load()
+    except Exception as exc:  # netCDF4 raises OSError/RuntimeError/ValueError variants
+        raise ValueError(f"{path} is not a readable NetCDF file (corrupt or truncated?): {exc}")
+    missing = [v for v in (variables or []) if v not in ds.variables]
+    if missing:
+        raise ValueError(f"{path} lacks the variable(s) {missing}")
+    return ds
+
+
+def write_text(text: str, path: str | os.PathLike) -> None:
+    """Write ``text`` to ``path`` atomically."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
+
+
+def write_json(data, path: str | os.PathLike) -> None:
+    """Write ``data`` as indented JSON, atomically (NumPy scalars/arrays allowed)."""
+
+    def default(o):
+        if isinstance(o, np.generic):
+            return o.item()
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        raise TypeError(f"not JSON serialisable: {type(o)}")
+
+    write_text(json.dumps(data, indent=2, default=default, allow_nan=True) + "\n", path)

@@ -1,0 +1,130 @@
+"""Gramian-based (un)observability measures, vectorised over leading axes.
+
+All functions take ``W`` of shape ``(..., n, n)`` (symmetric positive semi-definite in
+exact arithmetic) and return arrays of shape ``(...)``.
+
+Numerical singularity
+---------------------
+An eigenvalue is treated as zero when ``lambda <= rtol * max|lambda|`` with the default
+``rtol = 10 * n * machine_eps`` (about 6.7e-15 for n = 3): the accuracy to which a
+symmetric eigensolver resolves the eigenvalues of a matrix with norm ``max|lambda|``.
+Slightly negative eigenvalues from round-off fall in the same class. For such a
+numerically singular (or indefinite-by-round-off) ``W``: ``nu = kappa = inf``,
+``det_root = 0``, ``inv_det_root = inf`` and ``log_det = -inf``; never NaN.
+A ``W`` with non-finite entries is rejected with ``ValueError``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "combined_cost",
+    "condition_number",
+    "default_rtol",
+    "det_root",
+    "eigenvalues",
+    "inv_det_root",
+    "log_det",
+    "numerical_rank",
+    "trace",
+    "unobservability_index",
+]
+
+
+def default_rtol(n: int) -> float:
+    """Relative eigenvalue tolerance below which W counts as singular: ``10 n eps``."""
+    return 10.0 * n * np.finfo(float).eps
+
+
+def _as_gramian(W) -> np.ndarray:
+    W = np.asarray(W, dtype=float)
+    if W.ndim < 2 or W.shape[-1] != W.shape[-2]:
+        raise ValueError(f"W must have shape (..., n, n), got {W.shape}")
+    if not np.all(np.isfinite(W)):
+        raise ValueError("W has non-finite entries")
+    return W
+
+
+def eigenvalues(W) -> np.ndarray:
+    """Ascending eigenvalues of the symmetric part of ``W``, shape ``(..., n)``."""
+    W = _as_gramian(W)
+    return np.linalg.eigvalsh(0.5 * (W + np.swapaxes(W, -1, -2)))
+
+
+def _lam_min_max(W, rtol: float | None):
+    lam = eigenvalues(W)
+    n = lam.shape[-1]
+    rtol = default_rtol(n) if rtol is None else rtol
+    lmax = np.abs(lam).max(axis=-1)
+    lmin = lam[..., 0]
+    singular = lmin <= rtol * lmax
+    return lam, lmin, lam[..., -1], singular
+
+
+def unobservability_index(W, rtol: float | None = None) -> np.ndarray:
+    """Unobservability index ``nu = 1 / lambda_min(W)`` (inf when numerically singular).
+
+    Units: inverse of the Gramian's (state^2 / (output^2 s)).
+    """
+    _, lmin, _, singular = _lam_min_max(W, rtol)
+    with np.errstate(divide="ignore"):
+        return np.where(singular, np.inf, 1.0 / np.where(singular, 1.0, lmin))
+
+
+def condition_number(W, rtol: float | None = None) -> np.ndarray:
+    """Condition number ``kappa = lambda_max / lambda_min`` (>= 1; inf when singular)."""
+    _, lmin, lmax, singular = _lam_min_max(W, rtol)
+    return np.where(singular, np.inf, lmax / np.where(singular, 1.0, lmin))
+
+
+def det_root(W, rtol: float | None = None) -> np.ndarray:
+    """``det(W)^(1/n)``, the geometric mean of the eigenvalues (0 when singular)."""
+    lam, _, _, singular = _lam_min_max(W, rtol)
+    safe = np.where(singular[..., None], 1.0, lam)
+    return np.where(singular, 0.0, np.exp(np.log(safe).mean(axis=-1)))
+
+
+def inv_det_root(W, rtol: float | None = None) -> np.ndarray:
+    """``1 / det(W)^(1/n)`` (inf when singular)."""
+    d = det_root(W, rtol)
+    with np.errstate(divide="ignore"):
+        return np.where(d > 0, 1.0 / np.where(d > 0, d, 1.0), np.inf)
+
+
+def log_det(W, rtol: float | None = None) -> np.ndarray:
+    """``log det(W)`` (-inf when singular)."""
+    lam, _, _, singular = _lam_min_max(W, rtol)
+    safe = np.where(singular[..., None], 1.0, lam)
+    return np.where(singular, -np.inf, np.log(safe).sum(axis=-1))
+
+
+def trace(W) -> np.ndarray:
+    """``trace(W)``, the output energy summed over the states of interest."""
+    W = _as_gramian(W)
+    return np.trace(W, axis1=-2, axis2=-1)
+
+
+def numerical_rank(W, rtol: float | None = None) -> np.ndarray:
+    """Number of eigenvalues above ``rtol * max|lambda|``."""
+    lam = eigenvalues(W)
+    rtol = default_rtol(lam.shape[-1]) if rtol is None else rtol
+    return (lam > rtol * np.abs(lam).max(axis=-1, keepdims=True)).sum(axis=-1)
+
+
+def combined_cost(W, w_nu: float = 0.0, rtol: float | None = None) -> np.ndarray:
+    """The paper's combined unobservability cost ``j = kappa + w_nu * nu``.
+
+    Parameters
+    ----------
+    W : (..., n, n) array_like
+        Gramians.
+    w_nu : float
+        Weight of the unobservability index (units of kappa / nu, i.e. those of the
+        Gramian); must be >= 0.
+    """
+    if not np.isfinite(w_nu) or w_nu < 0:
+        raise ValueError(f"w_nu must be a finite number >= 0, got {w_nu}")
+    _, lmin, lmax, singular = _lam_min_max(W, rtol)
+    safe = np.where(singular, 1.0, lmin)
+    return np.where(singular, np.inf, (lmax + w_nu) / safe)
