@@ -1,1 +1,19 @@
-"""stochgram: stochastic empirical observability Gramians."""
+"""stochgram: stochastic empirical observability Gramians and Gramian-based sensor placement.
+
+Main entry points
+-----------------
+empirical_gramian
+    Deterministic or stochastic (Monte Carlo ensemble) empirical observability Gramian
+    of any vectorised nonlinear system ``dx = f(x, u, t) dt + G dW``.
+simulate
+    Batched Euler--Maruyama / RK4 simulation.
+measures
+    nu, kappa, det^(1/n), log det, trace and the combined cost ``kappa + w_nu nu``.
+"""
+
+from . import measures
+from .gramian import empirical_gramian
+from .simulate import simulate
+
+__all__ = ["empirical_gramian", "measures", "simulate"]
+__version__ = "0.1.0"

@@ -230,7 +230,15 @@ def empirical_gramian(
 
     fill = 0
     for k, _, x in iterate(
-        f, X0, t, u=u, G=G, Q=Q, rngs=rngs, substeps=substeps, method=method,
+        f,
+        X0,
+        t,
+        u=u,
+        G=G,
+        Q=Q,
+        rngs=rngs,
+        substeps=substeps,
+        method=method,
         check_finite=False,
     ):
         xbuf[fill] = x
@@ -242,8 +250,9 @@ def empirical_gramian(
         flush(fill, t.size - 1)
 
     # Round-off check: RMS output difference per state (from W's diagonal) vs |y|.
-    rms_diff = 2.0 * eps * np.sqrt(np.clip(W.diagonal(axis1=1, axis2=2).mean(axis=0), 0, None)
-                                   / w.sum())
+    rms_diff = (
+        2.0 * eps * np.sqrt(np.clip(W.diagonal(axis1=1, axis2=2).mean(axis=0), 0, None) / w.sum())
+    )
     ratio = rms_diff / max(max_y, np.finfo(float).tiny)
     small = (ratio > 0) & (ratio < 1e-8)
     if np.any(small):

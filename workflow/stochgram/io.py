@@ -126,7 +126,9 @@ def read_netcdf(path: str | os.PathLike, variables: list[str] | None = None) -> 
         with xr.open_dataset(path, engine="netcdf4") as ds:
             ds = ds.load()
     except Exception as exc:  # netCDF4 raises OSError/RuntimeError/ValueError variants
-        raise ValueError(f"{path} is not a readable NetCDF file (corrupt or truncated?): {exc}")
+        raise ValueError(
+            f"{path} is not a readable NetCDF file (corrupt or truncated?): {exc}"
+        ) from exc
     missing = [v for v in (variables or []) if v not in ds.variables]
     if missing:
         raise ValueError(f"{path} lacks the variable(s) {missing}")

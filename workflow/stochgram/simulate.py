@@ -151,20 +151,23 @@ class NoiseSource:
         self._buf = self._z if self._diag else np.empty((*self._z.shape[:-1], fT.shape[1]))
         self._pos = self.block
 
-    def _refill(self):
+    def _refill(self, h: float):
         for i, g in enumerate(self.rngs):
             g.standard_normal(out=self._z[i])
         if not self._diag:
             np.matmul(self._z, self.factor_T, out=self._buf)
+        # Pre-scale the block for this step length; other step lengths rescale on the fly.
+        self._buf *= self._scale * np.sqrt(h)
+        self._h = h
         self._pos = 0
 
     def __call__(self, h: float) -> np.ndarray:
         """Return the next increment (active rows only), for a step of length ``h``."""
         if self._pos == self.block:
-            self._refill()
+            self._refill(h)
         out = self._buf[:, self._pos]
         self._pos += 1
-        return out * (self._scale * np.sqrt(h))
+        return out if h == self._h else out * np.sqrt(h / self._h)
 
 
 def _input_at(u, k: int, tk: float):
@@ -338,8 +341,6 @@ def simulate(
         rngs = noise_streams(0 if seed is None else seed, x0.shape[0] if x0.ndim > 1 else 1)
     t = _validated_grid(t)
     out = np.empty((t.size, *x0.shape))
-    for k, _, x in iterate(
-        f, x0, t, u=u, G=G, Q=Q, rngs=rngs, substeps=substeps, method=method
-    ):
+    for k, _, x in iterate(f, x0, t, u=u, G=G, Q=Q, rngs=rngs, substeps=substeps, method=method):
         out[k] = x
     return out

@@ -38,9 +38,11 @@ def dynamics(V: float):
     def f(x: np.ndarray, u=None, t: float = 0.0) -> np.ndarray:
         dx = np.zeros_like(x)
         th = x[..., 2]
-        np.multiply(np.cos(th), V, out=dx[..., 0])
+        dx[..., 0] = np.cos(th)
+        dx[..., 0] *= V
         dx[..., 0] += x[..., 3]
-        np.multiply(np.sin(th), V, out=dx[..., 1])
+        dx[..., 1] = np.sin(th)
+        dx[..., 1] *= V
         dx[..., 1] += x[..., 4]
         if u is not None:
             dx[..., 2] = u
@@ -52,3 +54,63 @@ def dynamics(V: float):
 def output(x: np.ndarray) -> np.ndarray:
     """Measured positions ``[x_E, y_N]`` (m), shape ``(..., 2)``."""
     return x[..., :2]
+
+
+def initial_state(x0: dict) -> np.ndarray:
+    """Initial state vector from a mapping of state names to values (config form)."""
+    missing = [s for s in STATE_NAMES if s not in x0]
+    if missing:
+        raise ValueError(f"x0 lacks the state(s) {missing}; expected {list(STATE_NAMES)}")
+    return np.array([float(x0[s]) for s in STATE_NAMES])
+
+
+def gramian_ensemble(
+    q: float | None,
+    *,
+    airspeed: float,
+    eps: float,
+    dt: float,
+    t1: float,
+    builds: int,
+    x0: dict,
+    states_of_interest,
+    substeps: int = 1,
+    seed=0,
+):
+    """Stochastic empirical Gramians of the UAV model with ``Q = q I_2`` (m^2/s).
+
+    ``q`` None (or 0) gives the deterministic Gramian (one build). The output grid is
+    ``t = 0, dt, ..., t1`` (s); see :func:`stochgram.empirical_gramian` for the rest.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dims ``(build, row, col)``.
+    """
+    from ..gramian import empirical_gramian
+
+    if q is not None and (not np.isfinite(q) or q < 0):
+        raise ValueError(f"the noise level q must be >= 0, got {q}")
+    if dt <= 0 or t1 <= 0:
+        raise ValueError(f"dt and t1 must be > 0, got dt={dt}, t1={t1}")
+    nsteps = int(round(t1 / dt))
+    if not np.isclose(nsteps * dt, t1, rtol=1e-9):
+        raise ValueError(f"t1 = {t1} s is not a whole number of steps dt = {dt} s")
+    t = dt * np.arange(nsteps + 1)
+    noisy = q is not None and q > 0
+    W = empirical_gramian(
+        dynamics(airspeed),
+        output,
+        initial_state(x0),
+        t,
+        eps,
+        states=list(states_of_interest),
+        state_names=STATE_NAMES,
+        G=G if noisy else None,
+        Q=q * np.eye(2) if noisy else None,
+        builds=builds if noisy else 1,
+        seed=seed,
+        substeps=substeps,
+    )
+    W.attrs.update({"q": float(q or 0.0), "airspeed": float(airspeed)})
+    return W

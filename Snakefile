@@ -1,0 +1,17 @@
+# Stochastic empirical observability Gramians and Gramian-based sensor placement.
+# Reproduce every result:  snakemake -j2      (tiny test variant: --configfile config/quick.yaml)
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/uav.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    input:
+        uav_outputs(),
+        figure_outputs(),
+    default_target: True

@@ -1,0 +1,28 @@
+"""Rule uav_aggregate: measures, cost table (CSV + LaTeX) and summary of the UAV study."""
+
+import pandas as pd
+
+from stochgram.ensemble import cost_frame, measures_frame
+from stochgram.io import atomic_path, read_netcdf, write_json, write_text
+from stochgram.logs import job_logger
+from stochgram.summary import uav_summary
+from stochgram.tables import cost_table_tex
+
+log = job_logger(snakemake.log[0])
+ensembles, frames = {}, []
+for path in snakemake.input.ensembles:
+    ds = read_netcdf(path, variables=["W"])
+    q = float(ds["W"].attrs["q"])
+    ensembles[q] = ds["W"].values
+    frames.append(measures_frame(ds["W"].values, ds["build"].values).assign(Q=q))
+table = pd.concat(frames)[["Q", "build", "nu", "kappa", "det_root", "inv_det_root"]]
+costs = cost_frame(ensembles, snakemake.params.w_nu)
+W_det = read_netcdf(snakemake.input.deterministic, variables=["W"])["W"].values[0]
+summary = uav_summary(table, costs, W_det, snakemake.params.paper)
+
+for frame, path in ((table, snakemake.output.measures), (costs, snakemake.output.costs)):
+    with atomic_path(path) as tmp:
+        frame.to_csv(tmp, index=False, float_format="%.10g")
+write_text(cost_table_tex(costs), snakemake.output.tex)
+write_json(summary, snakemake.output.summary)
+log.info("pooled corr(nu, 1/det^(1/n)) = %.3f", summary["pooled_corr_nu_invdet"])

@@ -1,0 +1,42 @@
+# Shared helpers: config validation, library-module inputs, wildcard labels.
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
+from stochgram.config import validate_config  # noqa: E402
+
+validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+
+
+wildcard_constraints:
+    q=r"[0-9]+(\.[0-9]+)?(e-?[0-9]+)?",
+
+
+def lib(*modules):
+    """Paths of library modules a rule uses (inputs, so that editing one reruns it)."""
+    root = Path(workflow.basedir) / "workflow" / "stochgram"
+    return [str(root / f"{m}.py") for m in modules]
+
+
+def qlabel(q):
+    """Wildcard label of a noise level (shortest round-trip form, e.g. 0.05)."""
+    return f"{float(q):g}"
+
+
+UAV_LEVELS = [qlabel(q) for q in config["uav"]["noise_levels"]]
+if len(set(UAV_LEVELS)) != len(UAV_LEVELS):
+    raise ValueError(f"config key 'uav.noise_levels' has repeated levels: {UAV_LEVELS}")
+
+
+def uav_outputs():
+    return expand("results/uav/gramians_Q{q}.nc", q=UAV_LEVELS) + [
+        "results/uav/gramian_deterministic.nc",
+        "results/uav/measures.csv",
+        "results/uav/cost_table.csv",
+        "results/uav/cost_table.tex",
+        "results/uav/summary.json",
+    ]
+
+
+def figure_outputs():
+    return expand("results/figures/uav_measures.{ext}", ext=["pdf", "png"])

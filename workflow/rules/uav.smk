@@ -1,0 +1,68 @@
+# UAV wind estimation (paper Sec. 3 and 6.1): one Gramian-ensemble job per noise level.
+
+
+# Parameters a per-level job depends on (not the list of levels, so that adding a level
+# does not rerun the others).
+UAV_JOB = {
+    k: config["uav"][k]
+    for k in (
+        "airspeed",
+        "eps",
+        "dt",
+        "substeps",
+        "t1",
+        "builds",
+        "x0",
+        "states_of_interest",
+    )
+}
+
+
+rule uav_gramians:
+    input:
+        lib("simulate", "gramian", "seeds", "io", "models/uav"),
+    output:
+        "results/uav/gramians_Q{q}.nc",
+    params:
+        uav=UAV_JOB,
+        seed=config["seed"],
+    log:
+        "results/logs/uav/gramians_Q{q}.log",
+    benchmark:
+        "results/benchmarks/uav/gramians_Q{q}.tsv"
+    script:
+        "../../scripts/uav_gramians.py"
+
+
+rule uav_deterministic:
+    input:
+        lib("simulate", "gramian", "io", "models/uav"),
+    output:
+        "results/uav/gramian_deterministic.nc",
+    params:
+        uav=UAV_JOB,
+    log:
+        "results/logs/uav/gramian_deterministic.log",
+    benchmark:
+        "results/benchmarks/uav/gramian_deterministic.tsv"
+    script:
+        "../../scripts/uav_deterministic.py"
+
+
+rule uav_aggregate:
+    input:
+        ensembles=expand("results/uav/gramians_Q{q}.nc", q=UAV_LEVELS),
+        deterministic="results/uav/gramian_deterministic.nc",
+        lib=lib("measures", "ensemble", "summary", "tables", "io"),
+    output:
+        measures="results/uav/measures.csv",
+        costs="results/uav/cost_table.csv",
+        tex="results/uav/cost_table.tex",
+        summary="results/uav/summary.json",
+    params:
+        w_nu=config["uav"]["w_nu"],
+        paper=config["uav"].get("paper"),
+    log:
+        "results/logs/uav/aggregate.log",
+    script:
+        "../../scripts/uav_aggregate.py"
