@@ -11,7 +11,7 @@ include: "workflow/rules/report.smk"
 
 
 rule all:
+    default_target: True
     input:
         uav_outputs(),
         figure_outputs(),
-    default_target: True

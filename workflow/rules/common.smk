@@ -5,7 +5,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 from stochgram.config import validate_config  # noqa: E402
 
-validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+validate_config(
+    config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
+)
 
 
 wildcard_constraints:
@@ -16,6 +18,19 @@ def lib(*modules):
     """Paths of library modules a rule uses (inputs, so that editing one reruns it)."""
     root = Path(workflow.basedir) / "workflow" / "stochgram"
     return [str(root / f"{m}.py") for m in modules]
+
+
+def canonical(value):
+    """Params in a canonical form (dict keys sorted, recursively).
+
+    Snakemake compares params by their text: without this, reordering keys in the
+    config would rerun jobs whose parameters did not change.
+    """
+    if isinstance(value, dict):
+        return {k: canonical(value[k]) for k in sorted(value)}
+    if isinstance(value, (list, tuple)):
+        return [canonical(v) for v in value]
+    return value
 
 
 def qlabel(q):

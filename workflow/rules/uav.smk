@@ -3,19 +3,21 @@
 
 # Parameters a per-level job depends on (not the list of levels, so that adding a level
 # does not rerun the others).
-UAV_JOB = {
-    k: config["uav"][k]
-    for k in (
-        "airspeed",
-        "eps",
-        "dt",
-        "substeps",
-        "t1",
-        "builds",
-        "x0",
-        "states_of_interest",
-    )
-}
+UAV_JOB = canonical(
+    {
+        k: config["uav"][k]
+        for k in (
+            "airspeed",
+            "eps",
+            "dt",
+            "substeps",
+            "t1",
+            "builds",
+            "x0",
+            "states_of_interest",
+        )
+    }
+)
 
 
 rule uav_gramians:
@@ -23,13 +25,13 @@ rule uav_gramians:
         lib("simulate", "gramian", "seeds", "io", "models/uav"),
     output:
         "results/uav/gramians_Q{q}.nc",
-    params:
-        uav=UAV_JOB,
-        seed=config["seed"],
     log:
         "results/logs/uav/gramians_Q{q}.log",
     benchmark:
         "results/benchmarks/uav/gramians_Q{q}.tsv"
+    params:
+        uav=UAV_JOB,
+        seed=config["seed"],
     script:
         "../../scripts/uav_gramians.py"
 
@@ -39,12 +41,12 @@ rule uav_deterministic:
         lib("simulate", "gramian", "io", "models/uav"),
     output:
         "results/uav/gramian_deterministic.nc",
-    params:
-        uav=UAV_JOB,
     log:
         "results/logs/uav/gramian_deterministic.log",
     benchmark:
         "results/benchmarks/uav/gramian_deterministic.tsv"
+    params:
+        uav=UAV_JOB,
     script:
         "../../scripts/uav_deterministic.py"
 
@@ -59,10 +61,10 @@ rule uav_aggregate:
         costs="results/uav/cost_table.csv",
         tex="results/uav/cost_table.tex",
         summary="results/uav/summary.json",
-    params:
-        w_nu=config["uav"]["w_nu"],
-        paper=config["uav"].get("paper"),
     log:
         "results/logs/uav/aggregate.log",
+    params:
+        w_nu=config["uav"]["w_nu"],
+        paper=canonical(config["uav"].get("paper")),
     script:
         "../../scripts/uav_aggregate.py"

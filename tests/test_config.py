@@ -1,0 +1,46 @@
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from stochgram.config import ConfigError, validate_config
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def load(name):
+    return yaml.safe_load((ROOT / "config" / name).read_text())
+
+
+@pytest.mark.parametrize("name", ["config.yaml", "quick.yaml"])
+def test_shipped_configs_are_valid(name):
+    validate_config(load(name), SCHEMA)
+
+
+def broken(edit):
+    cfg = copy.deepcopy(load("config.yaml"))
+    edit(cfg)
+    return cfg
+
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda c: c["uav"].pop("eps"), "uav.eps"),
+        (lambda c: c["uav"].update(eps=0.0), "uav.eps"),
+        (lambda c: c["uav"].update(eps=-1e-3), "uav.eps"),
+        (lambda c: c["uav"]["noise_levels"].__setitem__(1, -0.1), "uav.noise_levels.1"),
+        (lambda c: c["uav"].update(builds="many"), "uav.builds"),
+        (lambda c: c["uav"].update(dt=0), "uav.dt"),
+        (lambda c: c["uav"]["x0"].pop("theta"), "uav.x0.theta"),
+        (lambda c: c["uav"].update(states_of_interest=["speed"]), "uav.states_of_interest.0"),
+        (lambda c: c.update(seed=-3), "seed"),
+        (lambda c: c.update(typo_key=1), "typo_key"),
+        (lambda c: c.pop("uav"), "uav"),
+    ],
+)
+def test_bad_config_names_the_key(edit, key):
+    with pytest.raises(ConfigError, match=f"config key '{key}'"):
+        validate_config(broken(edit), SCHEMA)

@@ -1,0 +1,83 @@
+import numpy as np
+import pytest
+import xarray as xr
+
+from stochgram.io import atomic_path, read_netcdf, write_json, write_netcdf
+
+
+def sample():
+    W = xr.DataArray(
+        np.arange(12.0).reshape(3, 2, 2) / 7,
+        dims=("build", "row", "col"),
+        coords={"build": [0, 1, 2], "row": ["a", "b"], "col": ["a", "b"]},
+        attrs={
+            "units": "m2 s",
+            "long_name": "Gramian",
+            "eps": np.array([1e-3, 2e-3]),
+            "states": ["a", "b"],
+            "stochastic": True,
+            "Q": "[[1.0]]",
+        },
+        name="W",
+    )
+    return W
+
+
+def test_round_trip_preserves_values_and_attributes(tmp_path):
+    W = sample()
+    path = tmp_path / "w.nc"
+    write_netcdf(W, path, attrs={"seed": 5, "dt": 0.01})
+    ds = read_netcdf(path, variables=["W"])
+    np.testing.assert_array_equal(ds["W"].values, W.values)
+    assert list(ds["row"].values) == ["a", "b"]
+    a = ds["W"].attrs
+    assert a["units"] == "m2 s" and a["long_name"] == "Gramian" and a["Q"] == "[[1.0]]"
+    np.testing.assert_array_equal(a["eps"], [1e-3, 2e-3])
+    assert list(a["states"]) == ["a", "b"] and a["stochastic"] == 1
+    assert ds.attrs["seed"] == 5 and ds.attrs["dt"] == 0.01
+
+
+def test_failed_write_leaves_nothing(tmp_path):
+    path = tmp_path / "out.nc"
+    with pytest.raises(RuntimeError), atomic_path(path) as tmp:
+        tmp.write_text("partial")
+        raise RuntimeError("killed")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_existing_file_survives_failed_rewrite(tmp_path):
+    path = tmp_path / "w.nc"
+    write_netcdf(sample(), path)
+    before = path.read_bytes()
+    bad = sample().rename(None)
+    with pytest.raises(ValueError, match="needs a name"):
+        write_netcdf(bad, path)
+    assert path.read_bytes() == before
+
+
+def test_corrupt_and_truncated_files_are_named(tmp_path):
+    path = tmp_path / "w.nc"
+    write_netcdf(sample(), path)
+    data = path.read_bytes()
+    (tmp_path / "trunc.nc").write_bytes(data[: len(data) // 3])
+    with pytest.raises(ValueError, match="trunc.nc is not a readable NetCDF"):
+        read_netcdf(tmp_path / "trunc.nc")
+    with pytest.raises(ValueError, match="lacks the variable"):
+        read_netcdf(path, variables=["nope"])
+    with pytest.raises(FileNotFoundError):
+        read_netcdf(tmp_path / "missing.nc")
+
+
+def test_json_handles_numpy(tmp_path):
+    write_json({"a": np.float64(1.5), "b": np.arange(2)}, tmp_path / "x.json")
+    assert (tmp_path / "x.json").read_text().split() == [
+        "{",
+        '"a":',
+        "1.5,",
+        '"b":',
+        "[",
+        "0,",
+        "1",
+        "]",
+        "}",
+    ]

@@ -1,0 +1,60 @@
+import numpy as np
+import pytest
+
+from stochgram import measures as M
+
+
+def test_diagonal_matrix():
+    W = np.diag([4.0, 1.0, 0.25])
+    assert M.unobservability_index(W) == pytest.approx(4.0)
+    assert M.condition_number(W) == pytest.approx(16.0)
+    assert M.det_root(W) == pytest.approx(1.0)
+    assert M.inv_det_root(W) == pytest.approx(1.0)
+    assert M.log_det(W) == pytest.approx(0.0, abs=1e-15)
+    assert M.trace(W) == pytest.approx(5.25)
+    assert M.combined_cost(W, 0.5) == pytest.approx(16.0 + 0.5 * 4.0)
+    assert M.numerical_rank(W) == 3
+
+
+def test_rotation_invariance_and_vectorisation(rng):
+    Qm, _ = np.linalg.qr(rng.standard_normal((3, 3)))
+    lam = np.array([[3.0, 2.0, 0.5], [1.0, 1.0, 1.0]])
+    W = np.stack([Qm @ np.diag(v) @ Qm.T for v in lam])
+    np.testing.assert_allclose(M.condition_number(W), [6.0, 1.0], rtol=1e-12)
+    np.testing.assert_allclose(M.unobservability_index(W), [2.0, 1.0], rtol=1e-12)
+    np.testing.assert_allclose(M.det_root(W), [3.0 ** (1 / 3), 1.0], rtol=1e-12)
+    assert M.condition_number(W[None]).shape == (1, 2)
+
+
+@pytest.mark.parametrize(
+    "W",
+    [
+        np.diag([1.0, 0.0]),
+        np.zeros((2, 2)),
+        np.array([[1.0, 1.0], [1.0, 1.0]]),  # rank 1
+        np.array([[1.0, 1.0], [1.0, 1.0 - 1e-17]]),  # indefinite by round-off
+        np.diag([1.0, -1e-18]),
+    ],
+)
+def test_singular_and_roundoff_indefinite_give_inf_never_nan(W):
+    assert M.unobservability_index(W) == np.inf
+    assert M.condition_number(W) == np.inf
+    assert M.det_root(W) == 0.0
+    assert M.inv_det_root(W) == np.inf
+    assert M.log_det(W) == -np.inf
+    assert M.combined_cost(W, 1.0) == np.inf
+    assert M.numerical_rank(W) <= 1
+
+
+def test_near_singular_but_resolvable_is_finite():
+    W = np.diag([1.0, 1e-12])  # well above the 10 n eps ~ 4.4e-15 tolerance
+    assert M.condition_number(W) == pytest.approx(1e12)
+
+
+def test_bad_input_is_rejected():
+    with pytest.raises(ValueError, match="non-finite"):
+        M.condition_number(np.array([[np.nan, 0], [0, 1.0]]))
+    with pytest.raises(ValueError, match=r"\(\.\.\., n, n\)"):
+        M.condition_number(np.ones((2, 3)))
+    with pytest.raises(ValueError, match="w_nu"):
+        M.combined_cost(np.eye(2), -1.0)
