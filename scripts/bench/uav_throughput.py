@@ -1,0 +1,104 @@
+"""Benchmark: UAV simulation throughput, batching ratio and peak memory vs horizon.
+
+Prints figures (not a test). Run:  python scripts/bench/uav_throughput.py
+Single core: set OMP_NUM_THREADS=1 etc. (done below before NumPy is imported).
+"""
+
+import os
+
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(var, "1")
+
+import json  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from stochgram.models import uav  # noqa: E402
+from stochgram.simulate import iterate, noise_streams  # noqa: E402
+
+X0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
+PARAMS = dict(airspeed=10.0, eps=1e-3, dt=0.01, x0=X0, states_of_interest=["theta", "W_x", "W_y"])
+
+
+def gramian_rate(builds: int, t1: float, repeat: int = 3) -> float:
+    """Trajectory-steps per second of one noise level's Gramian ensemble (best of repeat)."""
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        uav.gramian_ensemble(0.1, builds=builds, t1=t1, seed=1, **PARAMS)
+        best = min(best, time.perf_counter() - t0)
+    return builds * 6 * (round(t1 / 0.01) + 1) / best
+
+
+def simulate_rate(batch_builds: int, steps: int, trajectories_total: int) -> float:
+    """Trajectory-steps/s of the same iterate() path with `batch_builds` x 6 per batch."""
+    f = uav.dynamics(10.0)
+    x0 = uav.initial_state(X0)
+    t = 0.01 * np.arange(steps + 1)
+    n_batches = max(1, trajectories_total // (6 * batch_builds))
+    t0 = time.perf_counter()
+    for b in range(n_batches):
+        X = np.broadcast_to(x0, (batch_builds, 6, 5)).copy()
+        rngs = noise_streams([1, b], batch_builds)
+        for _ in iterate(f, X, t, G=uav.G, Q=0.1 * np.eye(2), rngs=rngs, check_finite=False):
+            pass
+    return n_batches * batch_builds * 6 * steps / (time.perf_counter() - t0)
+
+
+def single_rate(steps: int, trajectories: int) -> float:
+    """Trajectory-steps/s looping over single trajectories (batch shape (n,))."""
+    f = uav.dynamics(10.0)
+    x0 = uav.initial_state(X0)
+    t = 0.01 * np.arange(steps + 1)
+    t0 = time.perf_counter()
+    for i in range(trajectories):
+        rngs = noise_streams([2, i], 1)
+        for _ in iterate(
+            f, x0.copy(), t, G=uav.G, Q=0.1 * np.eye(2), rngs=rngs, check_finite=False
+        ):
+            pass
+    return trajectories * steps / (time.perf_counter() - t0)
+
+
+def peak_memory_mib(t1: float) -> float:
+    """Peak RSS (MiB) of a fresh process computing one level's 100-build ensemble."""
+    # VmHWM (peak resident set) is reset by exec, unlike ru_maxrss, which a child
+    # inherits from its parent's high-water mark.
+    code = (
+        "import numpy as np; from stochgram.models import uav; "
+        f"uav.gramian_ensemble(0.1, builds=100, t1={t1}, seed=1, **{PARAMS!r}); "
+        "print([l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM')][0])"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code.replace("np.pi / 6", repr(np.pi / 6))],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return int(out.stdout.strip()) / 1024
+
+
+def main() -> None:
+    res = {}
+    res["gramian_traj_steps_per_s_batch600"] = gramian_rate(100, 150.0)
+    res["gramian_traj_steps_per_s_batch3000"] = gramian_rate(500, 150.0, repeat=1)
+    res["simulate_traj_steps_per_s_batch600"] = simulate_rate(100, 15000, 600)
+    single = single_rate(3000, 10)
+    batched = simulate_rate(100, 3000, 600)
+    res["single_trajectory_traj_steps_per_s"] = single
+    res["batched_over_single_ratio"] = batched / single
+    total = 5 * 100 * 6 * 15001
+    res["full_uav_stage_traj_steps"] = total
+    res["full_uav_stage_seconds_one_core"] = total / res["gramian_traj_steps_per_s_batch600"]
+    for t1 in (150.0, 1500.0):
+        res[f"peak_rss_MiB_t1_{int(t1)}s"] = peak_memory_mib(t1)
+    for k, v in res.items():
+        print(f"{k:45s} {v:.4g}")
+    print(json.dumps(res))
+
+
+if __name__ == "__main__":
+    main()
