@@ -1,0 +1,150 @@
+"""Kinematics of a flapping wing on a rotating body, in the wing-fixed frame.
+
+Frames: the wing frame has x along the span (the wing occupies x in [-L, 0], root at
+x = 0), y along the root chord and z normal to the plate. The wing flaps by the angle
+phi about the root chord axis y; the body turns at the rate omega about its yaw axis,
+which is the wing normal at phi = 0. With ``R(t) = R_z(psi) R_y(phi)`` (psi' = omega)
+mapping wing to inertial coordinates, the wing frame's angular velocity is
+
+    Omega = phi' e_y + omega n(phi),     n(phi) = (-sin phi, 0, cos phi),
+
+and a material point r = (x, y, 0) of the undeformed plate (root fixed in inertial
+space) accelerates as ``a = Omega' x r + Omega x (Omega x r)`` in wing components, where
+``Omega'`` includes the term from n(phi) turning as phi changes.
+
+The inertial loads per unit area factorise into seven scalar functions of time
+(:func:`load_scalars`) times fixed spatial fields:
+
+    in-plane  b = -rho h (a_x, a_y) = rho h [s1 (x, 0) + s2 (0, y) + s3 (-y, 0) + s4 (0, -x)]
+    transverse p = -rho h a_z       = rho h (cx x + cy y)
+    centrifugal term on the deflection  +rho h s5 w,   s5 = Omega_x^2 + Omega_y^2.
+
+Units: angles rad, rates rad/s, accelerations rad/s^2, lengths m.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "Kinematics",
+    "acceleration",
+    "frame_rates",
+    "load_scalars",
+    "reduced_load_scalars",
+]
+
+
+def frame_rates(phi, phidot, omega, phiddot, omegadot):
+    """Angular velocity ``Omega`` and its rate ``Omega'`` of the wing frame (wing components).
+
+    All arguments broadcast; the results have a trailing axis of length 3 (rad/s, rad/s^2).
+    """
+    s, c = np.sin(phi), np.cos(phi)
+    Om = np.stack(np.broadcast_arrays(-omega * s, phidot, omega * c), axis=-1)
+    dOm = np.stack(
+        np.broadcast_arrays(
+            -omegadot * s - omega * phidot * c, phiddot, omegadot * c - omega * phidot * s
+        ),
+        axis=-1,
+    )
+    return Om, dOm
+
+
+def acceleration(r, Om, dOm):
+    """Acceleration ``Omega' x r + Omega x (Omega x r)`` of wing-fixed points r (m/s^2)."""
+    r = np.asarray(r, dtype=float)
+    return np.cross(dOm, r) + np.cross(Om, np.cross(Om, r))
+
+
+def load_scalars(Om, dOm):
+    """The seven load scalars ``(s1, s2, s3, s4, s5, cx, cy)`` of the full inertial model.
+
+    Returns an array with a trailing axis of length 7 (units rad^2/s^2 or rad/s^2).
+    """
+    Ox, Oy, Oz = Om[..., 0], Om[..., 1], Om[..., 2]
+    dOx, dOy, dOz = dOm[..., 0], dOm[..., 1], dOm[..., 2]
+    return np.stack(
+        [
+            Oy**2 + Oz**2,  # s1: in-plane (x, 0)
+            Ox**2 + Oz**2,  # s2: in-plane (0, y)
+            Ox * Oy - dOz,  # s3: in-plane (-y, 0)
+            dOz + Ox * Oy,  # s4: in-plane (0, -x)
+            Ox**2 + Oy**2,  # s5: centrifugal softening of w
+            dOy - Oz * Ox,  # cx: transverse x
+            -(dOx + Oz * Oy),  # cy: transverse y
+        ],
+        axis=-1,
+    )
+
+
+def reduced_load_scalars(phidot, omega, phiddot):
+    """Load scalars of the reduced model of the flapping-plate literature.
+
+    Flapping inertia ``p = rho h phi'' x``, a gyroscopic (Coriolis) transverse load
+    ``2 rho h phi' omega y`` proportional to the chord position, and centrifugal
+    softening ``rho h phi'^2 w``; no membrane stresses. Same layout as
+    :func:`load_scalars` (s1..s4 are zero).
+    """
+    phidot, omega, phiddot = np.broadcast_arrays(phidot, omega, phiddot)
+    z = np.zeros_like(phidot, dtype=float)
+    return np.stack([z, z, z, z, phidot**2, phiddot, 2.0 * phidot * omega], axis=-1)
+
+
+@dataclass(frozen=True)
+class Kinematics:
+    """Nominal flapping and rotation (paper eq. for phi'; linear ramp over the 2nd beat).
+
+    ``phi'(t) = ramp(t) A (2 pi f1 cos 2 pi f1 t + r 2 pi f2 cos 2 pi f2 t)`` and
+    ``omega(t) = ramp(t) omega_max``; the ramp is 0 before ``ramp_start``, 1 after
+    ``ramp_end`` and linear in between.
+
+    Attributes
+    ----------
+    amplitude : float
+        A (rad).
+    f1, f2 : float
+        Harmonic frequencies (Hz).
+    harmonic_ratio : float
+        r, amplitude ratio of the second harmonic (the paper's 1/5).
+    omega : float
+        omega_max, body rotation rate after the ramp (rad/s).
+    ramp_start, ramp_end : float
+        Ramp interval (s).
+    """
+
+    amplitude: float
+    f1: float
+    f2: float
+    harmonic_ratio: float
+    omega: float
+    ramp_start: float
+    ramp_end: float
+
+    def __post_init__(self):
+        if not self.ramp_end > self.ramp_start >= 0:
+            raise ValueError(
+                f"need 0 <= ramp_start < ramp_end, got {self.ramp_start}, {self.ramp_end}"
+            )
+
+    def _ramp(self, t):
+        T = self.ramp_end - self.ramp_start
+        r = np.clip((t - self.ramp_start) / T, 0.0, 1.0)
+        dr = np.where((t > self.ramp_start) & (t < self.ramp_end), 1.0 / T, 0.0)
+        return r, dr
+
+    def _steady(self, t):
+        w1, w2 = 2 * np.pi * self.f1, 2 * np.pi * self.f2
+        A, q = self.amplitude, self.harmonic_ratio
+        v = A * (w1 * np.cos(w1 * t) + q * w2 * np.cos(w2 * t))
+        dv = -A * (w1**2 * np.sin(w1 * t) + q * w2**2 * np.sin(w2 * t))
+        return v, dv
+
+    def rates(self, t):
+        """Nominal ``(phi', omega, phi'', omega')`` at times t (rad/s, rad/s^2)."""
+        t = np.asarray(t, dtype=float)
+        r, dr = self._ramp(t)
+        v, dv = self._steady(t)
+        return r * v, r * self.omega, dr * v + r * dv, dr * self.omega
