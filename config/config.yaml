@@ -26,3 +26,50 @@ uav:
     kappa_mean: [17.24, 16.34, 17.40, 15.69, 15.63]    # J̄ at w_ν = 0, per noise level [-]
     cost_weighted: [24.12, 19.66, 19.00, 16.36, 15.96] # J̄ at w_ν = 5e8, per noise level [-]
     corr_nu_invdet: 0.87                               # pooled Pearson ρ(ν, 1/det^(1/n)) [-]
+
+wing:
+  # Flapping hawkmoth-like wing (paper Sec. 4 and 6.2): FE plate + neural encoder.
+  plate:
+    span: 0.05              # L, root at x = 0, tip at x = -L [m]
+    chord: 0.025            # c, y in [-c/2, c/2] [m]
+    thickness: 12.7e-6      # h [m]
+    youngs_modulus: 0.3e+9  # E [Pa]
+    poisson: 0.35           # ν [-]
+    density: 1180.0         # ρ [kg/m³]
+    alpha: 500.0            # Rayleigh mass damping α [1/s]
+    beta: 0.0               # Rayleigh stiffness damping β [s]
+    elements_span: 50       # mesh, elements along the span [-]
+    elements_chord: 25      # mesh, elements along the chord [-]
+    modes: 160              # vectors per tension level of the reduction basis [-] (convergence study: README)
+    tension_fractions: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0]  # levels σ of the basis, as fractions of the peak nominal φ̇² [-]
+    static_vectors: true    # add static responses to the transverse loads at each level
+  load_model: full          # full (exact frame inertia + membrane prestress) | reduced (literature: flapping inertia, gyroscopic ∝ φ̇ω·y, centrifugal softening)
+  kinematics:
+    amplitude: 0.5235987755982988  # π/6 [rad]
+    f1: 25.0                # first harmonic [Hz]
+    f2: 50.0                # second harmonic [Hz]
+    harmonic_ratio: 0.2     # amplitude of the 2nd harmonic relative to the 1st [-]
+    omega: 0.02             # body rotation rate after the ramp [rad/s]
+    ramp_start: 0.04        # φ̇, ω zero before [s]
+    ramp_end: 0.08          # full amplitude after [s]
+  simulation:
+    dt: 5.0e-4              # output interval Δt [s]
+    substeps: 2             # RK4 steps per Δt, raised automatically for stability [-]
+    t_end: 0.2              # simulated time [s]
+    t0: 0.16                # perturbation time [s]
+    t1: 0.04                # Gramian horizon [s]
+    eps: 0.01               # perturbation ε of φ̇ and ω [rad/s]
+    Q: [[1.0, 0.0], [0.0, 1.0e-4]]  # Wiener covariance rate on (φ̇, ω) [(rad/s)²/s]
+    noise_start: perturbation       # perturbation (noise from t0) | zero (from t = 0)
+    builds: 40              # K [-]
+    chunks: 4               # jobs the K builds are split into [-]
+  encoder:
+    a: 0.005                # STA delay [s]
+    b: 0.004                # STA width [s]
+    omega_sta: 1000.0       # STA angular frequency [rad/s]
+    c: 10.0                 # sigmoid slope [-]
+    d: 0.5                  # sigmoid half-maximum [-]
+    N: 0.04                 # filter length [s]
+    C_xi: auto              # scale of ξ [strain s]: auto = max nominal filtered strain after the ramp
+  convergence:              # modal convergence study (results/wing/verification.json)
+    builds: 8               # K of the m vs 2m comparison [-]

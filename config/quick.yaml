@@ -17,3 +17,49 @@ uav:
     kappa_mean: [17.24, 16.34, 17.40, 15.69, 15.63]
     cost_weighted: [24.12, 19.66, 19.00, 16.36, 15.96]
     corr_nu_invdet: 0.87
+
+wing:
+  plate:
+    span: 0.05
+    chord: 0.025
+    thickness: 12.7e-6
+    youngs_modulus: 0.3e+9
+    poisson: 0.35
+    density: 1180.0
+    alpha: 500.0
+    beta: 0.0
+    elements_span: 20
+    elements_chord: 10
+    modes: 10
+    tension_fractions: [0.0, 0.1, 1.0]
+    static_vectors: true
+  load_model: full
+  kinematics:
+    amplitude: 0.5235987755982988
+    f1: 25.0
+    f2: 50.0
+    harmonic_ratio: 0.2
+    omega: 0.02
+    ramp_start: 0.04
+    ramp_end: 0.08
+  simulation:
+    dt: 5.0e-4
+    substeps: 2
+    t_end: 0.2
+    t0: 0.16
+    t1: 0.04
+    eps: 0.01
+    Q: [[1.0, 0.0], [0.0, 1.0e-4]]
+    noise_start: perturbation
+    builds: 4
+    chunks: 2
+  encoder:
+    a: 0.005
+    b: 0.004
+    omega_sta: 1000.0
+    c: 10.0
+    d: 0.5
+    N: 0.04
+    C_xi: auto
+  convergence:
+    builds: 2

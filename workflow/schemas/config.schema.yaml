@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the stochastic-Gramian sensor-placement workflow.
 type: object
 additionalProperties: false
-required: [seed, uav]
+required: [seed, uav, wing]
 properties:
   seed:
     type: integer
@@ -53,3 +53,84 @@ properties:
           kappa_mean: {type: array, items: {type: number}}
           cost_weighted: {type: array, items: {type: number}}
           corr_nu_invdet: {type: number}
+  wing:
+    type: object
+    additionalProperties: false
+    required: [plate, load_model, kinematics, simulation, encoder, convergence]
+    properties:
+      plate:
+        type: object
+        additionalProperties: false
+        required: [span, chord, thickness, youngs_modulus, poisson, density, alpha, beta,
+                   elements_span, elements_chord, modes, tension_fractions, static_vectors]
+        properties:
+          span: {type: number, exclusiveMinimum: 0, description: "L [m]"}
+          chord: {type: number, exclusiveMinimum: 0, description: "c [m]"}
+          thickness: {type: number, exclusiveMinimum: 0, description: "h [m]"}
+          youngs_modulus: {type: number, exclusiveMinimum: 0, description: "E [Pa]"}
+          poisson: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+          density: {type: number, exclusiveMinimum: 0, description: "rho [kg/m^3]"}
+          alpha: {type: number, minimum: 0, description: "[1/s]"}
+          beta: {type: number, minimum: 0, description: "[s]"}
+          elements_span: {type: integer, minimum: 1}
+          elements_chord: {type: integer, minimum: 1}
+          modes: {type: integer, minimum: 1}
+          tension_fractions:
+            type: array
+            minItems: 1
+            items: {type: number, minimum: 0}
+          static_vectors: {type: boolean}
+      load_model: {enum: [full, reduced]}
+      kinematics:
+        type: object
+        additionalProperties: false
+        required: [amplitude, f1, f2, harmonic_ratio, omega, ramp_start, ramp_end]
+        properties:
+          amplitude: {type: number, description: "[rad]"}
+          f1: {type: number, exclusiveMinimum: 0, description: "[Hz]"}
+          f2: {type: number, exclusiveMinimum: 0, description: "[Hz]"}
+          harmonic_ratio: {type: number}
+          omega: {type: number, description: "[rad/s]"}
+          ramp_start: {type: number, minimum: 0, description: "[s]"}
+          ramp_end: {type: number, exclusiveMinimum: 0, description: "[s]"}
+      simulation:
+        type: object
+        additionalProperties: false
+        required: [dt, substeps, t_end, t0, t1, eps, Q, noise_start, builds, chunks]
+        properties:
+          dt: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          substeps: {type: integer, minimum: 1}
+          t_end: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          t0: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          t1: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          eps: {type: number, exclusiveMinimum: 0, description: "[rad/s]"}
+          Q:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+            description: "[(rad/s)^2/s], symmetric positive semi-definite"
+          noise_start: {enum: [perturbation, zero]}
+          builds: {type: integer, minimum: 1}
+          chunks: {type: integer, minimum: 1}
+      encoder:
+        type: object
+        additionalProperties: false
+        required: [a, b, omega_sta, c, d, N, C_xi]
+        properties:
+          a: {type: number, description: "[s]"}
+          b: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          omega_sta: {type: number, description: "[rad/s]"}
+          c: {type: number}
+          d: {type: number}
+          N: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          C_xi:
+            oneOf:
+              - {const: auto}
+              - {type: number, exclusiveMinimum: 0}
+      convergence:
+        type: object
+        additionalProperties: false
+        required: [builds]
+        properties:
+          builds: {type: integer, minimum: 1}

@@ -67,7 +67,12 @@ class PlateParams:
     elements_span, elements_chord : int
         Mesh size.
     modes : int
-        Number of retained modes m.
+        Vectors per tension level of the reduction basis (see :func:`reduction_basis`).
+    tension_levels : tuple of float
+        Centrifugal load levels sigma (rad^2/s^2) whose stressed modes span the basis;
+        ``(0.0,)`` gives the classical basis of unstressed natural modes.
+    static_vectors : bool
+        Add the static responses to the two transverse load fields at every level.
     intorder : int
         Quadrature order (exact for the bicubic products up to degree 6; 8 by default).
     """
@@ -83,6 +88,8 @@ class PlateParams:
     elements_span: int
     elements_chord: int
     modes: int
+    tension_levels: tuple = (0.0,)
+    static_vectors: bool = False
     intorder: int = 8
 
     def __post_init__(self):
@@ -95,6 +102,9 @@ class PlateParams:
             raise ValueError("Rayleigh damping coefficients must be >= 0")
         if min(self.elements_span, self.elements_chord, self.modes) < 1:
             raise ValueError("elements_span, elements_chord and modes must be >= 1")
+        object.__setattr__(self, "tension_levels", tuple(float(v) for v in self.tension_levels))
+        if not self.tension_levels or min(self.tension_levels) < 0:
+            raise ValueError("tension_levels must be a non-empty list of values >= 0")
 
     @property
     def flexural_rigidity(self) -> float:
@@ -141,15 +151,20 @@ def build_plate(p: PlateParams) -> Plate:
     return Plate(p, mesh, basis, K, M, basis.complement_dofs(root))
 
 
-def natural_modes(plate: Plate, k: int):
-    """Lowest ``k`` circular frequencies (rad/s) and mass-normalised modes (free DOFs)."""
+def natural_modes(plate: Plate, k: int, extra=None):
+    """Lowest ``k`` circular frequencies (rad/s) and mass-normalised modes (free DOFs).
+
+    ``extra`` is an optional sparse matrix added to the stiffness (e.g. a stressed state).
+    """
     free = plate.free
     Kf, Mf = plate.K[free][:, free], plate.M[free][:, free]
-    lam, X = sla.eigsh(Kf, k=k, M=Mf, sigma=0.0, which="LM")
+    if extra is not None:
+        Kf = Kf + extra
+    lam, X = sla.eigsh(Kf.tocsc(), k=k, M=Mf, sigma=0.0, which="LM")
     order = np.argsort(lam)
     lam, X = lam[order], X[:, order]
     X /= np.sqrt(np.einsum("ij,ij->j", X, Mf @ X))
-    # fix the sign of each mode: positive at the tip's mid-chord DOF with the largest |value|
+    # fix the sign of each mode: its largest entry is positive
     X *= np.sign(X[np.argmax(np.abs(X), axis=0), np.arange(X.shape[1])])
     return np.sqrt(np.clip(lam, 0.0, None)), X
 
@@ -273,6 +288,11 @@ class WingModel:
         Modal transverse loads per unit cx, cy.
     damping : (m,) ndarray
         Modal damping ``alpha + beta omega0^2`` (1/s).
+    natural_omega : (k,) ndarray
+        The lowest natural circular frequencies of the unstressed plate (rad/s).
+
+    ``omega0`` are the Ritz frequencies of the basis (the reduced stiffness is
+    ``diag(omega0^2)``); they equal the natural frequencies for a basis of natural modes.
     """
 
     params: PlateParams
@@ -284,6 +304,7 @@ class WingModel:
     fx: np.ndarray
     fy: np.ndarray
     damping: np.ndarray
+    natural_omega: np.ndarray
 
     @property
     def modes(self) -> int:
@@ -303,14 +324,18 @@ class WingModel:
             self.fx[:m],
             self.fy[:m],
             self.damping[:m],
+            self.natural_omega,
         )
 
     def to_dataset(self) -> xr.Dataset:
         """The model as an xarray Dataset (for ``results/wing/model.nc``)."""
         ds = xr.Dataset(
             {
-                "frequency": (("mode",), self.omega0 / (2 * np.pi), {"units": "Hz"}),
-                "omega0": (("mode",), self.omega0, {"units": "rad/s"}),
+                "omega0": (
+                    ("mode",),
+                    self.omega0,
+                    {"units": "rad/s", "long_name": "Ritz circular frequencies of the basis"},
+                ),
                 "x": (("node",), self.x, {"units": "m", "long_name": "spanwise coordinate"}),
                 "y": (("node",), self.y, {"units": "m", "long_name": "chordwise coordinate"}),
                 "strain_shapes": (
@@ -329,6 +354,11 @@ class WingModel:
                 "fx": (("mode",), self.fx, {"long_name": "modal load per unit cx"}),
                 "fy": (("mode",), self.fy, {"long_name": "modal load per unit cy"}),
                 "damping": (("mode",), self.damping, {"units": "1/s"}),
+                "natural_frequency": (
+                    ("natural_mode",),
+                    self.natural_omega / (2 * np.pi),
+                    {"units": "Hz", "long_name": "natural frequencies of the unstressed plate"},
+                ),
             },
             coords={
                 "mode": np.arange(self.modes),
@@ -342,12 +372,16 @@ class WingModel:
     @classmethod
     def from_dataset(cls, ds: xr.Dataset) -> WingModel:
         """Inverse of :meth:`to_dataset`."""
-        names = PlateParams.__dataclass_fields__
-        kw = {k: ds.attrs[f"plate_{k}"] for k in names}
+        kw = {k: ds.attrs[f"plate_{k}"] for k in PlateParams.__dataclass_fields__}
         for k in ("elements_span", "elements_chord", "modes", "intorder"):
             kw[k] = int(kw[k])
+        for k in ("span", "chord", "thickness", "youngs_modulus", "poisson", "density"):
+            kw[k] = float(kw[k])
+        kw["alpha"], kw["beta"] = float(kw["alpha"]), float(kw["beta"])
+        kw["tension_levels"] = tuple(float(v) for v in np.atleast_1d(kw["tension_levels"]))
+        kw["static_vectors"] = bool(kw["static_vectors"])
         return cls(
-            PlateParams(**{k: (v.item() if hasattr(v, "item") else v) for k, v in kw.items()}),
+            PlateParams(**kw),
             ds["omega0"].values,
             ds["x"].values,
             ds["y"].values,
@@ -356,31 +390,87 @@ class WingModel:
             ds["fx"].values,
             ds["fy"].values,
             ds["damping"].values,
+            2 * np.pi * ds["natural_frequency"].values,
         )
 
 
-def build_wing_model(p: PlateParams, plate: Plate | None = None) -> WingModel:
-    """Assemble, solve the membrane problems and reduce to ``p.modes`` modes."""
-    plate = build_plate(p) if plate is None else plate
-    omega0, X = natural_modes(plate, p.modes)
+def reduction_basis(plate: Plate, p: PlateParams, KG1, Fx, Fy) -> np.ndarray:
+    """Ritz basis spanning stressed modes at several centrifugal load levels.
+
+    At each level sigma of ``params.tension_levels`` the plate's stiffness under a steady
+    centrifugal load, ``K + sigma (K_G^(1) - M)`` (spanwise tension and the softening term,
+    the dominant and strongly time-varying part of the flapping loads), gives its lowest
+    ``params.modes`` modes and, if ``static_vectors``, its static responses to the
+    transverse load fields. The union is M-orthonormalised and rotated to diagonalise the
+    unstressed stiffness (Ritz vectors). With ``tension_levels = (0,)`` and no static
+    vectors these are the natural modes.
+
+    Why: under flapping the membrane tension dominates the bending stiffness by three
+    orders of magnitude and changes twice per wingbeat; its bending boundary layer at the
+    root (width sqrt(D / N), about 1 mm) and the quasi-static tilt of the tensioned plate
+    are poorly spanned by unstressed modes (the strain converges slowly with their number),
+    but are spanned by the stressed modes.
+    """
     free = plate.free
-    G = np.stack(
-        [
-            X.T @ (geometric_stiffness(plate, N)[free][:, free] @ X)
-            for N in membrane_resultants(plate).values()
-        ]
+    Mf = plate.M[free][:, free]
+    vecs = []
+    for sigma in p.tension_levels:
+        extra = sigma * (KG1 - Mf) if sigma else None
+        _, X = natural_modes(plate, p.modes, extra)
+        vecs.append(X)
+        if p.static_vectors:
+            A = plate.K[free][:, free] + (extra if extra is not None else 0 * Mf)
+            lu = sla.splu(A.tocsc())
+            vecs.append(np.column_stack([lu.solve(Fx), lu.solve(Fy)]))
+    V = np.hstack(vecs)
+    gram = V.T @ (Mf @ V)
+    lam, U = np.linalg.eigh(0.5 * (gram + gram.T))
+    keep = lam > 1e-10 * lam.max()
+    V = V @ (U[:, keep] / np.sqrt(lam[keep]))
+    Kr = V.T @ (plate.K[free][:, free] @ V)
+    lam, Q = np.linalg.eigh(0.5 * (Kr + Kr.T))
+    V = V @ Q
+    V *= np.sign(V[np.argmax(np.abs(V), axis=0), np.arange(V.shape[1])])
+    return V
+
+
+def build_wing_model(p: PlateParams, plate: Plate | None = None, report_modes: int = 10):
+    """Assemble, solve the membrane problems and reduce onto :func:`reduction_basis`."""
+    plate = build_plate(p) if plate is None else plate
+    mesh_keys = (
+        "span",
+        "chord",
+        "thickness",
+        "youngs_modulus",
+        "poisson",
+        "density",
+        "elements_span",
+        "elements_chord",
+        "intorder",
     )
+    if any(getattr(plate.params, k) != getattr(p, k) for k in mesh_keys):
+        raise ValueError("the given plate was assembled with other parameters than p")
+    free = plate.free
+    KG = [
+        geometric_stiffness(plate, N)[free][:, free] for N in membrane_resultants(plate).values()
+    ]
+    Fx, Fy = (f[free] for f in transverse_loads(plate))
+    natural, _ = natural_modes(plate, report_modes)
+    V = reduction_basis(plate, p, KG[0], Fx, Fy)
+    Kr = V.T @ (plate.K[free][:, free] @ V)
+    omega = np.sqrt(np.clip(np.diag(Kr), 0.0, None))
+    G = np.stack([V.T @ (A @ V) for A in KG])
     G = 0.5 * (G + G.transpose(0, 2, 1))
-    Fx, Fy = transverse_loads(plate)
-    S, _ = nodal_strain_shapes(plate, X)
+    S, _ = nodal_strain_shapes(plate, V)
     return WingModel(
         p,
-        omega0,
+        omega,
         plate.mesh.p[0].copy(),
         plate.mesh.p[1].copy(),
         S,
         G,
-        X.T @ Fx[free],
-        X.T @ Fy[free],
-        p.alpha + p.beta * omega0**2,
+        V.T @ Fx,
+        V.T @ Fy,
+        p.alpha + p.beta * omega**2,
+        natural,
     )

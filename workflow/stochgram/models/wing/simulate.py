@@ -258,7 +258,7 @@ def perturbed_histories(
 
 
 def nominal_c_xi(wing: ReducedWing, sim: SimulationParams, enc: EncoderParams) -> float:
-    """Default C_xi: the maximum over nodes and t >= ramp end of the nominal STA-filtered strain."""
+    """Default C_xi: the largest nominal STA-filtered strain over nodes and t >= ramp end."""
     k_end = sim.index(sim.t_end)
     _, hist = wing.run(np.zeros((1, wing.size)), 0, k_end, sim)
     conv = (
