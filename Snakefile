@@ -7,6 +7,7 @@ configfile: "config/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/uav.smk"
+include: "workflow/rules/wing.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -14,4 +15,5 @@ rule all:
     default_target: True
     input:
         uav_outputs(),
+        wing_outputs(),
         figure_outputs(),

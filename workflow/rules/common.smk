@@ -12,6 +12,7 @@ validate_config(
 
 wildcard_constraints:
     q=r"[0-9]+(\.[0-9]+)?(e-?[0-9]+)?",
+    c=r"[0-9]+",
 
 
 def lib(*modules):
@@ -53,5 +54,19 @@ def uav_outputs():
     ]
 
 
+def wing_outputs():
+    return [
+        "results/wing/model.nc",
+        "results/wing/ensemble.nc",
+        "results/wing/deterministic.nc",
+        "results/wing/maps.nc",
+        "results/wing/verification.json",
+    ]
+
+
 def figure_outputs():
-    return expand("results/figures/uav_measures.{ext}", ext=["pdf", "png"])
+    return expand(
+        "results/figures/{name}.{ext}",
+        name=["uav_measures", "wing_maps", "wing_convergence"],
+        ext=["pdf", "png"],
+    )

@@ -16,3 +16,27 @@ rule uav_figure:
         "results/logs/figures/uav_measures.log",
     script:
         "../../scripts/uav_figure.py"
+
+
+rule wing_figures:
+    input:
+        maps="results/wing/maps.nc",
+        ensemble="results/wing/ensemble.nc",
+        lib=lib("plots", "io"),
+    output:
+        maps_pdf="results/figures/wing_maps.pdf",
+        maps_png=report(
+            "results/figures/wing_maps.png",
+            caption="../report/wing_maps.rst",
+            category="Wing",
+        ),
+        conv_pdf="results/figures/wing_convergence.pdf",
+        conv_png=report(
+            "results/figures/wing_convergence.png",
+            caption="../report/wing_convergence.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/figures/wing.log",
+    script:
+        "../../scripts/wing_figures.py"

@@ -1,0 +1,12 @@
+"""Rule wing_merge: the chunks -> results/wing/ensemble.nc."""
+
+from stochgram.io import read_netcdf, write_netcdf
+from stochgram.logs import job_logger
+from stochgram.models.wing.study import merge_ensembles
+
+log = job_logger(snakemake.log[0])
+ds = merge_ensembles(
+    [read_netcdf(p, variables=["W", "xi_center"]) for p in snakemake.input.chunks]
+)
+write_netcdf(ds, snakemake.output[0])
+log.info("merged %d builds into %s", ds.sizes["build"], snakemake.output[0])
