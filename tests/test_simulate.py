@@ -40,6 +40,15 @@ def test_noise_of_a_stream_does_not_depend_on_the_batch():
     np.testing.assert_array_equal(full[:, :2], part)
 
 
+def test_streams_match_spawn_and_do_not_advance_the_seed_sequence():
+    ss = np.random.SeedSequence(42)
+    first = [g.random(3) for g in noise_streams(ss, 3)]
+    again = [g.random(3) for g in noise_streams(ss, 3)]
+    spawned = [np.random.default_rng(c).random(3) for c in np.random.SeedSequence(42).spawn(3)]
+    np.testing.assert_array_equal(first, again)
+    np.testing.assert_array_equal(first, spawned)
+
+
 def test_rk4_matches_exponential_on_linear_system():
     A = np.array([[0.0, 1.0], [-4.0, -0.4]])
     t = np.linspace(0, 3, 31)

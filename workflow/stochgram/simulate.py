@@ -92,18 +92,27 @@ def diffusion_factor(Q: np.ndarray | None, G: np.ndarray | None, n: int) -> np.n
 
 
 def noise_streams(seed, count: int) -> list[np.random.Generator]:
-    """Spawn ``count`` independent generators from ``seed``.
+    """``count`` independent generators derived from ``seed``.
 
     Parameters
     ----------
     seed : int, sequence of int or numpy.random.SeedSequence
-        Root of the streams. Stream ``i`` is the ``i``-th child of
-        ``SeedSequence(seed)``, so stream ``i`` is the same whatever ``count`` is.
+        Root of the streams. Stream ``i`` is the child with spawn key ``(..., i)`` of
+        ``SeedSequence(seed)``, so stream ``i`` is the same whatever ``count`` is. A given
+        SeedSequence is not advanced (unlike ``SeedSequence.spawn``): passing the same one
+        twice gives the same streams.
     count : int
         Number of streams.
     """
     ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    return [np.random.default_rng(child) for child in ss.spawn(count)]
+    return [
+        np.random.default_rng(
+            np.random.SeedSequence(
+                ss.entropy, spawn_key=(*ss.spawn_key, i), pool_size=ss.pool_size
+            )
+        )
+        for i in range(count)
+    ]
 
 
 class NoiseSource:
