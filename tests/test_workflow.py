@@ -6,9 +6,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
+
+from stochgram.io import read_netcdf
 
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.workflow
@@ -57,6 +60,15 @@ UAV_FILES = [
     "uav/summary.json",
     "figures/uav_measures.pdf",
     "figures/uav_measures.png",
+    "wing/model.nc",
+    "wing/ensemble.nc",
+    "wing/deterministic.nc",
+    "wing/maps.nc",
+    "wing/verification.json",
+    "figures/wing_maps.pdf",
+    "figures/wing_maps.png",
+    "figures/wing_convergence.pdf",
+    "figures/wing_convergence.png",
 ]
 
 
@@ -76,6 +88,13 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "uav_deterministic": 1,
         "uav_aggregate": 1,
         "uav_figure": 1,
+        "wing_model": 1,
+        "wing_chunk": 4,
+        "wing_deterministic": 1,
+        "wing_merge": 1,
+        "wing_maps": 1,
+        "wing_verification": 1,
+        "wing_figures": 1,
     }
 
 
@@ -92,6 +111,11 @@ def test_quick_run_writes_every_output(quick_run):
     for log in ("uav/gramians_Q0.1.log", "uav/aggregate.log"):
         assert (res / "logs" / log).exists()
     assert (res / "benchmarks/uav/gramians_Q0.1.tsv").exists()
+    ens = read_netcdf(res / "wing/ensemble.nc", variables=["W", "xi_center", "xi_halfdiff"])
+    assert ens.sizes["build"] == 4 and ens["xi_center"].dtype == np.float32
+    assert ens.sizes["node"] == 21 * 11 and ens["W"].shape[1:] == (21 * 11, 2, 2)
+    maps = read_netcdf(res / "wing/maps.nc", variables=["nu_mean", "kappa_mean"])
+    assert np.all(np.isfinite(maps["nu_mean"].values))
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run):

@@ -246,7 +246,7 @@ def nodal_strain_shapes(plate: Plate, X: np.ndarray) -> tuple[np.ndarray, np.nda
     mesh, h = plate.mesh, plate.params.thickness
     corners = np.array([[0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 1.0, 1.0]])
     cb = Basis(mesh, ElementQuadBFS(), quadrature=(corners, np.full(4, 0.25)))
-    xq = cb.global_coordinates().value  # (2, elements, 4)
+    xq = np.asarray(cb.global_coordinates())  # (2, elements, 4)
     # the mesh node at each evaluation point
     p = mesh.p
     dx = plate.params.span / plate.params.elements_span
@@ -413,25 +413,56 @@ def reduction_basis(plate: Plate, p: PlateParams, KG1, Fx, Fy) -> np.ndarray:
     """
     free = plate.free
     Mf = plate.M[free][:, free]
+    Kf = plate.K[free][:, free]
     vecs = []
     for sigma in p.tension_levels:
         extra = sigma * (KG1 - Mf) if sigma else None
         _, X = natural_modes(plate, p.modes, extra)
         vecs.append(X)
         if p.static_vectors:
-            A = plate.K[free][:, free] + (extra if extra is not None else 0 * Mf)
+            A = Kf + extra if extra is not None else Kf
             lu = sla.splu(A.tocsc())
             vecs.append(np.column_stack([lu.solve(Fx), lu.solve(Fy)]))
     V = np.hstack(vecs)
-    gram = V.T @ (Mf @ V)
-    lam, U = np.linalg.eigh(0.5 * (gram + gram.T))
-    keep = lam > 1e-10 * lam.max()
-    V = V @ (U[:, keep] / np.sqrt(lam[keep]))
-    Kr = V.T @ (plate.K[free][:, free] @ V)
-    lam, Q = np.linalg.eigh(0.5 * (Kr + Kr.T))
-    V = V @ Q
+    # Split by parity about y = 0 so that the reduced model keeps the plate's symmetry
+    # exactly (a symmetric load then gives an exactly symmetric response).
+    perm, sign = mirror_dofs(plate)
+    mirrored = sign[:, None] * V[perm]
+    blocks = []
+    for part in (0.5 * (V + mirrored), 0.5 * (V - mirrored)):
+        gram = part.T @ (Mf @ part)
+        lam, U = np.linalg.eigh(0.5 * (gram + gram.T))
+        keep = lam > 1e-10 * lam.max()
+        part = part @ (U[:, keep] / np.sqrt(lam[keep]))
+        Kr = part.T @ (Kf @ part)
+        lam, Q = np.linalg.eigh(0.5 * (Kr + Kr.T))
+        blocks.append((lam, part @ Q))
+    lam = np.concatenate([b[0] for b in blocks])
+    V = np.hstack([b[1] for b in blocks])[:, np.argsort(lam, kind="stable")]
     V *= np.sign(V[np.argmax(np.abs(V), axis=0), np.arange(V.shape[1])])
     return V
+
+
+def mirror_dofs(plate: Plate) -> tuple[np.ndarray, np.ndarray]:
+    """Reflection y -> -y on the free DOFs: ``(R v)[i] = sign[i] * v[perm[i]]``.
+
+    BFS DOFs per node are (w, w_x, w_y, w_xy); the reflection maps a node to its mirror
+    image and flips the sign of the y-derivatives.
+    """
+    mesh, nd = plate.mesh, plate.basis.nodal_dofs  # nd: (4, nodes)
+    key = {(round(a, 12), round(b, 12)): i for i, (a, b) in enumerate(mesh.p.T)}
+    mir = np.array([key[(round(a, 12), round(-b, 12))] for a, b in mesh.p.T])
+    full_perm = np.empty(plate.basis.N, dtype=int)
+    full_sign = np.empty(plate.basis.N)
+    for row, sg in zip(range(4), (1.0, 1.0, -1.0, -1.0), strict=True):
+        full_perm[nd[row]] = nd[row, mir]
+        full_sign[nd[row]] = sg
+    where = -np.ones(plate.basis.N, dtype=int)
+    where[plate.free] = np.arange(plate.free.size)
+    perm = where[full_perm[plate.free]]
+    if np.any(perm < 0):
+        raise ValueError("the constrained DOFs are not symmetric about y = 0")
+    return perm, full_sign[plate.free]
 
 
 def build_wing_model(p: PlateParams, plate: Plate | None = None, report_modes: int = 10):
