@@ -2,8 +2,9 @@
 
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
+from stochgram.models.wing.config import chunk_range, setup_from_config
 from stochgram.models.wing.plate import WingModel
-from stochgram.models.wing.study import chunk_range, ensemble_dataset, setup_from_config
+from stochgram.models.wing.study import ensemble_dataset
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

@@ -2,8 +2,9 @@
 
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
+from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.plate import WingModel
-from stochgram.models.wing.study import ensemble_dataset, setup_from_config
+from stochgram.models.wing.study import ensemble_dataset
 
 log = job_logger(snakemake.log[0])
 setup = setup_from_config(snakemake.params.wing)

@@ -2,7 +2,7 @@
 
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
-from stochgram.models.wing.study import maps_dataset
+from stochgram.models.wing.maps import maps_dataset
 
 log = job_logger(snakemake.log[0])
 ens = read_netcdf(snakemake.input.ensemble, variables=["W"])

@@ -2,7 +2,7 @@
 
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
-from stochgram.models.wing.study import merge_ensembles
+from stochgram.models.wing.maps import merge_ensembles
 
 log = job_logger(snakemake.log[0])
 ds = merge_ensembles(

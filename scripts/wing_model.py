@@ -4,8 +4,8 @@ import time
 
 from stochgram.io import write_netcdf
 from stochgram.logs import job_logger
+from stochgram.models.wing.config import kinematics_from, plate_from
 from stochgram.models.wing.plate import build_wing_model
-from stochgram.models.wing.study import kinematics_from, plate_from
 
 log = job_logger(snakemake.log[0])
 cfg = snakemake.params.wing

@@ -5,7 +5,7 @@ import time
 from stochgram.io import read_netcdf, write_json
 from stochgram.logs import job_logger
 from stochgram.models.wing import verify
-from stochgram.models.wing.study import setup_from_config
+from stochgram.models.wing.config import setup_from_config
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

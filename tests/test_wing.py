@@ -6,18 +6,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from stochgram.encoder import sta_taps
 from stochgram.models.wing import verify
+from stochgram.models.wing.config import chunk_range, plate_from, setup_from_config
+from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
 from stochgram.models.wing.plate import PlateParams, WingModel, build_wing_model
 from stochgram.models.wing.simulate import ReducedWing, node_gramians
-from stochgram.models.wing.study import (
-    chunk_range,
-    ensemble_dataset,
-    merge_ensembles,
-    plate_from,
-    prepare,
-    setup_from_config,
-    xi_from_dataset,
-)
+from stochgram.models.wing.study import ensemble_dataset, prepare
 
 CFG = {
     "plate": dict(
@@ -142,7 +137,11 @@ def test_reduced_strain_converges_with_the_basis():
         _, hist = wing.run(np.zeros((1, wing.size)), 0, sim.index(sim.t_end), sim)
         xis.append(
             encoder.project(
-                hist[0] @ model.strain_shapes.T, s.encoder.taps(sim.dt), sim.dt, C, axis=0
+                hist[0] @ model.strain_shapes.T,
+                sta_taps(sim.dt, s.encoder.a, s.encoder.b, s.encoder.omega_sta, s.encoder.N),
+                sim.dt,
+                C,
+                axis=0,
             )[sim.index(sim.t0) :]
         )
     assert np.median(np.abs(xis[0] - xis[1]).max(axis=0)) < 1e-3

@@ -1,9 +1,12 @@
 """Workflow tests: dry-run plans, a quick run end to end, and rerun behaviour."""
 
+import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +21,7 @@ pytestmark = pytest.mark.workflow
 
 
 def copy_project(dest: Path) -> Path:
-    for item in ("Snakefile", "workflow", "scripts", "config"):
+    for item in ("Snakefile", "workflow", "scripts", "config", "profiles"):
         src = ROOT / item
         if src.is_dir():
             shutil.copytree(src, dest / item, ignore=shutil.ignore_patterns("__pycache__"))
@@ -154,3 +157,180 @@ def test_malformed_config_fails_before_any_job(tmp_path, edit, key):
     assert proc.returncode != 0
     assert f"config key '{key}'" in proc.stdout + proc.stderr
     assert not (root / "results").exists()
+
+
+# --- rerun behaviour -------------------------------------------------------------------
+
+
+def copy_run(src: Path, dest: Path) -> Path:
+    """A copy of a finished run (results and Snakemake metadata, mtimes kept)."""
+    shutil.copytree(src, dest, symlinks=True)
+    return dest
+
+
+WING_AFTER_ENCODER = {
+    "all": 1,
+    "wing_chunk": 2,
+    "wing_deterministic": 1,
+    "wing_merge": 1,
+    "wing_maps": 1,
+    "wing_figures": 1,
+    "wing_verification": 1,
+}
+
+
+@pytest.mark.parametrize(
+    "module, expected",
+    [
+        ("encoder.py", WING_AFTER_ENCODER),
+        (
+            "models/uav.py",
+            {
+                "all": 1,
+                "uav_gramians": 2,
+                "uav_deterministic": 1,
+                "uav_aggregate": 1,
+                "uav_figure": 1,
+            },
+        ),
+        ("tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1}),
+        ("logs.py", {}),  # logging only: declared by no rule
+    ],
+)
+def test_editing_a_library_module_reruns_exactly_its_users(quick_run, tmp_path, module, expected):
+    root = copy_run(quick_run, tmp_path / "run")
+    path = root / "workflow" / "stochgram" / module
+    path.write_text(path.read_text() + "\n# an edit\n")
+    assert planned(root, "--configfile", "config/quick.yaml") == expected
+
+
+def edited_config(root: Path, edit) -> str:
+    cfg = yaml.safe_load((root / "config/quick.yaml").read_text())
+    edit(cfg)
+    (root / "config/edited.yaml").write_text(yaml.safe_dump(cfg))
+    return "config/edited.yaml"
+
+
+@pytest.mark.parametrize(
+    "edit, expected",
+    [
+        (
+            lambda c: c["uav"]["noise_levels"].__setitem__(1, 2.0),
+            {"all": 1, "uav_gramians": 1, "uav_aggregate": 1, "uav_figure": 1},
+        ),
+        (lambda c: c["wing"]["convergence"].update(builds=3), {"all": 1, "wing_verification": 1}),
+        (
+            lambda c: c["uav"]["paper"].update(corr_nu_invdet=0.5),
+            {"all": 1, "uav_aggregate": 1, "uav_figure": 1},
+        ),
+        (lambda c: c["wing"]["encoder"].update(c=12.0), {**WING_AFTER_ENCODER}),
+        (lambda c: c["wing"]["plate"].update(modes=11), {**WING_AFTER_ENCODER, "wing_model": 1}),
+    ],
+)
+def test_config_changes_rerun_only_the_jobs_that_use_them(quick_run, tmp_path, edit, expected):
+    root = copy_run(quick_run, tmp_path / "run")
+    assert planned(root, "--configfile", edited_config(root, edit)) == expected
+
+
+# --- determinism and faults ------------------------------------------------------------
+
+
+def outputs(root: Path) -> dict[str, Path]:
+    res = root / "results"
+    return {
+        str(p.relative_to(res)): p
+        for p in sorted(res.rglob("*"))
+        if p.suffix in (".nc", ".csv") and not p.name.startswith(".")
+    }
+
+
+def assert_same_outputs(a: Path, b: Path) -> None:
+    """Every NetCDF data variable and every CSV of run a equals run b, bit for bit."""
+    oa, ob = outputs(a), outputs(b)
+    assert oa.keys() == ob.keys()
+    for name in oa:
+        if name.endswith(".csv"):
+            assert oa[name].read_bytes() == ob[name].read_bytes(), name
+            continue
+        da, db = read_netcdf(oa[name]), read_netcdf(ob[name])
+        assert set(da.data_vars) == set(db.data_vars), name
+        for v in da.data_vars:
+            assert np.array_equal(da[v].values, db[v].values, equal_nan=True), (name, v)
+
+
+def assert_no_half_written_outputs(root: Path) -> None:
+    for path in outputs(root).values():
+        if path.suffix == ".nc":
+            read_netcdf(path)  # raises on a truncated file
+        else:
+            pd.read_csv(path)
+
+
+def test_j1_run_equals_j2_run_and_one_job_reruns_identically(quick_run, tmp_path):
+    root = copy_project(tmp_path)
+    snakemake(root, "--configfile", "config/quick.yaml", "--cores", "1")
+    assert_same_outputs(root, quick_run)
+    target = "results/wing/chunks/chunk1.nc"
+    before = read_netcdf(root / target)
+    (root / target).unlink()
+    snakemake(root, target, "--configfile", "config/quick.yaml")
+    after = read_netcdf(root / target)
+    for v in before.data_vars:
+        assert np.array_equal(before[v].values, after[v].values), v
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_killed_run_recovers_with_identical_outputs(quick_run, tmp_path, sig):
+    root = copy_project(tmp_path)
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/quick.yaml"]
+    proc = subprocess.Popen(
+        cmd, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    started = root / "results/logs/wing/model.log"
+    deadline = time.monotonic() + 120
+    while not started.exists() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run ended before it could be interrupted"
+    time.sleep(0.5)  # mid-job
+    os.killpg(proc.pid, sig)
+    proc.wait(timeout=60)
+    assert not (root / "results/wing/ensemble.nc").exists()
+    assert_no_half_written_outputs(root)
+    if sig == signal.SIGKILL:
+        snakemake(root, "--unlock")
+    snakemake(root, "--configfile", "config/quick.yaml", "--rerun-incomplete")
+    assert_same_outputs(root, quick_run)
+
+
+# --- bad input, report, profiles -------------------------------------------------------
+
+
+def test_truncated_input_netcdf_fails_with_its_name_and_writes_nothing(quick_run, tmp_path):
+    root = copy_run(quick_run, tmp_path / "run")
+    model = root / "results/wing/model.nc"
+    data = model.read_bytes()
+    model.write_bytes(data[: len(data) // 2])
+    proc = snakemake(root, "--configfile", "config/quick.yaml", check=False)
+    assert proc.returncode != 0
+    assert "model.nc is not a readable NetCDF file" in proc.stdout + proc.stderr
+    # the failed jobs removed their old outputs and wrote none; jobs not started kept theirs
+    for path in (root / "results/wing/chunks").glob("chunk*.nc"):
+        assert path.read_bytes() == (quick_run / path.relative_to(root)).read_bytes()
+    assert len(list((root / "results/wing/chunks").glob("chunk*.nc"))) < 2
+    assert not list((root / "results").rglob(".*.tmp"))
+
+
+def test_html_report_builds(quick_run, tmp_path):
+    root = copy_run(quick_run, tmp_path / "run")
+    snakemake(root, "--configfile", "config/quick.yaml", "--report", "results/report.html")
+    html = (root / "results/report.html").read_text(errors="ignore")
+    assert len(html) > 10_000
+    for word in ("uav_measures.png", "wing_maps.png", "UAV", "Wing"):
+        assert word in html, word
+
+
+def test_slurm_profile_plans_the_dag(tmp_path):
+    pytest.importorskip("snakemake_executor_plugin_slurm")  # requirements-slurm.txt
+    root = copy_project(tmp_path)
+    counts = planned(root, "--workflow-profile", "profiles/slurm")
+    assert counts["wing_chunk"] == 4 and counts["uav_gramians"] == 5

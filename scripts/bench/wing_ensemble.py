@@ -14,8 +14,9 @@ import time  # noqa: E402
 
 import yaml  # noqa: E402
 
+from stochgram.models.wing.config import setup_from_config  # noqa: E402
 from stochgram.models.wing.plate import build_wing_model  # noqa: E402
-from stochgram.models.wing.study import ensemble_dataset, prepare, setup_from_config  # noqa: E402
+from stochgram.models.wing.study import ensemble_dataset, prepare  # noqa: E402
 
 
 def vm_hwm_mib() -> float:

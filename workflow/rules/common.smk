@@ -4,6 +4,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 from stochgram.config import validate_config  # noqa: E402
+from stochgram.deps import library_modules  # noqa: E402
 
 validate_config(
     config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
@@ -15,10 +16,15 @@ wildcard_constraints:
     c=r"[0-9]+",
 
 
-def lib(*modules):
-    """Paths of library modules a rule uses (inputs, so that editing one reruns it)."""
-    root = Path(workflow.basedir) / "workflow" / "stochgram"
-    return [str(root / f"{m}.py") for m in modules]
+def lib(script):
+    """Library modules the rule's script imports (transitively), as inputs of the rule.
+
+    Editing one of them reruns exactly the rules whose scripts use it.
+    """
+    base = Path(workflow.basedir)
+    found = library_modules(base / "scripts" / script, base / "workflow" / "stochgram")
+    # relative paths, so that a moved or copied checkout does not look like changed inputs
+    return [str(Path(f).relative_to(base)) for f in found]
 
 
 def canonical(value):

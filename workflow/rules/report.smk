@@ -4,7 +4,7 @@
 rule uav_figure:
     input:
         measures="results/uav/measures.csv",
-        lib=lib("plots"),
+        lib=lib("uav_figure.py"),
     output:
         pdf="results/figures/uav_measures.pdf",
         png=report(
@@ -22,7 +22,7 @@ rule wing_figures:
     input:
         maps="results/wing/maps.nc",
         ensemble="results/wing/ensemble.nc",
-        lib=lib("plots", "io"),
+        lib=lib("wing_figures.py"),
     output:
         maps_pdf="results/figures/wing_maps.pdf",
         maps_png=report(

@@ -22,7 +22,7 @@ UAV_JOB = canonical(
 
 rule uav_gramians:
     input:
-        lib("simulate", "gramian", "seeds", "io", "models/uav"),
+        lib("uav_gramians.py"),
     output:
         "results/uav/gramians_Q{q}.nc",
     log:
@@ -38,7 +38,7 @@ rule uav_gramians:
 
 rule uav_deterministic:
     input:
-        lib("simulate", "gramian", "io", "models/uav"),
+        lib("uav_deterministic.py"),
     output:
         "results/uav/gramian_deterministic.nc",
     log:
@@ -55,7 +55,7 @@ rule uav_aggregate:
     input:
         ensembles=expand("results/uav/gramians_Q{q}.nc", q=UAV_LEVELS),
         deterministic="results/uav/gramian_deterministic.nc",
-        lib=lib("measures", "ensemble", "summary", "tables", "io"),
+        lib=lib("uav_aggregate.py"),
     output:
         measures="results/uav/measures.csv",
         costs="results/uav/cost_table.csv",

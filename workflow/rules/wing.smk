@@ -8,22 +8,19 @@ WING_MODEL = canonical(
 )
 WING_RUN = canonical({k: v for k, v in config["wing"].items() if k != "convergence"})
 WING_CHUNKS = list(range(config["wing"]["simulation"]["chunks"]))
-WING_LIB = lib(
-    "models/wing/plate", "models/wing/kinematics", "models/wing/simulate", "models/wing/study"
-)
 
 
 rule wing_model:
     input:
-        lib("io", "models/wing/plate", "models/wing/kinematics", "models/wing/study"),
+        lib("wing_model.py"),
     output:
         "results/wing/model.nc",
-    params:
-        wing=WING_MODEL,
     log:
         "results/logs/wing/model.log",
     benchmark:
         "results/benchmarks/wing/model.tsv"
+    params:
+        wing=WING_MODEL,
     script:
         "../../scripts/wing_model.py"
 
@@ -31,16 +28,16 @@ rule wing_model:
 rule wing_chunk:
     input:
         model="results/wing/model.nc",
-        lib=WING_LIB + lib("io", "seeds", "encoder", "simulate"),
+        lib=lib("wing_chunk.py"),
     output:
         "results/wing/chunks/chunk{c}.nc",
-    params:
-        wing=WING_RUN,
-        seed=config["seed"],
     log:
         "results/logs/wing/chunk{c}.log",
     benchmark:
         "results/benchmarks/wing/chunk{c}.tsv"
+    params:
+        wing=WING_RUN,
+        seed=config["seed"],
     script:
         "../../scripts/wing_chunk.py"
 
@@ -48,15 +45,15 @@ rule wing_chunk:
 rule wing_deterministic:
     input:
         model="results/wing/model.nc",
-        lib=WING_LIB + lib("io", "encoder", "simulate"),
+        lib=lib("wing_deterministic.py"),
     output:
         "results/wing/deterministic.nc",
-    params:
-        wing=WING_RUN,
     log:
         "results/logs/wing/deterministic.log",
     benchmark:
         "results/benchmarks/wing/deterministic.tsv"
+    params:
+        wing=WING_RUN,
     script:
         "../../scripts/wing_deterministic.py"
 
@@ -64,7 +61,7 @@ rule wing_deterministic:
 rule wing_merge:
     input:
         chunks=expand("results/wing/chunks/chunk{c}.nc", c=WING_CHUNKS),
-        lib=lib("io", "models/wing/study"),
+        lib=lib("wing_merge.py"),
     output:
         "results/wing/ensemble.nc",
     log:
@@ -77,7 +74,7 @@ rule wing_maps:
     input:
         ensemble="results/wing/ensemble.nc",
         deterministic="results/wing/deterministic.nc",
-        lib=lib("io", "measures", "models/wing/study"),
+        lib=lib("wing_maps.py"),
     output:
         "results/wing/maps.nc",
     log:
@@ -89,15 +86,15 @@ rule wing_maps:
 rule wing_verification:
     input:
         maps="results/wing/maps.nc",
-        lib=WING_LIB + lib("io", "seeds", "encoder", "simulate", "measures", "models/wing/verify"),
+        lib=lib("wing_verification.py"),
     output:
         "results/wing/verification.json",
-    params:
-        wing=canonical(config["wing"]),
-        seed=config["seed"],
     log:
         "results/logs/wing/verification.log",
     benchmark:
         "results/benchmarks/wing/verification.tsv"
+    params:
+        wing=canonical(config["wing"]),
+        seed=config["seed"],
     script:
         "../../scripts/wing_verification.py"

@@ -160,7 +160,10 @@ def natural_modes(plate: Plate, k: int, extra=None):
     Kf, Mf = plate.K[free][:, free], plate.M[free][:, free]
     if extra is not None:
         Kf = Kf + extra
-    lam, X = sla.eigsh(Kf.tocsc(), k=k, M=Mf, sigma=0.0, which="LM")
+    # a fixed start vector: ARPACK's default one is random, which makes the modes (and all
+    # results) differ in the last digits from run to run
+    v0 = np.cos(np.arange(Kf.shape[0]) * 0.7) + 1.0
+    lam, X = sla.eigsh(Kf.tocsc(), k=k, M=Mf, sigma=0.0, which="LM", v0=v0)
     order = np.argsort(lam)
     lam, X = lam[order], X[:, order]
     X /= np.sqrt(np.einsum("ij,ij->j", X, Mf @ X))

@@ -28,19 +28,16 @@ converges to the Ito solution.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from ... import encoder
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
+from .config import EncoderParams, SimulationParams
 from .kinematics import Kinematics, frame_rates, load_scalars, reduced_load_scalars
 from .plate import WingModel
 
 __all__ = [
-    "EncoderParams",
     "ReducedWing",
-    "SimulationParams",
     "gramian_ensemble",
     "node_gramians",
     "nominal_c_xi",
@@ -48,70 +45,6 @@ __all__ = [
 ]
 
 STATES = ("phidot", "omega")
-
-
-@dataclass(frozen=True)
-class SimulationParams:
-    """Time grid, perturbation and noise timing (s, rad/s).
-
-    Attributes
-    ----------
-    dt : float
-        Output interval (s).
-    substeps : int
-        RK4 steps per ``dt``.
-    t_end : float
-        End of the simulation (s).
-    t0 : float
-        Perturbation time, start of the Gramian window (s).
-    t1 : float
-        Gramian horizon (s); ``t0 + t1 <= t_end``.
-    eps : float
-        Perturbation of phidot and omega (rad/s).
-    noise_start : {"perturbation", "zero"}
-        Noise from ``t0`` on (all 2n simulations of a build share the state at ``t0``) or
-        from ``t = 0``.
-    """
-
-    dt: float
-    substeps: int
-    t_end: float
-    t0: float
-    t1: float
-    eps: float
-    noise_start: str = "perturbation"
-
-    def __post_init__(self):
-        if self.dt <= 0 or self.substeps < 1 or self.eps <= 0:
-            raise ValueError("dt and eps must be > 0 and substeps >= 1")
-        if self.noise_start not in ("perturbation", "zero"):
-            raise ValueError(
-                f"noise_start must be 'perturbation' or 'zero', got {self.noise_start}"
-            )
-        for name in ("t_end", "t0", "t1"):
-            if not np.isclose(getattr(self, name) / self.dt, round(getattr(self, name) / self.dt)):
-                raise ValueError(f"{name} = {getattr(self, name)} s is not a multiple of dt")
-        if self.t0 + self.t1 > self.t_end + 1e-12 or self.t1 <= 0 or self.t0 <= 0:
-            raise ValueError("need 0 < t0, 0 < t1 and t0 + t1 <= t_end")
-
-    def index(self, t: float) -> int:
-        return int(round(t / self.dt))
-
-
-@dataclass(frozen=True)
-class EncoderParams:
-    """STA filter and sigmoid (s, rad/s, -); ``C_xi`` None means the nominal-run default."""
-
-    a: float
-    b: float
-    omega_sta: float
-    c: float
-    d: float
-    N: float
-    C_xi: float | None = None
-
-    def taps(self, dt: float) -> np.ndarray:
-        return encoder.sta_taps(dt, self.a, self.b, self.omega_sta, self.N)
 
 
 class ReducedWing:
@@ -190,6 +123,10 @@ class ReducedWing:
         return z, hist
 
 
+def _taps(enc: EncoderParams, dt: float) -> np.ndarray:
+    return encoder.sta_taps(dt, enc.a, enc.b, enc.omega_sta, enc.N)
+
+
 def _perturb(z: np.ndarray, eps: float) -> np.ndarray:
     """Apply +eps, -eps to phidot (sims 0, 1) and omega (sims 2, 3); z is (K, 4, size)."""
     z = z.copy()
@@ -262,7 +199,7 @@ def nominal_c_xi(wing: ReducedWing, sim: SimulationParams, enc: EncoderParams) -
     k_end = sim.index(sim.t_end)
     _, hist = wing.run(np.zeros((1, wing.size)), 0, k_end, sim)
     conv = (
-        encoder.project(hist[0], enc.taps(sim.dt), sim.dt, 1.0, axis=0)
+        encoder.project(hist[0], _taps(enc, sim.dt), sim.dt, 1.0, axis=0)
         @ wing.model.strain_shapes.T
     )
     k_ramp = int(np.ceil(wing.kin.ramp_end / sim.dt - 1e-9))
@@ -306,7 +243,7 @@ def gramian_ensemble(
         wing, sim, enc.N, Q=Q, builds=builds, seed=seed, first_build=first_build
     )
     nb = int(round(enc.N / sim.dt))
-    conv = encoder.project(hist, enc.taps(sim.dt), sim.dt, C_xi, axis=2)[:, :, nb:]
+    conv = encoder.project(hist, _taps(enc, sim.dt), sim.dt, C_xi, axis=2)[:, :, nb:]
     xi = conv @ wing.model.strain_shapes.T  # (K, 4, T, nodes)
     P = encoder.p_fire(xi, enc.c, enc.d)
     time = sim.t0 + sim.dt * np.arange(xi.shape[2])

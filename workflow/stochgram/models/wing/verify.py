@@ -10,6 +10,7 @@ import xarray as xr
 from scipy.stats import spearmanr
 
 from ... import measures
+from .config import WingSetup
 from .plate import (
     build_plate,
     build_wing_model,
@@ -17,7 +18,7 @@ from .plate import (
     membrane_resultants,
     natural_modes,
 )
-from .study import WingSetup, ensemble_dataset
+from .study import ensemble_dataset
 
 __all__ = [
     "REFERENCE_LAMBDA",
