@@ -58,7 +58,11 @@ rule uav_aggregate:
         lib=lib("uav_aggregate.py"),
     output:
         measures="results/uav/measures.csv",
-        costs="results/uav/cost_table.csv",
+        costs=report(
+            "results/uav/cost_table.csv",
+            caption="../report/uav_cost_table.rst",
+            category="UAV",
+        ),
         tex="results/uav/cost_table.tex",
         summary="results/uav/summary.json",
     log:

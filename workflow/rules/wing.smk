@@ -88,7 +88,11 @@ rule wing_verification:
         maps="results/wing/maps.nc",
         lib=lib("wing_verification.py"),
     output:
-        "results/wing/verification.json",
+        report(
+            "results/wing/verification.json",
+            caption="../report/wing_verification.rst",
+            category="Wing",
+        ),
     log:
         "results/logs/wing/verification.log",
     benchmark:

@@ -19,6 +19,7 @@ surface ``eps_xx = -(h/2) w_,xx`` at the FE nodes, the element values at a node 
 
 from __future__ import annotations
 
+import logging
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -37,6 +38,7 @@ from skfem import (
 from skfem.helpers import dd, ddot, eye, grad, sym_grad, trace
 
 __all__ = ["PlateParams", "WingModel", "build_plate", "build_wing_model"]
+log = logging.getLogger(__name__)
 
 #: The load fields, in the order of the load scalars (see kinematics.load_scalars).
 LOADS = ("s1", "s2", "s3", "s4")
@@ -419,6 +421,7 @@ def reduction_basis(plate: Plate, p: PlateParams, KG1, Fx, Fy) -> np.ndarray:
     Kf = plate.K[free][:, free]
     vecs = []
     for sigma in p.tension_levels:
+        log.info("basis: %d stressed modes at sigma = %.4g rad^2/s^2", p.modes, sigma)
         extra = sigma * (KG1 - Mf) if sigma else None
         _, X = natural_modes(plate, p.modes, extra)
         vecs.append(X)

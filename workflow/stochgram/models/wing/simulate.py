@@ -28,6 +28,8 @@ converges to the Ito solution.
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from ... import encoder
@@ -45,6 +47,7 @@ __all__ = [
 ]
 
 STATES = ("phidot", "omega")
+log = logging.getLogger(__name__)
 
 
 class ReducedWing:
@@ -117,6 +120,14 @@ class ReducedWing:
         hist = np.empty((z.shape[0], k_stop - k_start + 1, self.m))
         hist[:, 0] = z[:, 3 : 3 + self.m]
         for j, k in enumerate(range(k_start, k_stop)):
+            if j and j % 50 == 0:
+                log.info(
+                    "batch of %d: t = %.4f s (%d of %d steps)",
+                    z.shape[0],
+                    k * sim.dt,
+                    j,
+                    k_stop - k_start,
+                )
             rates = None if noise is None else noise() / sim.dt
             z = self.advance(z, k * sim.dt, sim.dt, sim.substeps, rates)
             hist[:, j + 1] = z[:, 3 : 3 + self.m]
