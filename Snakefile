@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/uav.smk"
 include: "workflow/rules/wing.smk"
+include: "workflow/rules/placement.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -16,4 +17,5 @@ rule all:
     input:
         uav_outputs(),
         wing_outputs(),
+        placement_outputs(),
         figure_outputs(),

@@ -73,3 +73,25 @@ wing:
     C_xi: auto              # scale of ξ [strain s]: auto = max nominal filtered strain after the ramp
   convergence:              # modal convergence study (results/wing/verification.json)
     builds: 8               # K of the m vs 2m comparison [-]
+
+placement:
+  # Optimal sensor placement on the wing (paper Sec. 5 and 6.2).
+  sensors: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]  # r [-]
+  w_nu: [0.0, 0.1]          # weights of ν in j = κ + w_ν ν [units of W]
+  d_allowed: 1.0e-3         # smallest sensor spacing [m]
+  penalty: 1.0e+5           # σ, cost of a layout that violates d_allowed [-]
+  layout_r: 12              # r of the layout figure (paper Fig. 5 bottom) [-]
+  pso:
+    runs: 3                 # independent PSO runs per case [-]
+    particles: 40           # swarm size [-]
+    iterations: 100         # iterations per run [-]
+    inertia: 0.7298         # Clerc-Kennedy constriction [-]
+    c1: 1.49618             # cognitive coefficient [-]
+    c2: 1.49618             # social coefficient [-]
+    vmax: 0.2               # velocity limit, fraction of the wing size [-]
+    seed_with_grid: true    # run 1's swarm contains the discrete-form (grid) layout
+  refine:
+    maxiter: 100            # trust-constr iterations [-]
+  baselines:
+    random_layouts: 1000    # feasible random layouts drawn [-]
+    qr_modes: 20            # SVD modes of the PySensors QR baseline [-]

@@ -63,3 +63,24 @@ wing:
     C_xi: auto
   convergence:
     builds: 2
+
+placement:
+  sensors: [1, 3]
+  w_nu: [0.0, 0.1]
+  d_allowed: 1.0e-3
+  penalty: 1.0e+5
+  layout_r: 3
+  pso:
+    runs: 2
+    particles: 8
+    iterations: 5
+    inertia: 0.7298
+    c1: 1.49618
+    c2: 1.49618
+    vmax: 0.2
+    seed_with_grid: true
+  refine:
+    maxiter: 5
+  baselines:
+    random_layouts: 50
+    qr_modes: 5

@@ -14,6 +14,8 @@ validate_config(
 wildcard_constraints:
     q=r"[0-9]+(\.[0-9]+)?(e-?[0-9]+)?",
     c=r"[0-9]+",
+    r=r"[0-9]+",
+    w=r"[0-9]+(\.[0-9]+)?(e-?[0-9]+)?",
 
 
 def lib(script):
@@ -70,9 +72,32 @@ def wing_outputs():
     ]
 
 
+def placement_cases(r=None):
+    """Case files of the sweep (all sensor counts, or those in ``r``), every w_nu."""
+    p = config["placement"]
+    return expand(
+        "results/placement/r{r}_w{w}.json",
+        r=p["sensors"] if r is None else r,
+        w=[qlabel(w) for w in p["w_nu"]],
+    )
+
+
+def placement_outputs():
+    return placement_cases() + [
+        "results/placement/summary.csv",
+        "results/placement/claims.json",
+    ]
+
+
 def figure_outputs():
     return expand(
         "results/figures/{name}.{ext}",
-        name=["uav_measures", "wing_maps", "wing_convergence"],
+        name=[
+            "uav_measures",
+            "wing_maps",
+            "wing_convergence",
+            "placement_cost",
+            f"placement_r{config['placement']['layout_r']}",
+        ],
         ext=["pdf", "png"],
     )

@@ -40,3 +40,28 @@ rule wing_figures:
         "results/logs/figures/wing.log",
     script:
         "../../scripts/wing_figures.py"
+
+
+rule placement_figures:
+    input:
+        summary="results/placement/summary.csv",
+        maps="results/wing/maps.nc",
+        layouts=placement_cases(r=[config["placement"]["layout_r"]]),
+        lib=lib("placement_figures.py"),
+    output:
+        cost_pdf="results/figures/placement_cost.pdf",
+        cost_png=report(
+            "results/figures/placement_cost.png",
+            caption="../report/placement_cost.rst",
+            category="Placement",
+        ),
+        layout_pdf=f"results/figures/placement_r{config['placement']['layout_r']}.pdf",
+        layout_png=report(
+            f"results/figures/placement_r{config['placement']['layout_r']}.png",
+            caption="../report/placement_layouts.rst",
+            category="Placement",
+        ),
+    log:
+        "results/logs/figures/placement.log",
+    script:
+        "../../scripts/placement_figures.py"

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the stochastic-Gramian sensor-placement workflow.
 type: object
 additionalProperties: false
-required: [seed, uav, wing]
+required: [seed, uav, wing, placement]
 properties:
   seed:
     type: integer
@@ -134,3 +134,47 @@ properties:
         required: [builds]
         properties:
           builds: {type: integer, minimum: 1}
+  placement:
+    type: object
+    additionalProperties: false
+    required: [sensors, w_nu, d_allowed, penalty, layout_r, pso, refine, baselines]
+    properties:
+      sensors:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 1}
+      w_nu:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0}
+      d_allowed: {type: number, exclusiveMinimum: 0, description: "[m]"}
+      penalty: {type: number, exclusiveMinimum: 0}
+      layout_r: {type: integer, minimum: 1}
+      pso:
+        type: object
+        additionalProperties: false
+        required: [runs, particles, iterations, inertia, c1, c2, vmax, seed_with_grid]
+        properties:
+          runs: {type: integer, minimum: 1}
+          particles: {type: integer, minimum: 2}
+          iterations: {type: integer, minimum: 1}
+          inertia: {type: number, minimum: 0}
+          c1: {type: number, minimum: 0}
+          c2: {type: number, minimum: 0}
+          vmax: {type: number, exclusiveMinimum: 0}
+          seed_with_grid: {type: boolean}
+      refine:
+        type: object
+        additionalProperties: false
+        required: [maxiter]
+        properties:
+          maxiter: {type: integer, minimum: 1}
+      baselines:
+        type: object
+        additionalProperties: false
+        required: [random_layouts, qr_modes]
+        properties:
+          random_layouts: {type: integer, minimum: 1}
+          qr_modes: {type: integer, minimum: 1}

@@ -18,7 +18,14 @@ import pandas as pd  # noqa: E402
 
 from .io import atomic_path  # noqa: E402
 
-__all__ = ["save", "uav_measures", "wing_convergence", "wing_maps"]
+__all__ = [
+    "placement_cost",
+    "placement_layouts",
+    "save",
+    "uav_measures",
+    "wing_convergence",
+    "wing_maps",
+]
 
 plt.rcParams.update(
     {
@@ -174,4 +181,73 @@ def wing_convergence(ensemble, probes=((-0.5, 0.0), (-2.5, 0.0), (-4.5, 0.0))):
         ax.grid(alpha=0.3)
     axes[0].set_ylabel(f"mean over K / mean over {W.shape[0]}")
     axes[1].legend(frameon=False, fontsize=7)
+    return fig
+
+
+def placement_cost(
+    summary: pd.DataFrame, methods=("pso_ipm", "grid", "greedy", "pysensors_qr", "random")
+):
+    """The paper's Fig. 5 top: cost vs number of sensors, with a 4th-degree polynomial fit.
+
+    One panel per w_nu (their scales differ by orders of magnitude); the fit is of the
+    ``pso_ipm`` costs, as in the paper.
+    """
+    weights = sorted(summary["w_nu"].unique())
+    fig, axes = plt.subplots(
+        1, len(weights), figsize=(7.0, 2.8), constrained_layout=True, squeeze=False
+    )
+    styles = {
+        "pso_ipm": ("k", "o", "PSO + interior point"),
+        "grid": ("tab:blue", "s", "grid"),
+        "greedy": ("tab:orange", "^", "greedy"),
+        "pysensors_qr": ("tab:green", "v", "PySensors QR"),
+        "random": ("tab:gray", "x", "best random"),
+    }
+    for ax, w in zip(axes[0], weights, strict=True):
+        g = summary[summary.w_nu == w]
+        for m in methods:
+            s = g[g.method == m].sort_values("r")
+            color, marker, label = styles[m]
+            ax.plot(s.r, s.cost, marker=marker, ls="none", color=color, ms=4, label=label)
+        ours = g[g.method == "pso_ipm"].sort_values("r")
+        if len(ours) > 4:
+            coef = np.polyfit(ours.r, ours.cost, 4)
+            rr = np.linspace(ours.r.min(), ours.r.max(), 200)
+            ax.plot(rr, np.polyval(coef, rr), color="k", lw=1, label="4th-degree fit")
+        ax.set_yscale("log")
+        ax.set_xlabel("number of sensors r")
+        ax.set_ylabel(r"$\bar J = \overline{\kappa + w_\nu \nu}$")
+        ax.set_title(rf"$w_\nu = {w:g}$")
+        ax.grid(alpha=0.3)
+    axes[0][-1].legend(frameon=False, fontsize=7)
+    return fig
+
+
+def placement_layouts(maps, cases: list[dict]):
+    """The paper's Fig. 5 bottom: optimal layouts for each w_nu over the mean nu map."""
+    from matplotlib.colors import LogNorm
+
+    x, y = maps["x"].values * 100, maps["y"].values * 100
+    xs, ys, V = _grid(x, y, maps["nu_mean"].values)
+    fig, ax = plt.subplots(figsize=(7.0, 3.2), constrained_layout=True)
+    mesh = ax.pcolormesh(xs, ys, V, norm=LogNorm(), shading="nearest", cmap="viridis_r")
+    fig.colorbar(mesh, ax=ax, label=r"mean $\nu$ [(rad/s)$^2$/s]")
+    markers = ["o", "s", "^", "D"]
+    for k, c in enumerate(sorted(cases, key=lambda c: c["w_nu"])):
+        p = np.asarray(c["positions"]) * 100
+        ax.plot(
+            p[:, 0],
+            p[:, 1],
+            markers[k % 4],
+            mfc="none",
+            mew=1.5,
+            ms=7,
+            color=["r", "w", "m", "c"][k % 4],
+            label=rf"$w_\nu = {c['w_nu']:g}$ (r = {c['r']}, $\bar J$ = {c['cost']:.4g})",
+        )
+    ax.set_aspect("equal")
+    ax.set_xlabel("spanwise x (cm; root at 0)")
+    ax.set_ylabel("chordwise y (cm)")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2, frameon=False)
+    ax.set_title("Optimal sensor layouts over the mean unobservability index")
     return fig

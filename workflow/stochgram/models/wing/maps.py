@@ -56,6 +56,11 @@ def maps_dataset(ensemble: xr.Dataset, deterministic: xr.Dataset) -> xr.Dataset:
         {"units": "(rad/s)^2 / s"},
     )
     data["kappa_deterministic"] = (("node",), measures.condition_number(Wd), {"units": "1"})
+    data["energy_mean"] = (
+        ("node",),
+        np.trace(W, axis1=-2, axis2=-1).mean(axis=0),
+        {"long_name": "mean output energy, trace of the node Gramian", "units": "s / (rad/s)^2"},
+    )
     data["x"] = ensemble["x"]
     data["y"] = ensemble["y"]
     ds = xr.Dataset(data, coords={"node": ensemble["node"].values})

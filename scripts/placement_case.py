@@ -1,0 +1,34 @@
+"""Rule placement_case: optimise one (r, w_nu) case and score the baselines."""
+
+from stochgram.io import read_netcdf, write_json
+from stochgram.logs import job_logger
+from stochgram.placement.objective import PlacementProblem
+from stochgram.placement.study import run_case
+from stochgram.seeds import job_seed
+
+log = job_logger(snakemake.log[0])
+p = snakemake.params.placement
+r, w = int(snakemake.wildcards.r), float(snakemake.wildcards.w)
+ens = read_netcdf(snakemake.input.ensemble, variables=["xi_center", "xi_halfdiff"])
+problem = PlacementProblem.from_ensemble(
+    ens, w_nu=w, d_allowed=p["d_allowed"], penalty=p["penalty"]
+)
+pso = p["pso"]
+out = run_case(
+    problem,
+    r,
+    seed=job_seed(snakemake.params.seed, "placement", f"r={r}", f"w={w:g}"),
+    runs=pso["runs"],
+    particles=pso["particles"],
+    iterations=pso["iterations"],
+    inertia=pso["inertia"],
+    c1=pso["c1"],
+    c2=pso["c2"],
+    vmax=pso["vmax"],
+    seed_with_grid=pso["seed_with_grid"],
+    refine_maxiter=p["refine"]["maxiter"],
+    random_count=p["baselines"]["random_layouts"],
+    qr_modes=p["baselines"]["qr_modes"],
+)
+write_json(out, snakemake.output[0])
+log.info("r=%d w_nu=%g: cost %.6g in %.1f s", r, w, out["cost"], out["runtime_s"])

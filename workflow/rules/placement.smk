@@ -1,0 +1,48 @@
+# Optimal sensor placement on the wing (paper Sec. 5 and 6.2): one job per (r, w_nu).
+
+
+# What a case depends on besides its wildcards (not the lists of r and w_nu, so that
+# adding a sensor count or a weight runs only the new cases and the aggregates).
+PLACEMENT_JOB = canonical(
+    {
+        k: config["placement"][k]
+        for k in ("d_allowed", "penalty", "pso", "refine", "baselines")
+    }
+)
+
+
+rule placement_case:
+    input:
+        ensemble="results/wing/ensemble.nc",
+        lib=lib("placement_case.py"),
+    output:
+        "results/placement/r{r}_w{w}.json",
+    log:
+        "results/logs/placement/r{r}_w{w}.log",
+    benchmark:
+        "results/benchmarks/placement/r{r}_w{w}.tsv"
+    params:
+        placement=PLACEMENT_JOB,
+        seed=config["seed"],
+    script:
+        "../../scripts/placement_case.py"
+
+
+rule placement_summary:
+    input:
+        cases=placement_cases(),
+        maps="results/wing/maps.nc",
+        lib=lib("placement_summary.py"),
+    output:
+        summary=report(
+            "results/placement/summary.csv",
+            caption="../report/placement_summary.rst",
+            category="Placement",
+        ),
+        claims="results/placement/claims.json",
+    log:
+        "results/logs/placement/summary.log",
+    params:
+        layout_r=config["placement"]["layout_r"],
+    script:
+        "../../scripts/placement_summary.py"

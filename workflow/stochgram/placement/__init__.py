@@ -1,0 +1,1 @@
+"""Gramian-based optimal sensor placement (paper Sec. 5)."""

@@ -1,0 +1,193 @@
+"""Sensor-placement objective on the wing (paper Sec. 5), vectorised over layouts.
+
+A sensor at a continuous position p = (x, y) on the wing sees the projected stimulus
+interpolated bilinearly from the four FE nodes of its element (as in the paper), for each
+build and each of the 4 perturbed simulations; its output is ``P_fire`` of that stimulus
+and its Gramian per build ``W_i(p) = dt / (4 eps^2) sum_k Phi_k^T Phi_k`` with
+``Phi_k = [P^{+1} - P^{-1}, P^{+2} - P^{-2}]``. A layout's Gramian is the sum over its
+sensors, and its cost the ensemble mean ``J = (1/K) sum_i kappa(W_i) + w_nu nu(W_i)``.
+The discrete form restricts sensors to nodes: ``W_i(gamma) = sum_k gamma_k W_{k,i}``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from .. import measures
+
+__all__ = ["PlacementProblem", "layout_cost", "min_distance", "pairwise_distances"]
+
+
+def pairwise_distances(pos: np.ndarray) -> np.ndarray:
+    """Distances between the sensors of each layout: (..., r, 2) -> (..., r (r - 1) / 2)."""
+    r = pos.shape[-2]
+    i, j = np.triu_indices(r, k=1)
+    return np.linalg.norm(pos[..., i, :] - pos[..., j, :], axis=-1)
+
+
+def min_distance(pos: np.ndarray) -> np.ndarray:
+    """Smallest sensor spacing of each layout (inf for a single sensor)."""
+    d = pairwise_distances(pos)
+    return d.min(axis=-1) if d.shape[-1] else np.full(pos.shape[:-2], np.inf)
+
+
+def layout_cost(W: np.ndarray, w_nu: float) -> np.ndarray:
+    """Ensemble-mean ``mean_i kappa(W_i) + w_nu nu(W_i)`` of layout Gramians (..., K, 2, 2)."""
+    return measures.combined_cost(W, w_nu).mean(axis=-1)
+
+
+@dataclass
+class PlacementProblem:
+    """Interpolated stimuli of a wing ensemble and the costs of sensor layouts.
+
+    Attributes
+    ----------
+    xs, ys : ndarray
+        Node coordinates of the tensor grid (m), increasing.
+    center, half : (ny, nx, K, 2, T) float32 ndarray
+        Projected stimulus, centre and half-difference of the +/- simulations.
+    c, d : float
+        Sigmoid slope and half-maximum of the encoder.
+    eps, dt : float
+        Perturbation (rad/s) and sample interval (s).
+    w_nu : float
+        Weight of nu in the cost.
+    d_allowed : float
+        Smallest allowed sensor spacing (m).
+    penalty : float
+        Cost of a layout that violates ``d_allowed`` (the paper's sigma).
+    """
+
+    xs: np.ndarray
+    ys: np.ndarray
+    center: np.ndarray
+    half: np.ndarray
+    c: float
+    d: float
+    eps: float
+    dt: float
+    w_nu: float = 0.0
+    d_allowed: float = 1e-3
+    penalty: float = 1e5
+
+    @classmethod
+    def from_ensemble(cls, ds: xr.Dataset, **kw) -> PlacementProblem:
+        """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)."""
+        x, y = ds["x"].values, ds["y"].values
+        xs, ys = np.unique(np.round(x, 12)), np.unique(np.round(y, 12))
+        ix = np.searchsorted(xs, np.round(x, 12))
+        iy = np.searchsorted(ys, np.round(y, 12))
+        if xs.size * ys.size != x.size:
+            raise ValueError("the ensemble's nodes do not form a tensor grid")
+        shape = (ys.size, xs.size, ds.sizes["build"], 2, ds.sizes["time"])
+        grids = []
+        for name in ("xi_center", "xi_halfdiff"):
+            v = np.moveaxis(ds[name].values.astype(np.float32), -1, 0)  # (node, K, 2, T)
+            g = np.empty(shape, dtype=np.float32)
+            g[iy, ix] = v
+            grids.append(g)
+        a = ds.attrs
+        return cls(
+            xs,
+            ys,
+            grids[0],
+            grids[1],
+            float(a["encoder_c"]),
+            float(a["encoder_d"]),
+            float(a["eps"]),
+            float(a["dt"]),
+            **kw,
+        )
+
+    @property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper corners of the wing (m)."""
+        return np.array([self.xs[0], self.ys[0]]), np.array([self.xs[-1], self.ys[-1]])
+
+    @property
+    def builds(self) -> int:
+        return self.center.shape[2]
+
+    def nodes(self) -> np.ndarray:
+        """Coordinates (p, 2) of the FE nodes, row-major over (y, x)."""
+        X, Y = np.meshgrid(self.xs, self.ys)
+        return np.column_stack([X.ravel(), Y.ravel()])
+
+    def __post_init__(self):
+        ny, nx = self.center.shape[:2]
+        self._flat = np.stack([self.center, self.half]).reshape(2, ny * nx, -1)  # (2, p, F)
+
+    def _weights(self, pts: np.ndarray):
+        """Node indices (N, 4) and bilinear weights (N, 4) of points (N, 2)."""
+        xs, ys = self.xs, self.ys
+        px = np.clip(pts[:, 0], xs[0], xs[-1])
+        py = np.clip(pts[:, 1], ys[0], ys[-1])
+        i = np.clip(np.searchsorted(xs, px, side="right") - 1, 0, xs.size - 2)
+        j = np.clip(np.searchsorted(ys, py, side="right") - 1, 0, ys.size - 2)
+        fx = (px - xs[i]) / (xs[i + 1] - xs[i])
+        fy = (py - ys[j]) / (ys[j + 1] - ys[j])
+        nx = xs.size
+        idx = np.stack([j * nx + i, j * nx + i + 1, (j + 1) * nx + i, (j + 1) * nx + i + 1], -1)
+        w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], -1)
+        return idx, w.astype(np.float32)
+
+    def stimulus(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Interpolated centre and half-difference (N, K, 2, T) at points (N, 2) (float32)."""
+        idx, w = self._weights(np.asarray(pts, dtype=float).reshape(-1, 2))
+        out = [self._interp(self._flat[g], idx, w) for g in range(2)]
+        shape = (idx.shape[0], *self.center.shape[2:])
+        return out[0].reshape(shape), out[1].reshape(shape)
+
+    @staticmethod
+    def _interp(flat: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
+        out = w[:, 0, None] * flat[idx[:, 0]]
+        for c in range(1, 4):
+            out += w[:, c, None] * flat[idx[:, c]]
+        return out
+
+    def point_gramians(self, pts: np.ndarray, batch: int = 32) -> np.ndarray:
+        """Per-build Gramians (N, K, 2, 2) of sensors at points (N, 2) (m).
+
+        ``P(c (z + h)) - P(c (z - h)) = sinh(c h) / (cosh(c z) + cosh(c h))`` with
+        ``z = xi_center - d``: the difference of the two sigmoids without cancellation.
+        Points are processed in batches that keep the gathered stimuli in cache.
+        """
+        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+        idx, w = self._weights(pts)
+        K, _, T = self.center.shape[2:]
+        c, d = np.float32(self.c), np.float32(self.d)
+        out = np.empty((pts.shape[0], K, 2, 2))
+        for s in range(0, pts.shape[0], batch):
+            ii, ww = idx[s : s + batch], w[s : s + batch]
+            ch = c * self._interp(self._flat[1], ii, ww)
+            z = c * (self._interp(self._flat[0], ii, ww) - d)
+            D = (np.sinh(ch) / (np.cosh(z) + np.cosh(ch))).astype(np.float64)
+            D = D.reshape(-1, K, 2, T)
+            out[s : s + batch] = D @ D.transpose(0, 1, 3, 2)
+        return out * (self.dt / (4.0 * self.eps**2))
+
+    def layout_gramians(self, layouts: np.ndarray) -> np.ndarray:
+        """Layout Gramians (P, K, 2, 2) of layouts (P, r, 2): the sum over sensors."""
+        layouts = np.asarray(layouts, dtype=float)
+        P, r = layouts.shape[:2]
+        return self.point_gramians(layouts.reshape(-1, 2)).reshape(P, r, -1, 2, 2).sum(axis=1)
+
+    def cost(self, layouts: np.ndarray, penalised: bool = True) -> np.ndarray:
+        """Mean cost (P,) of layouts (P, r, 2); ``penalty`` where sensors are too close."""
+        layouts = np.asarray(layouts, dtype=float)
+        J = layout_cost(self.layout_gramians(layouts), self.w_nu)
+        if penalised:
+            J = np.where(min_distance(layouts) < self.d_allowed, self.penalty, J)
+        return J
+
+    def build_costs(self, layout: np.ndarray) -> np.ndarray:
+        """Per-build costs (K,) of one layout (r, 2)."""
+        W = self.layout_gramians(np.asarray(layout)[None])[0]
+        return measures.combined_cost(W, self.w_nu)
+
+    def node_gramians(self) -> np.ndarray:
+        """Gramians (p, K, 2, 2) of sensors at the nodes (the discrete form's candidates)."""
+        return self.point_gramians(self.nodes())

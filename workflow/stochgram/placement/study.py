@@ -1,0 +1,129 @@
+"""One case of the placement sweep (r sensors, weight w_nu): PSO runs, interior-point
+refinement and the baselines, all scored by the same ensemble-mean objective."""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+
+from .baselines import greedy, grid, qr_ranking, random_layouts
+from .objective import PlacementProblem
+from .pso import pso
+from .refine import refine
+
+__all__ = ["check_feasible", "run_case"]
+
+log = logging.getLogger(__name__)
+
+
+def check_feasible(problem: PlacementProblem, r: int) -> None:
+    """Raise if ``r`` sensors cannot be ``d_allowed`` apart on the wing.
+
+    Bound: discs of diameter d around the sensors are disjoint and lie in the wing grown
+    by d/2, and no packing of discs is denser than the hexagonal one (pi / sqrt(12)).
+    """
+    lb, ub = problem.bounds
+    d = problem.d_allowed
+    if r < 1:
+        raise ValueError(f"the number of sensors must be >= 1, got {r}")
+    if d <= 0:
+        raise ValueError(f"d_allowed must be > 0, got {d}")
+    area = np.prod(ub - lb + d)
+    bound = int(area * 2.0 / (np.sqrt(3.0) * d**2))
+    if r > bound:
+        raise ValueError(
+            f"cannot place {r} sensors at least d_allowed = {d * 1e3:g} mm apart on the "
+            f"wing: at most {bound} fit"
+        )
+    if r > problem.nodes().shape[0]:
+        raise ValueError(f"r = {r} exceeds the {problem.nodes().shape[0]} candidate nodes")
+
+
+def run_case(
+    problem: PlacementProblem,
+    r: int,
+    *,
+    seed: np.random.SeedSequence,
+    runs: int,
+    particles: int,
+    iterations: int,
+    inertia: float,
+    c1: float,
+    c2: float,
+    vmax: float,
+    seed_with_grid: bool,
+    refine_maxiter: int,
+    random_count: int,
+    qr_modes: int,
+) -> dict:
+    """Optimise one case; return a JSON-ready dict (positions in m)."""
+    check_feasible(problem, r)
+    start = time.perf_counter()
+    lb, ub = problem.bounds
+    Wn = problem.node_gramians()
+    base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
+    base["pysensors_qr"] = qr_ranking(problem, r, qr_modes)
+    rngs = [np.random.default_rng(s) for s in seed.spawn(runs + 1)]
+    base["random"] = random_layouts(problem, r, random_count, rngs[-1])
+    log.info(
+        "r=%d w_nu=%g baselines: %s",
+        r,
+        problem.w_nu,
+        {k: round(v["cost"], 4) for k, v in base.items()},
+    )
+
+    def f(X):
+        return problem.cost(X.reshape(X.shape[0], r, 2))
+
+    results = []
+    for k in range(runs):
+        init = base["grid"]["layout"].ravel()[None] if (seed_with_grid and k == 0) else None
+        res = pso(
+            f,
+            np.tile(lb, r),
+            np.tile(ub, r),
+            particles=particles,
+            iterations=iterations,
+            rng=rngs[k],
+            inertia=inertia,
+            c1=c1,
+            c2=c2,
+            vmax=vmax,
+            init=init,
+            callback=lambda it, c, k=k: (
+                it % 25 == 0 and log.info("r=%d run %d iteration %d best %.6g", r, k, it, c)
+            ),
+        )
+        results.append(res)
+        log.info("r=%d PSO run %d: %.6g (%d evaluations)", r, k, res.cost, res.evaluations)
+    best = min(results, key=lambda res: res.cost)
+    ref = refine(problem, best.x.reshape(r, 2), maxiter=refine_maxiter)
+    log.info(
+        "r=%d refinement: %.6g -> %.6g (%s)", r, ref["start_cost"], ref["cost"], ref["message"]
+    )
+    layout = ref["layout"]
+    return {
+        "r": r,
+        "w_nu": problem.w_nu,
+        "d_allowed": problem.d_allowed,
+        "positions": layout.tolist(),
+        "cost": ref["cost"],
+        "build_costs": problem.build_costs(layout).tolist(),
+        "pso_cost": best.cost,
+        "pso_positions": best.x.reshape(r, 2).tolist(),
+        "pso_run_costs": [res.cost for res in results],
+        "pso_history": best.history,
+        "pso_evaluations": sum(res.evaluations for res in results),
+        "pso_seeded_with_grid": bool(seed_with_grid),
+        "refinement": {
+            k: ref[k]
+            for k in ("status", "message", "iterations", "evaluations", "improved", "start_cost")
+        },
+        "baselines": {
+            k: {"cost": v["cost"], "positions": np.asarray(v["layout"]).tolist()}
+            for k, v in base.items()
+        },
+        "runtime_s": time.perf_counter() - start,
+    }
