@@ -72,6 +72,12 @@ UAV_FILES = [
     "figures/wing_maps.png",
     "figures/wing_convergence.pdf",
     "figures/wing_convergence.png",
+    "placement/r1_w0.json",
+    "placement/r3_w0.1.json",
+    "placement/summary.csv",
+    "placement/claims.json",
+    "figures/placement_cost.pdf",
+    "figures/placement_r3.png",
 ]
 
 
@@ -98,6 +104,9 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_maps": 1,
         "wing_verification": 1,
         "wing_figures": 1,
+        "placement_case": 40,
+        "placement_summary": 1,
+        "placement_figures": 1,
     }
 
 
@@ -144,6 +153,10 @@ def test_new_noise_level_schedules_only_its_job_and_the_aggregates(quick_run):
         (lambda c: c["uav"].update(eps=-0.01), "uav.eps"),
         (lambda c: c["uav"]["noise_levels"].append(-1.0), "uav.noise_levels.2"),
         (lambda c: c["uav"].update(t1="long"), "uav.t1"),
+        (lambda c: c["wing"]["simulation"].update(eps=0), "wing.simulation.eps"),
+        (lambda c: c["wing"]["plate"].update(poisson=0.7), "wing.plate.poisson"),
+        (lambda c: c["placement"].update(d_allowed=0.02), "placement.sensors"),
+        (lambda c: c["placement"]["pso"].pop("runs"), "placement.pso.runs"),
     ],
 )
 def test_malformed_config_fails_before_any_job(tmp_path, edit, key):
@@ -168,6 +181,7 @@ def copy_run(src: Path, dest: Path) -> Path:
     return dest
 
 
+PLACEMENT_ALL = {"placement_case": 4, "placement_summary": 1, "placement_figures": 1}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_chunk": 2,
@@ -176,6 +190,7 @@ WING_AFTER_ENCODER = {
     "wing_maps": 1,
     "wing_figures": 1,
     "wing_verification": 1,
+    **PLACEMENT_ALL,
 }
 
 

@@ -47,6 +47,19 @@ def qlabel(q):
     return f"{float(q):g}"
 
 
+def check_placement_fits():
+    """Fail before any job if the sensors cannot keep d_allowed on the wing (disc packing)."""
+    p, plate = config["placement"], config["wing"]["plate"]
+    d = p["d_allowed"]
+    fit = int((plate["span"] + d) * (plate["chord"] + d) * 2 / (3**0.5 * d**2))
+    if max(p["sensors"]) > fit:
+        raise ValueError(
+            f"config key 'placement.sensors': {max(p['sensors'])} sensors cannot be "
+            f"placement.d_allowed = {d} m apart on the wing; at most {fit} fit"
+        )
+
+
+check_placement_fits()
 UAV_LEVELS = [qlabel(q) for q in config["uav"]["noise_levels"]]
 if len(set(UAV_LEVELS)) != len(UAV_LEVELS):
     raise ValueError(f"config key 'uav.noise_levels' has repeated levels: {UAV_LEVELS}")

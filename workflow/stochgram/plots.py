@@ -189,8 +189,9 @@ def placement_cost(
 ):
     """The paper's Fig. 5 top: cost vs number of sensors, with a 4th-degree polynomial fit.
 
-    One panel per w_nu (their scales differ by orders of magnitude); the fit is of the
-    ``pso_ipm`` costs, as in the paper.
+    One panel per w_nu (their scales differ by orders of magnitude); the fit is of
+    ``log10`` of the ``pso_ipm`` costs (they span decades, where a polynomial in J itself
+    overshoots to negative values).
     """
     weights = sorted(summary["w_nu"].unique())
     fig, axes = plt.subplots(
@@ -211,9 +212,15 @@ def placement_cost(
             ax.plot(s.r, s.cost, marker=marker, ls="none", color=color, ms=4, label=label)
         ours = g[g.method == "pso_ipm"].sort_values("r")
         if len(ours) > 4:
-            coef = np.polyfit(ours.r, ours.cost, 4)
+            coef = np.polyfit(ours.r, np.log10(ours.cost), 4)
             rr = np.linspace(ours.r.min(), ours.r.max(), 200)
-            ax.plot(rr, np.polyval(coef, rr), color="k", lw=1, label="4th-degree fit")
+            ax.plot(
+                rr,
+                10 ** np.polyval(coef, rr),
+                color="k",
+                lw=1,
+                label=r"4th-degree fit of $\log_{10}\bar J$",
+            )
         ax.set_yscale("log")
         ax.set_xlabel("number of sensors r")
         ax.set_ylabel(r"$\bar J = \overline{\kappa + w_\nu \nu}$")

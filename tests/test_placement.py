@@ -1,0 +1,165 @@
+"""Placement: interpolation, objective, optimiser and baselines on synthetic problems with
+known optima, and the objective on a real (small) wing ensemble."""
+
+import numpy as np
+import pytest
+
+from stochgram.placement.baselines import greedy, grid, random_layouts
+from stochgram.placement.objective import PlacementProblem, min_distance
+from stochgram.placement.pso import pso
+from stochgram.placement.refine import refine
+from stochgram.placement.study import check_feasible, run_case
+
+T = 40
+
+
+def synthetic(good, amp=0.05, floor=1e-3, w_nu=0.1, d_allowed=0.6):
+    """A 9 x 5 node grid on [0, 8] x [0, 4] (m) with strong, balanced signals at ``good``.
+
+    ``xi_center = d`` everywhere, so a sensor's signal is tanh(c h / 2) of the interpolated
+    half-difference h; at the good nodes both states carry orthogonal patterns of amplitude
+    ``amp`` (a well-conditioned, large Gramian), elsewhere a weak ``floor``.
+    """
+    xs, ys = np.arange(9.0), np.arange(5.0)
+    K = 2
+    t = np.linspace(0, 2 * np.pi, T, endpoint=False)
+    pattern = np.stack([np.sin(t), np.cos(t)])  # (2, T)
+    half = np.full((5, 9, K, 2, T), floor, dtype=np.float32) * pattern
+    for gx, gy in good:
+        half[gy, gx] = amp * pattern
+    center = np.full_like(half, 0.5)
+    return PlacementProblem(
+        xs,
+        ys,
+        center,
+        half.astype(np.float32),
+        c=10.0,
+        d=0.5,
+        eps=0.01,
+        dt=0.01,
+        w_nu=w_nu,
+        d_allowed=d_allowed,
+    )
+
+
+def test_interpolation_is_exact_at_nodes_and_continuous_across_edges(rng):
+    q = synthetic([(3, 2)])
+    half = rng.standard_normal(q.half.shape).astype(np.float32)
+    p = PlacementProblem(q.xs, q.ys, q.center, half, c=10.0, d=0.5, eps=0.01, dt=0.01)
+    nodes = p.nodes()
+    _, h = p.stimulus(nodes)
+    np.testing.assert_array_equal(h, p.half.reshape(-1, *p.half.shape[2:]))
+    for edge in ([4.0, 1.3], [2.7, 3.0]):
+        a, b = np.array(edge), np.array(edge)
+        axis = 0 if edge[0] == int(edge[0]) else 1
+        a[axis] -= 1e-7
+        b[axis] += 1e-7
+        ha, hb = p.stimulus(np.array([a, b]))[1]
+        np.testing.assert_allclose(ha, hb, atol=1e-5)
+
+
+def test_one_sensor_finds_the_best_node():
+    p = synthetic([(6, 1)])
+    lb, ub = p.bounds
+    res = pso(
+        lambda X: p.cost(X.reshape(-1, 1, 2)),
+        lb,
+        ub,
+        particles=20,
+        iterations=60,
+        rng=np.random.default_rng(0),
+    )
+    ref = refine(p, res.x.reshape(1, 2))
+    assert ref["cost"] <= res.cost
+    np.testing.assert_allclose(ref["layout"][0], [6.0, 1.0], atol=0.05)
+
+
+def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
+    p = synthetic([(1, 3), (7, 1)])
+    out = run_case(
+        p,
+        2,
+        seed=np.random.SeedSequence(3),
+        runs=2,
+        particles=30,
+        iterations=60,
+        inertia=0.7298,
+        c1=1.49618,
+        c2=1.49618,
+        vmax=0.2,
+        seed_with_grid=False,
+        refine_maxiter=50,
+        random_count=200,
+        qr_modes=5,
+    )
+    pos = np.asarray(out["positions"])
+    found = sorted(map(tuple, np.round(pos).astype(int)))
+    assert found == [(1, 3), (7, 1)]
+    assert min_distance(pos[None])[0] >= p.d_allowed
+    lb, ub = p.bounds
+    assert np.all(pos >= lb) and np.all(pos <= ub)
+    assert out["cost"] <= out["pso_cost"]
+    # the optimum sits on nodes, where the interpolated objective has a kink: the
+    # gradient-based refinement ends within micrometres of it, node-based baselines on it
+    for name, b in out["baselines"].items():
+        assert out["cost"] <= b["cost"] * (1 + 1e-5), name
+    g = greedy(p, 2)
+    assert sorted(map(tuple, g["layout"].astype(int))) == [(1, 3), (7, 1)]
+    assert grid(p, 2)["cost"] <= g["cost"] + 1e-12
+
+
+def test_refinement_never_returns_a_worse_layout_and_respects_constraints(rng):
+    p = synthetic([(2, 2), (5, 2)], d_allowed=1.5)
+    for _ in range(3):
+        start = np.array([[2.2, 2.1], [3.5, 2.4], [6.0, 3.0]]) + 0.1 * rng.standard_normal((3, 2))
+        before = p.cost(start[None])[0]
+        out = refine(p, start, maxiter=30)
+        assert out["cost"] <= before
+        assert min_distance(out["layout"][None])[0] >= p.d_allowed
+        lb, ub = p.bounds
+        assert np.all(out["layout"] >= lb) and np.all(out["layout"] <= ub)
+
+
+def test_penalty_for_close_sensors_and_random_layouts_are_feasible():
+    p = synthetic([(1, 1)])
+    close = np.array([[[1.0, 1.0], [1.2, 1.0]]])
+    assert p.cost(close)[0] == p.penalty
+    best = random_layouts(p, 4, 100, np.random.default_rng(1))
+    assert min_distance(best["layout"][None])[0] >= p.d_allowed
+
+
+def test_infeasible_requests_are_rejected_before_any_work():
+    p = synthetic([(1, 1)], d_allowed=3.0)
+    with pytest.raises(ValueError, match="cannot place 40 sensors"):
+        check_feasible(p, 40)
+    with pytest.raises(ValueError, match=">= 1"):
+        check_feasible(p, 0)
+    with pytest.raises(ValueError, match="exceeds the 45 candidate nodes"):
+        check_feasible(synthetic([(1, 1)], d_allowed=1e-3), 46)
+
+
+def test_pso_is_deterministic_and_solves_a_quadratic():
+    def f(X):
+        return ((X - 0.3) ** 2).sum(axis=1)
+
+    a = pso(f, -np.ones(4), np.ones(4), particles=20, iterations=80, rng=np.random.default_rng(5))
+    b = pso(f, -np.ones(4), np.ones(4), particles=20, iterations=80, rng=np.random.default_rng(5))
+    assert a.cost == b.cost and a.cost < 1e-6
+    assert np.all(np.diff(a.history) <= 0)
+
+
+def test_node_gramians_reproduce_the_wing_ensemble():
+    from test_wing import small_cfg
+
+    from stochgram.models.wing.config import setup_from_config
+    from stochgram.models.wing.plate import build_wing_model
+    from stochgram.models.wing.study import ensemble_dataset
+
+    s = setup_from_config(small_cfg())
+    ds = ensemble_dataset(build_wing_model(s.plate), s, builds=2, seed=3)
+    p = PlacementProblem.from_ensemble(ds)
+    Wn = p.node_gramians()  # row-major over (y, x)
+    x, y = ds["x"].values, ds["y"].values
+    idx = [int(np.argmin((x - a) ** 2 + (y - b) ** 2)) for a, b in p.nodes()]
+    W = np.moveaxis(ds["W"].values, 1, 0)[idx]
+    np.testing.assert_allclose(Wn, W, rtol=1e-4, atol=1e-6 * np.abs(W).max())
