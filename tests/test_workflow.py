@@ -155,7 +155,7 @@ def test_new_noise_level_schedules_only_its_job_and_the_aggregates(quick_run):
         (lambda c: c["uav"].update(t1="long"), "uav.t1"),
         (lambda c: c["wing"]["simulation"].update(eps=0), "wing.simulation.eps"),
         (lambda c: c["wing"]["plate"].update(poisson=0.7), "wing.plate.poisson"),
-        (lambda c: c["placement"].update(d_allowed=0.02), "placement.sensors"),
+        (lambda c: c["placement"].update(d_allowed=0.1), "placement.sensors"),
         (lambda c: c["placement"]["pso"].pop("runs"), "placement.pso.runs"),
     ],
 )
@@ -260,12 +260,15 @@ def outputs(root: Path) -> dict[str, Path]:
 
 
 def assert_same_outputs(a: Path, b: Path) -> None:
-    """Every NetCDF data variable and every CSV of run a equals run b, bit for bit."""
+    """Every NetCDF data variable and every CSV column of run a equals run b, bit for bit
+    (except wall-clock runtimes, which are measurements of the run, not results)."""
     oa, ob = outputs(a), outputs(b)
     assert oa.keys() == ob.keys()
     for name in oa:
         if name.endswith(".csv"):
-            assert oa[name].read_bytes() == ob[name].read_bytes(), name
+            ca, cb = pd.read_csv(oa[name], dtype=str), pd.read_csv(ob[name], dtype=str)
+            keep = [c for c in ca.columns if not c.startswith("runtime")]
+            pd.testing.assert_frame_equal(ca[keep], cb[keep], obj=name)
             continue
         da, db = read_netcdf(oa[name]), read_netcdf(ob[name])
         assert set(da.data_vars) == set(db.data_vars), name
