@@ -1,0 +1,50 @@
+"""Convex relaxations: bounds below every design, and against brute force on a tiny case."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from stochgram.placement.relax import design_cost, kappa_bound, relax, round_design
+
+
+def tiny(rng, p=9, K=3):
+    """Random PSD 2 x 2 node Gramians (p, K, 2, 2) of rank 1 (one scalar output each)."""
+    v = rng.standard_normal((p, K, 2, 6))
+    return np.einsum("pkit,pkjt->pkij", v, v) / 6
+
+
+@pytest.mark.parametrize("objective", ["nu", "det_root", "log_det"])
+@pytest.mark.parametrize("r", [2, 3])
+def test_bound_below_optimum_below_rounding(rng, objective, r):
+    Wn = tiny(rng)
+    costs = [design_cost(Wn, c, objective) for c in itertools.combinations(range(9), r)]
+    best = min(costs)
+    rel = relax(Wn, r, objective)
+    rd = round_design(Wn, rel["gamma"], r, objective)
+    assert rel["bound"] <= best + 1e-9 * abs(best)
+    assert rd["cost"] >= best - 1e-9 * abs(best)
+    assert rd["cost"] == pytest.approx(design_cost(Wn, rd["nodes"], objective), rel=1e-12)
+    assert len(set(rd["nodes"])) == r
+
+
+def test_kappa_bisection_bound_is_below_every_design_of_that_build(rng):
+    Wn = tiny(rng)
+    for build in range(Wn.shape[1]):
+        kb = kappa_bound(Wn, 2, build)
+        kappas = [
+            np.linalg.cond(Wn[list(c), build].sum(axis=0))
+            for c in itertools.combinations(range(9), 2)
+        ]
+        assert kb <= min(kappas) * (1 + 1e-3)
+        assert kb >= 1.0
+
+
+def test_spacing_is_kept_when_rounding(rng):
+    Wn = tiny(rng)
+    coords = np.column_stack([np.arange(9.0), np.zeros(9)])
+    rel = relax(Wn, 3, "nu")
+    rd = round_design(Wn, rel["gamma"], 3, "nu", coords, d_allowed=2.0)
+    x = np.sort(coords[rd["nodes"], 0])
+    assert np.all(np.diff(x) >= 2.0)
+    assert rd["cost"] >= rel["bound"]

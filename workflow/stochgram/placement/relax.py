@@ -1,0 +1,188 @@
+"""Convex relaxations of the discrete sensor-selection problem and certified lower bounds.
+
+Discrete form (paper eq. 15): choose r of p candidate nodes, ``gamma in {0,1}^p``,
+``sum gamma = r``; build i's Gramian ``W_i(gamma) = sum_k gamma_k W_{k,i}`` is affine in
+gamma. Relaxing to ``gamma in [0, 1]^p`` gives convex problems whose optimum is a lower bound
+on every feasible node design (also those obeying a minimum spacing, a further restriction):
+
+- mean unobservability index ``(1/K) sum_i 1 / lambda_min(W_i)``: lambda_min is concave, 1/t
+  convex and decreasing;
+- ``-(1/K) sum_i det(W_i)^(1/n)`` and ``-(1/K) sum_i log det W_i``.
+
+For the 2 x 2 Gramians of the wing these are second-order-cone (and exponential-cone)
+programs: with ``W = [[a, b], [b, c]]``, ``lambda_min = (a + c)/2 - ||((a - c)/2, b)||`` and
+``det^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c``. They are solved with cvxpy (Clarabel).
+
+The condition number is quasi-convex for one matrix (``{kappa <= t}`` is convex), not for the
+mean over builds. For each build the bisection bound ``min_gamma kappa(W_i(gamma))`` is
+computed; their mean is a lower bound on the mean-kappa objective of every node design,
+because the minimum of a sum is at least the sum of the minima.
+"""
+
+from __future__ import annotations
+
+import cvxpy as cp
+import numpy as np
+
+from .. import measures
+
+__all__ = ["design_cost", "kappa_bound", "relax", "round_design"]
+
+OBJECTIVES = ("nu", "det_root", "log_det")
+
+
+def _entries(Wn: np.ndarray):
+    """Affine maps gamma -> (a, b, c) of every build: arrays (K, p)."""
+    return Wn[:, :, 0, 0].T, Wn[:, :, 0, 1].T, Wn[:, :, 1, 1].T
+
+
+def _values(W: np.ndarray, objective: str) -> np.ndarray:
+    """Objective of design Gramians W (..., K, 2, 2), averaged over builds."""
+    if objective == "nu":
+        v = measures.unobservability_index(W)
+    elif objective == "det_root":
+        v = -measures.det_root(W)
+    elif objective == "log_det":
+        v = -measures.log_det(W)
+    elif objective == "kappa":
+        v = measures.condition_number(W)
+    else:
+        raise ValueError(f"unknown objective {objective!r}")
+    return v.mean(axis=-1)
+
+
+def design_cost(Wn: np.ndarray, nodes, objective: str) -> float:
+    """Objective of the node design ``nodes`` (indices) on node Gramians Wn (p, K, 2, 2)."""
+    return float(_values(Wn[list(nodes)].sum(axis=0), objective))
+
+
+def _solve(prob: cp.Problem) -> None:
+    """Clarabel (interior point), falling back to SCS if it fails numerically."""
+    try:
+        prob.solve(solver=cp.CLARABEL)
+    except cp.error.SolverError:
+        prob.solve(solver=cp.SCS, eps=1e-9, max_iters=200000)
+
+
+def _scale(Wn: np.ndarray) -> float:
+    return float(np.abs(Wn).max())
+
+
+def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
+    """Solve the relaxation; return ``bound`` (in the objective's units) and ``gamma``.
+
+    The Gramians are scaled to unit maximum entry for the solver and the bound scaled back.
+    """
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
+    p, K = Wn.shape[:2]
+    if not 1 <= r <= p:
+        raise ValueError(f"r must be in 1..{p}, got {r}")
+    s = _scale(Wn)
+    A, B, C = (m / s for m in _entries(Wn))
+    g = cp.Variable(p)
+    a, b, c = A @ g, B @ g, C @ g
+    cons = [g >= 0, g <= 1, cp.sum(g) == r]
+    if objective == "nu":
+        lam = (a + c) / 2 - cp.norm(cp.vstack([(a - c) / 2, b]), 2, axis=0)
+        prob = cp.Problem(cp.Minimize(cp.sum(cp.inv_pos(lam)) / K), cons)
+        unscale = 1.0 / s
+    else:
+        t = cp.Variable(K)
+        cons.append(cp.norm(cp.vstack([2 * b, 2 * t, a - c]), 2, axis=0) <= a + c)
+        if objective == "det_root":
+            prob = cp.Problem(cp.Minimize(-cp.sum(t) / K), cons)
+            unscale = s
+        else:
+            prob = cp.Problem(cp.Minimize(-2 * cp.sum(cp.log(t)) / K), cons)
+            unscale = None
+    _solve(prob)
+    if prob.status not in ("optimal", "optimal_inaccurate"):
+        raise RuntimeError(f"the {objective} relaxation ended {prob.status}")
+    value = float(prob.value)
+    # the solver's optimum is accurate to its tolerance: lower it by that, so it stays a bound
+    value -= 1e-7 * max(1.0, abs(value))
+    bound = value - 2 * np.log(s) if objective == "log_det" else value * unscale
+    return {"bound": bound, "gamma": np.clip(g.value, 0, 1), "status": prob.status}
+
+
+def round_design(
+    Wn: np.ndarray,
+    gamma: np.ndarray,
+    r: int,
+    objective: str,
+    coords: np.ndarray | None = None,
+    d_allowed: float = 0.0,
+    max_passes: int = 20,
+) -> dict:
+    """Round a relaxed design: the r largest ``gamma`` (keeping the spacing), then 1-swaps."""
+    order = np.argsort(-gamma)
+
+    def ok(k, chosen):
+        if coords is None or d_allowed <= 0:
+            return True
+        return all(np.linalg.norm(coords[k] - coords[c]) >= d_allowed for c in chosen)
+
+    chosen: list[int] = []
+    for k in order:
+        if len(chosen) == r:
+            break
+        if ok(k, chosen):
+            chosen.append(int(k))
+    if len(chosen) < r:
+        raise ValueError(f"cannot round to {r} nodes that keep the spacing")
+    cost = design_cost(Wn, chosen, objective)
+    for _ in range(max_passes):
+        improved = False
+        for i in range(r):
+            rest = chosen[:i] + chosen[i + 1 :]
+            W_rest = Wn[rest].sum(axis=0) if rest else np.zeros(Wn.shape[1:])
+            cand = np.array([k for k in range(Wn.shape[0]) if k not in chosen and ok(k, rest)])
+            if cand.size == 0:
+                continue
+            vals = _values(W_rest[None] + Wn[cand], objective)
+            j = int(np.argmin(vals))
+            if vals[j] < cost - 1e-12 * abs(cost):
+                chosen, cost, improved = [*rest, int(cand[j])], float(vals[j]), True
+        if not improved:
+            break
+    return {"nodes": chosen, "cost": cost}
+
+
+def kappa_bound(Wn: np.ndarray, r: int, build: int, rtol: float = 1e-4) -> float:
+    """Smallest kappa of build ``build`` over relaxed designs, by bisection on t.
+
+    ``kappa(W) <= t  <=>  lambda_max(W) <= t lambda_min(W)``: a convex (second-order cone)
+    feasibility problem in gamma for fixed t.
+    """
+    p = Wn.shape[0]
+    s = _scale(Wn)
+    A, B, C = (m[build] / s for m in _entries(Wn))
+    # kappa is scale-free: homogenise (perspective of the design set) and fix the trace,
+    # g = gamma tau with gamma in [0, 1]^p, sum gamma = r, tau = 1 / trace W(gamma)
+    g, tau = cp.Variable(p), cp.Variable(nonneg=True)
+    tpar = cp.Parameter(nonneg=True)
+    a, b, c = A @ g, B @ g, C @ g
+    nrm = cp.norm(cp.hstack([(a - c) / 2, b]), 2)
+    lmax, lmin = (a + c) / 2 + nrm, (a + c) / 2 - nrm
+    prob = cp.Problem(
+        cp.Minimize(0), [g >= 0, g <= tau, cp.sum(g) == r * tau, a + c == 1, lmax <= tpar * lmin]
+    )
+    lo, hi = 1.0, 2.0
+    while True:
+        tpar.value = hi
+        _solve(prob)
+        if prob.status in ("optimal", "optimal_inaccurate"):
+            break
+        lo, hi = hi, 2 * hi
+        if hi > 1e12:
+            return float("inf")
+    while hi - lo > rtol * lo:
+        mid = 0.5 * (lo + hi)
+        tpar.value = mid
+        _solve(prob)
+        if prob.status in ("optimal", "optimal_inaccurate"):
+            hi = mid
+        else:
+            lo = mid
+    return lo
