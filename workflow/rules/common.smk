@@ -99,6 +99,7 @@ def placement_outputs():
     return placement_cases() + [
         "results/placement/summary.csv",
         "results/placement/claims.json",
+        "results/placement/certificates.csv",
     ]
 
 
@@ -110,6 +111,7 @@ def figure_outputs():
             "wing_maps",
             "wing_convergence",
             "placement_cost",
+            "placement_gap",
             f"placement_r{config['placement']['layout_r']}",
         ],
         ext=["pdf", "png"],

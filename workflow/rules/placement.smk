@@ -46,3 +46,37 @@ rule placement_summary:
         layout_r=config["placement"]["layout_r"],
     script:
         "../../scripts/placement_summary.py"
+
+
+rule placement_certificate:
+    input:
+        ensemble="results/wing/ensemble.nc",
+        cases=lambda wc: placement_cases(r=[int(wc.r)]),
+        lib=lib("placement_certificate.py"),
+    output:
+        "results/placement/certificates/r{r}.csv",
+    log:
+        "results/logs/placement/certificate_r{r}.log",
+    benchmark:
+        "results/benchmarks/placement/certificate_r{r}.tsv"
+    params:
+        d_allowed=config["placement"]["d_allowed"],
+    script:
+        "../../scripts/placement_certificate.py"
+
+
+rule placement_certificates:
+    input:
+        parts=expand(
+            "results/placement/certificates/r{r}.csv", r=config["placement"]["sensors"]
+        ),
+    output:
+        report(
+            "results/placement/certificates.csv",
+            caption="../report/placement_certificates.rst",
+            category="Placement",
+        ),
+    log:
+        "results/logs/placement/certificates.log",
+    script:
+        "../../scripts/placement_certificates.py"

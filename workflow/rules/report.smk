@@ -65,3 +65,20 @@ rule placement_figures:
         "results/logs/figures/placement.log",
     script:
         "../../scripts/placement_figures.py"
+
+
+rule placement_gap_figure:
+    input:
+        certificates="results/placement/certificates.csv",
+        lib=lib("placement_gap_figure.py"),
+    output:
+        pdf="results/figures/placement_gap.pdf",
+        png=report(
+            "results/figures/placement_gap.png",
+            caption="../report/placement_gap.rst",
+            category="Placement",
+        ),
+    log:
+        "results/logs/figures/placement_gap.log",
+    script:
+        "../../scripts/placement_gap_figure.py"

@@ -20,6 +20,7 @@ from .io import atomic_path  # noqa: E402
 
 __all__ = [
     "placement_cost",
+    "placement_gap",
     "placement_layouts",
     "save",
     "uav_measures",
@@ -257,4 +258,45 @@ def placement_layouts(maps, cases: list[dict]):
     ax.set_ylabel("chordwise y (cm)")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2, frameon=False)
     ax.set_title("Optimal sensor layouts over the mean unobservability index")
+    return fig
+
+
+def placement_gap(certs: pd.DataFrame, methods=None):
+    """Relative gap to the relaxation bound vs r, one panel per objective (symlog axis)."""
+    objectives = [o for o in ("nu", "det_root", "log_det", "kappa") if o in set(certs.objective)]
+    titles = {
+        "nu": r"mean $\nu$",
+        "det_root": r"$-$mean det$^{1/2}$",
+        "log_det": r"$-$mean log det",
+        "kappa": r"mean $\kappa$ (per-build bound)",
+    }
+    methods = methods or [
+        m
+        for m in (
+            "relax_round",
+            "pso_ipm_w0",
+            "pso_ipm_w0.1",
+            "grid_w0.1",
+            "greedy_w0.1",
+            "pysensors_qr_w0.1",
+            "random_w0.1",
+        )
+        if m in set(certs.method)
+    ]
+    fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.0), constrained_layout=True, sharex=True)
+    for ax, obj in zip(axes.ravel(), objectives, strict=False):
+        g = certs[certs.objective == obj]
+        for m in methods:
+            s = g[g.method == m].sort_values("r")
+            if len(s):
+                ax.plot(s.r, 100 * s.gap, marker=".", lw=1, label=m)
+        ax.axhline(0, color="0.5", lw=0.8)
+        ax.set_yscale("symlog", linthresh=1.0)
+        ax.set_title(titles[obj])
+        ax.set_ylabel("gap to the bound (%)")
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("number of sensors r")
+    axes[0][0].legend(frameon=False, fontsize=6)
+    fig.suptitle("Certified optimality gaps (bound: convex relaxation of the node design)")
     return fig
