@@ -78,6 +78,8 @@ UAV_FILES = [
     "placement/claims.json",
     "figures/placement_cost.pdf",
     "figures/placement_r3.png",
+    "placement/certificates.csv",
+    "figures/placement_gap.png",
 ]
 
 
@@ -107,6 +109,9 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "placement_case": 40,
         "placement_summary": 1,
         "placement_figures": 1,
+        "placement_certificate": 20,
+        "placement_certificates": 1,
+        "placement_gap_figure": 1,
     }
 
 
@@ -181,7 +186,14 @@ def copy_run(src: Path, dest: Path) -> Path:
     return dest
 
 
-PLACEMENT_ALL = {"placement_case": 4, "placement_summary": 1, "placement_figures": 1}
+CERTIFICATES = {"placement_certificates": 1, "placement_gap_figure": 1}
+PLACEMENT_ALL = {
+    "placement_case": 4,
+    "placement_summary": 1,
+    "placement_figures": 1,
+    "placement_certificate": 2,
+    **CERTIFICATES,
+}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_chunk": 2,

@@ -286,10 +286,10 @@ def placement_gap(certs: pd.DataFrame, methods=None):
     fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.0), constrained_layout=True, sharex=True)
     for ax, obj in zip(axes.ravel(), objectives, strict=False):
         g = certs[certs.objective == obj]
-        for m in methods:
+        for k, m in enumerate(methods):  # one colour per method in every panel
             s = g[g.method == m].sort_values("r")
             if len(s):
-                ax.plot(s.r, 100 * s.gap, marker=".", lw=1, label=m)
+                ax.plot(s.r, 100 * s.gap, marker=".", lw=1, label=m, color=f"C{k}")
         ax.axhline(0, color="0.5", lw=0.8)
         ax.set_yscale("symlog", linthresh=1.0)
         ax.set_title(titles[obj])
