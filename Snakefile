@@ -12,6 +12,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/uav.smk"
 include: "workflow/rules/wing.smk"
 include: "workflow/rules/placement.smk"
+include: "workflow/rules/estimation.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -21,4 +22,5 @@ rule all:
         uav_outputs(),
         wing_outputs(),
         placement_outputs(),
+        estimation_outputs(),
         figure_outputs(),

@@ -95,3 +95,17 @@ placement:
   baselines:
     random_layouts: 1000    # feasible random layouts drawn [-]
     qr_modes: 20            # SVD modes of the PySensors QR baseline [-]
+
+estimation:
+  # Does a better Gramian measure give a better estimator? (issue 5, part 2)
+  wing:
+    sigma_y: 0.01           # measurement noise on every P_fire sample [-]
+    delta: [0.01, 0.01]     # true perturbation of (φ̇, ω) [rad/s]
+    draws: 100              # noise draws per build [-]
+  uav:
+    sigma: 0.5              # position measurement noise [m]
+    dt: 0.1                 # measurement and filter step [s]
+    t1: 150.0               # horizon [s]
+    runs: 20                # Monte Carlo runs per noise level [-]
+    wind_std: 0.5           # prior standard deviation of each wind component [m/s]
+    heading_std: 0.3        # prior standard deviation of the heading [rad]

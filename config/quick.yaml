@@ -84,3 +84,16 @@ placement:
   baselines:
     random_layouts: 50
     qr_modes: 5
+
+estimation:
+  wing:
+    sigma_y: 0.01
+    delta: [0.01, 0.01]
+    draws: 10
+  uav:
+    sigma: 0.5
+    dt: 0.5
+    t1: 20.0
+    runs: 2
+    wind_std: 0.5
+    heading_std: 0.3

@@ -80,6 +80,10 @@ UAV_FILES = [
     "figures/placement_r3.png",
     "placement/certificates.csv",
     "figures/placement_gap.png",
+    "estimation/wing.csv",
+    "estimation/uav.csv",
+    "figures/estimation_wing.png",
+    "figures/estimation_uav.png",
 ]
 
 
@@ -112,6 +116,9 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "placement_certificate": 20,
         "placement_certificates": 1,
         "placement_gap_figure": 1,
+        "estimation_wing": 1,
+        "estimation_uav": 1,
+        "estimation_figures": 1,
     }
 
 
@@ -148,6 +155,8 @@ def test_new_noise_level_schedules_only_its_job_and_the_aggregates(quick_run):
         "uav_gramians": 1,
         "uav_aggregate": 1,
         "uav_figure": 1,
+        "estimation_uav": 1,
+        "estimation_figures": 1,
     }
 
 
@@ -186,7 +195,12 @@ def copy_run(src: Path, dest: Path) -> Path:
     return dest
 
 
-CERTIFICATES = {"placement_certificates": 1, "placement_gap_figure": 1}
+CERTIFICATES = {
+    "placement_certificates": 1,
+    "placement_gap_figure": 1,
+    "estimation_wing": 1,
+    "estimation_figures": 1,
+}
 PLACEMENT_ALL = {
     "placement_case": 4,
     "placement_summary": 1,

@@ -103,6 +103,14 @@ def placement_outputs():
     ]
 
 
+def estimation_outputs():
+    return [
+        "results/estimation/wing.csv",
+        "results/estimation/wing_summary.json",
+        "results/estimation/uav.csv",
+    ]
+
+
 def figure_outputs():
     return expand(
         "results/figures/{name}.{ext}",
@@ -112,6 +120,8 @@ def figure_outputs():
             "wing_convergence",
             "placement_cost",
             "placement_gap",
+            "estimation_wing",
+            "estimation_uav",
             f"placement_r{config['placement']['layout_r']}",
         ],
         ext=["pdf", "png"],

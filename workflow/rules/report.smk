@@ -82,3 +82,27 @@ rule placement_gap_figure:
         "results/logs/figures/placement_gap.log",
     script:
         "../../scripts/placement_gap_figure.py"
+
+
+rule estimation_figures:
+    input:
+        wing="results/estimation/wing.csv",
+        uav="results/estimation/uav.csv",
+        lib=lib("estimation_figures.py"),
+    output:
+        wing_pdf="results/figures/estimation_wing.pdf",
+        wing_png=report(
+            "results/figures/estimation_wing.png",
+            caption="../report/estimation_wing.rst",
+            category="Estimation",
+        ),
+        uav_pdf="results/figures/estimation_uav.pdf",
+        uav_png=report(
+            "results/figures/estimation_uav.png",
+            caption="../report/estimation_uav.rst",
+            category="Estimation",
+        ),
+    log:
+        "results/logs/figures/estimation.log",
+    script:
+        "../../scripts/estimation_figures.py"

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the stochastic-Gramian sensor-placement workflow.
 type: object
 additionalProperties: false
-required: [seed, uav, wing, placement]
+required: [seed, uav, wing, placement, estimation]
 properties:
   seed:
     type: integer
@@ -178,3 +178,27 @@ properties:
         properties:
           random_layouts: {type: integer, minimum: 1}
           qr_modes: {type: integer, minimum: 1}
+  estimation:
+    type: object
+    additionalProperties: false
+    required: [wing, uav]
+    properties:
+      wing:
+        type: object
+        additionalProperties: false
+        required: [sigma_y, delta, draws]
+        properties:
+          sigma_y: {type: number, exclusiveMinimum: 0}
+          delta: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+          draws: {type: integer, minimum: 1}
+      uav:
+        type: object
+        additionalProperties: false
+        required: [sigma, dt, t1, runs, wind_std, heading_std]
+        properties:
+          sigma: {type: number, exclusiveMinimum: 0, description: "[m]"}
+          dt: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          t1: {type: number, exclusiveMinimum: 0, description: "[s]"}
+          runs: {type: integer, minimum: 1}
+          wind_std: {type: number, exclusiveMinimum: 0, description: "[m/s]"}
+          heading_std: {type: number, exclusiveMinimum: 0, description: "[rad]"}

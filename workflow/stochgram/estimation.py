@@ -23,6 +23,7 @@ UAV: extended Kalman filter
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
 __all__ = ["crb", "ekf", "ls_study", "sensitivity", "uav_wind_filter"]
 
@@ -165,3 +166,130 @@ def uav_wind_filter(
         traces.append(np.trace(Ps[-1][3:, 3:]))
     finals = np.array(finals)
     return {"rmse": np.sqrt((finals**2).mean(axis=0)), "cov_trace": float(np.mean(traces))}
+
+
+def wing_layout_study(
+    problem,
+    layout: np.ndarray,
+    *,
+    sigma_y: float,
+    delta: np.ndarray,
+    draws: int,
+    rng: np.random.Generator,
+) -> dict:
+    """:func:`ls_study` for the sensors of ``layout`` (r, 2) on a placement problem."""
+    D = problem.differences(np.asarray(layout, float))  # (r, K, 2, T)
+    H = np.moveaxis(D, 2, -1).transpose(1, 2, 0, 3).reshape(D.shape[1], -1, 2)
+    return ls_study(H / (2.0 * problem.eps), sigma_y, np.asarray(delta, float), draws, rng)
+
+
+def wing_table(
+    problem, cases: list[dict], *, sigma_y: float, delta, draws: int, seed: np.random.SeedSequence
+) -> pd.DataFrame:
+    """Estimation error of every layout of the placement sweep (one row per layout).
+
+    Columns: ``method, w_nu, r, cost`` (the layout's J at its case's w_nu), ``nu_mean``,
+    ``kappa_mean``, ``err_trace`` (trace of the LS error second moment, (rad/s)^2),
+    ``crb_trace`` (of the mean linearisation), ``rmse_phidot``, ``rmse_omega`` (rad/s).
+    """
+
+    from . import measures
+
+    rows = []
+    for c in sorted(cases, key=lambda c: (c["w_nu"], c["r"])):
+        designs = {
+            "pso_ipm": c["positions"],
+            **{k: v["positions"] for k, v in c["baselines"].items()},
+        }
+        for k, (name, pos) in enumerate(sorted(designs.items())):
+            pos = np.asarray(pos, float)
+            W = problem.layout_gramians(pos[None])[0]
+            ss = np.random.SeedSequence(
+                seed.entropy, spawn_key=(*seed.spawn_key, c["r"], int(c["w_nu"] * 1e6), k)
+            )
+            out = wing_layout_study(
+                problem,
+                pos,
+                sigma_y=sigma_y,
+                delta=delta,
+                draws=draws,
+                rng=np.random.default_rng(ss),
+            )
+            rows.append(
+                {
+                    "method": name,
+                    "w_nu": c["w_nu"],
+                    "r": c["r"],
+                    "cost": float(measures.combined_cost(W, c["w_nu"]).mean()),
+                    "nu_mean": float(measures.unobservability_index(W).mean()),
+                    "kappa_mean": float(measures.condition_number(W).mean()),
+                    "err_trace": float(np.trace(out["error_second_moment"])),
+                    "crb_trace": float(np.trace(out["crb"])),
+                    "rmse_phidot": float(out["rmse"][0]),
+                    "rmse_omega": float(out["rmse"][1]),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def ranking_summary(table) -> dict:
+    """Spearman rank correlations of the Gramian measures with the estimation error."""
+    from scipy.stats import spearmanr
+
+    out = {}
+    for w, g in table.groupby("w_nu"):
+        out[f"{w:g}"] = {
+            "layouts": int(len(g)),
+            **{
+                f"spearman_{col}_vs_error": float(spearmanr(g[col], g["err_trace"]).statistic)
+                for col in ("cost", "nu_mean", "kappa_mean", "crb_trace")
+            },
+            "error_over_crb_median": float(np.median(g["err_trace"] / g["crb_trace"])),
+        }
+    return out
+
+
+def uav_table(
+    levels,
+    measures_table,
+    *,
+    airspeed: float,
+    x0,
+    seed: np.random.SeedSequence,
+    sigma: float,
+    dt: float,
+    t1: float,
+    runs: int,
+    wind_std: float,
+    heading_std: float,
+) -> pd.DataFrame:
+    """EKF wind errors per noise level, with the Gramian measures of the same level."""
+
+    rows = []
+    for q in [0.0, *levels]:
+        ss = np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, int(q * 1e6)))
+        out = uav_wind_filter(
+            airspeed=airspeed,
+            q=q,
+            sigma=sigma,
+            dt=dt,
+            t1=t1,
+            x0=np.asarray(x0, float),
+            wind_guess=np.asarray(x0, float)[3:],
+            wind_std=wind_std,
+            heading_std=heading_std,
+            runs=runs,
+            rng=np.random.default_rng(ss),
+        )
+        m = measures_table[np.isclose(measures_table["Q"], q)]
+        rows.append(
+            {
+                "Q": q,
+                "rmse_Wx": float(out["rmse"][0]),
+                "rmse_Wy": float(out["rmse"][1]),
+                "cov_trace": out["cov_trace"],
+                "nu_mean": float(m["nu"].mean()) if len(m) else float("inf"),
+                "inv_det_root_mean": float(m["inv_det_root"].mean()) if len(m) else float("inf"),
+            }
+        )
+    return pd.DataFrame(rows)

@@ -22,6 +22,8 @@ __all__ = [
     "placement_cost",
     "placement_gap",
     "placement_layouts",
+    "estimation_uav",
+    "estimation_wing",
     "save",
     "uav_measures",
     "wing_convergence",
@@ -299,4 +301,45 @@ def placement_gap(certs: pd.DataFrame, methods=None):
         ax.set_xlabel("number of sensors r")
     axes[0][0].legend(frameon=False, fontsize=6)
     fig.suptitle("Certified optimality gaps (bound: convex relaxation of the node design)")
+    return fig
+
+
+def estimation_wing(table: pd.DataFrame):
+    """Estimation error of each layout against its Gramian measures (one colour per method)."""
+    fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.6), constrained_layout=True, sharey=True)
+    for ax, (col, label) in zip(
+        axes,
+        (
+            ("nu_mean", r"mean $\nu$ [(rad/s)$^2$/s]"),
+            ("kappa_mean", r"mean $\kappa$"),
+            ("crb_trace", r"tr CRB [(rad/s)$^2$]"),
+        ),
+        strict=True,
+    ):
+        for k, (m, g) in enumerate(table.groupby("method")):
+            ax.loglog(g[col], g["err_trace"], ".", ms=4, color=f"C{k}", label=m)
+        ax.set_xlabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel(r"LS error, tr $E[ee^T]$ [(rad/s)$^2$]")
+    axes[-1].legend(frameon=False, fontsize=6)
+    fig.suptitle("Wing: estimation error of every layout of the sweep vs its measures")
+    return fig
+
+
+def estimation_uav(table: pd.DataFrame):
+    """UAV: EKF wind RMSE and filter covariance vs noise level, with the mean nu."""
+    fig, ax = plt.subplots(figsize=(3.6, 2.8), constrained_layout=True)
+    q = table["Q"].to_numpy()
+    ax.plot(q, table["rmse_Wx"], "o-", label=r"RMSE $W_x$")
+    ax.plot(q, table["rmse_Wy"], "s-", label=r"RMSE $W_y$")
+    ax.plot(q, np.sqrt(table["cov_trace"]), "k--", label=r"$\sqrt{\mathrm{tr}\,P_W}$ (filter)")
+    ax.set_xlabel(r"process noise $q$ (m$^2$/s)")
+    ax.set_ylabel("wind error (m/s)")
+    ax2 = ax.twinx()
+    ax2.semilogy(
+        q[1:], table["nu_mean"].to_numpy()[1:], "^:", color="tab:red", label=r"mean $\nu$"
+    )
+    ax2.set_ylabel(r"mean $\nu$ (1/[W])", color="tab:red")
+    ax.legend(frameon=False, fontsize=7, loc="center right")
+    ax.set_title("UAV: EKF wind estimates vs noise", fontsize=8)
     return fig

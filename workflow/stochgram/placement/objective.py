@@ -169,6 +169,12 @@ class PlacementProblem:
             out[s : s + batch] = D @ D.transpose(0, 1, 3, 2)
         return out * (self.dt / (4.0 * self.eps**2))
 
+    def differences(self, pts: np.ndarray) -> np.ndarray:
+        """Output differences ``P^{+i} - P^{-i}`` (N, K, 2, T) of sensors at points (N, 2)."""
+        center, half = self.stimulus(pts)
+        ch = self.c * half.astype(np.float64)
+        return np.sinh(ch) / (np.cosh(self.c * (center.astype(np.float64) - self.d)) + np.cosh(ch))
+
     def layout_gramians(self, layouts: np.ndarray) -> np.ndarray:
         """Layout Gramians (P, K, 2, 2) of layouts (P, r, 2): the sum over sensors."""
         layouts = np.asarray(layouts, dtype=float)

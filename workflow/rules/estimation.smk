@@ -1,0 +1,39 @@
+# Does a better Gramian measure give a better estimator? (beyond the paper, Sec. 7)
+
+
+rule estimation_wing:
+    input:
+        ensemble="results/wing/ensemble.nc",
+        cases=placement_cases(),
+        lib=lib("estimation_wing.py"),
+    output:
+        table="results/estimation/wing.csv",
+        summary="results/estimation/wing_summary.json",
+    log:
+        "results/logs/estimation/wing.log",
+    benchmark:
+        "results/benchmarks/estimation/wing.tsv"
+    params:
+        est=canonical(config["estimation"]["wing"]),
+        seed=config["seed"],
+    script:
+        "../../scripts/estimation_wing.py"
+
+
+rule estimation_uav:
+    input:
+        measures="results/uav/measures.csv",
+        lib=lib("estimation_uav.py"),
+    output:
+        "results/estimation/uav.csv",
+    log:
+        "results/logs/estimation/uav.log",
+    benchmark:
+        "results/benchmarks/estimation/uav.tsv"
+    params:
+        est=canonical(config["estimation"]["uav"]),
+        uav=UAV_JOB,
+        levels=config["uav"]["noise_levels"],
+        seed=config["seed"],
+    script:
+        "../../scripts/estimation_uav.py"
