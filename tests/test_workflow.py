@@ -220,21 +220,26 @@ WING_AFTER_ENCODER = {
 }
 
 
+UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}
+
+
 @pytest.mark.parametrize(
     "module, expected",
     [
         ("encoder.py", WING_AFTER_ENCODER),
         (
-            "models/uav.py",
+            "models/uav.py",  # also imported by stochgram.estimation (the UAV filter)
             {
                 "all": 1,
                 "uav_gramians": 2,
                 "uav_deterministic": 1,
                 "uav_aggregate": 1,
                 "uav_figure": 1,
+                "estimation_wing": 1,
+                **UAV_EST,
             },
         ),
-        ("tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1}),
+        ("tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
         ("logs.py", {}),  # logging only: declared by no rule
     ],
 )
@@ -257,15 +262,39 @@ def edited_config(root: Path, edit) -> str:
     [
         (
             lambda c: c["uav"]["noise_levels"].__setitem__(1, 2.0),
-            {"all": 1, "uav_gramians": 1, "uav_aggregate": 1, "uav_figure": 1},
+            {"all": 1, "uav_gramians": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST},
         ),
         (lambda c: c["wing"]["convergence"].update(builds=3), {"all": 1, "wing_verification": 1}),
         (
             lambda c: c["uav"]["paper"].update(corr_nu_invdet=0.5),
-            {"all": 1, "uav_aggregate": 1, "uav_figure": 1},
+            {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST},
         ),
+        (lambda c: c["estimation"]["uav"].update(runs=3), {"all": 1, **UAV_EST}),
         (lambda c: c["wing"]["encoder"].update(c=12.0), {**WING_AFTER_ENCODER}),
         (lambda c: c["wing"]["plate"].update(modes=11), {**WING_AFTER_ENCODER, "wing_model": 1}),
+        (
+            lambda c: c["placement"]["sensors"].append(2),
+            {
+                "all": 1,
+                "placement_case": 2,
+                "placement_summary": 1,
+                "placement_figures": 1,
+                "placement_certificate": 1,
+                **CERTIFICATES,
+            },
+        ),
+        (
+            lambda c: c["placement"]["w_nu"].append(1.0),
+            {
+                "all": 1,
+                "placement_case": 2,
+                "placement_summary": 1,
+                "placement_figures": 1,
+                "placement_certificate": 2,
+                **CERTIFICATES,
+            },
+        ),
+        (lambda c: c["placement"]["pso"].update(iterations=6), {"all": 1, **PLACEMENT_ALL}),
     ],
 )
 def test_config_changes_rerun_only_the_jobs_that_use_them(quick_run, tmp_path, edit, expected):
