@@ -9,7 +9,7 @@ import pytest
 from stochgram.encoder import sta_taps
 from stochgram.models.wing import verify
 from stochgram.models.wing.config import chunk_range, plate_from, setup_from_config
-from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
+from stochgram.models.wing.maps import merge_ensembles, mirror_nodes, xi_from_dataset
 from stochgram.models.wing.plate import PlateParams, WingModel, build_wing_model
 from stochgram.models.wing.simulate import ReducedWing, node_gramians
 from stochgram.models.wing.study import ensemble_dataset, prepare
@@ -97,13 +97,7 @@ def nominal_strain(s, model, sim=None):
 
 
 def mirror_index(model):
-    key = {
-        (round(a, 9), round(b, 9)): i
-        for i, (a, b) in enumerate(zip(model.x, model.y, strict=True))
-    }
-    return np.array(
-        [key[(round(a, 9), round(-b, 9))] for a, b in zip(model.x, model.y, strict=True)]
-    )
+    return mirror_nodes(model.x, model.y)
 
 
 def test_strain_is_symmetric_without_rotation_and_antisymmetric_part_is_linear_in_omega(small):

@@ -105,9 +105,9 @@ def uav_measures(measures: pd.DataFrame):
 
 def _grid(x, y, v):
     """Nodes on a tensor grid -> (X, Y, V) 2-D arrays (x along columns, y along rows)."""
-    xs, ys = np.unique(np.round(x, 12)), np.unique(np.round(y, 12))
-    ix = np.searchsorted(xs, np.round(x, 12))
-    iy = np.searchsorted(ys, np.round(y, 12))
+    from .models.wing.maps import tensor_grid
+
+    xs, ys, ix, iy = tensor_grid(x, y)
     V = np.full((ys.size, xs.size), np.nan)
     V[iy, ix] = v
     return xs, ys, V

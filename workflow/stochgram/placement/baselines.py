@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .objective import PlacementProblem, layout_cost, min_distance
+from .objective import PlacementProblem, layout_cost, min_distance, spacing_mask
 
 __all__ = ["greedy", "grid", "qr_ranking", "random_layouts"]
 
@@ -40,13 +40,6 @@ def random_layouts(
     return {"layout": best, "cost": best_cost, "evaluated": drawn}
 
 
-def _feasible(nodes: np.ndarray, chosen: list[int], d: float) -> np.ndarray:
-    ok = np.ones(nodes.shape[0], dtype=bool)
-    for c in chosen:
-        ok &= np.linalg.norm(nodes - nodes[c], axis=1) >= d
-    return ok
-
-
 def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> dict:
     """Greedy node selection; ``Wn`` are the node Gramians (p, K, 2, 2) if precomputed."""
     nodes = problem.nodes()
@@ -54,7 +47,7 @@ def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> d
     chosen: list[int] = []
     W = np.zeros(Wn.shape[1:])
     for _ in range(r):
-        ok = _feasible(nodes, chosen, problem.d_allowed)
+        ok = spacing_mask(nodes, chosen, problem.d_allowed)
         if not ok.any():
             raise ValueError(f"no feasible node left for sensor {len(chosen) + 1} of {r}")
         cand = np.flatnonzero(ok)
@@ -78,7 +71,7 @@ def grid(
         for i in range(r):
             rest = chosen[:i] + chosen[i + 1 :]
             W_rest = Wn[rest].sum(axis=0) if rest else np.zeros(Wn.shape[1:])
-            cand = np.flatnonzero(_feasible(nodes, rest, problem.d_allowed))
+            cand = np.flatnonzero(spacing_mask(nodes, rest, problem.d_allowed))
             c = layout_cost(W_rest[None] + Wn[cand], problem.w_nu)
             j = int(np.argmin(c))
             if c[j] < cost * (1 - 1e-12) and cand[j] not in chosen:
@@ -93,9 +86,7 @@ def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
     import pysensors as ps
 
     nodes = problem.nodes()
-    center, half = problem.stimulus(nodes)
-    ch = problem.c * half.astype(float)
-    D = np.sinh(ch) / (np.cosh(problem.c * (center - problem.d)) + np.cosh(ch))  # (p, K, 2, T)
+    D = problem.differences(nodes)  # (p, K, 2, T)
     X = D.reshape(D.shape[0], -1).T  # samples x nodes
     model = ps.SSPOR(
         basis=ps.basis.SVD(n_basis_modes=min(modes, X.shape[0])),
@@ -105,11 +96,13 @@ def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
     model.fit(X, quiet=True, seed=0)
     ranking = np.asarray(model.get_all_sensors())
     chosen: list[int] = []
+    free = np.ones(nodes.shape[0], dtype=bool)
     for k in ranking:
         if len(chosen) == r:
             break
-        if all(np.linalg.norm(nodes[k] - nodes[c]) >= problem.d_allowed for c in chosen):
+        if free[k]:
             chosen.append(int(k))
+            free &= spacing_mask(nodes, [k], problem.d_allowed)
     if len(chosen) < r:
         raise ValueError(f"the QR ranking holds fewer than {r} feasible nodes")
     W = problem.layout_gramians(nodes[chosen][None])[0]

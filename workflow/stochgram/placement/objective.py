@@ -17,8 +17,34 @@ import numpy as np
 import xarray as xr
 
 from .. import measures
+from ..models.wing.maps import tensor_grid
 
-__all__ = ["PlacementProblem", "layout_cost", "min_distance", "pairwise_distances"]
+__all__ = [
+    "PlacementProblem",
+    "layout_cost",
+    "min_distance",
+    "pairwise_distances",
+    "sigmoid_difference",
+    "spacing_mask",
+]
+
+
+def sigmoid_difference(center, half, c, d):
+    """``P(c (z + h)) - P(c (z - h)) = sinh(c h) / (cosh(c z) + cosh(c h))``, ``z = center - d``.
+
+    The difference of the two firing probabilities of the +/- simulations without the
+    cancellation of subtracting them; computed in the dtype of ``center`` and ``half``.
+    """
+    ch = c * half
+    return np.sinh(ch) / (np.cosh(c * (center - d)) + np.cosh(ch))
+
+
+def spacing_mask(coords: np.ndarray, chosen, d: float) -> np.ndarray:
+    """Which of the points ``coords`` (p, 2) are at least ``d`` from every chosen point."""
+    ok = np.ones(coords.shape[0], dtype=bool)
+    for k in chosen:
+        ok &= np.linalg.norm(coords - coords[k], axis=1) >= d
+    return ok
 
 
 def pairwise_distances(pos: np.ndarray) -> np.ndarray:
@@ -77,9 +103,7 @@ class PlacementProblem:
     def from_ensemble(cls, ds: xr.Dataset, **kw) -> PlacementProblem:
         """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)."""
         x, y = ds["x"].values, ds["y"].values
-        xs, ys = np.unique(np.round(x, 12)), np.unique(np.round(y, 12))
-        ix = np.searchsorted(xs, np.round(x, 12))
-        iy = np.searchsorted(ys, np.round(y, 12))
+        xs, ys, ix, iy = tensor_grid(x, y)
         if xs.size * ys.size != x.size:
             raise ValueError("the ensemble's nodes do not form a tensor grid")
         shape = (ys.size, xs.size, ds.sizes["build"], 2, ds.sizes["time"])
@@ -151,9 +175,8 @@ class PlacementProblem:
     def point_gramians(self, pts: np.ndarray, batch: int = 32) -> np.ndarray:
         """Per-build Gramians (N, K, 2, 2) of sensors at points (N, 2) (m).
 
-        ``P(c (z + h)) - P(c (z - h)) = sinh(c h) / (cosh(c z) + cosh(c h))`` with
-        ``z = xi_center - d``: the difference of the two sigmoids without cancellation.
-        Points are processed in batches that keep the gathered stimuli in cache.
+        The output differences come from :func:`sigmoid_difference` (in float32). Points are
+        processed in batches that keep the gathered stimuli in cache.
         """
         pts = np.asarray(pts, dtype=float).reshape(-1, 2)
         idx, w = self._weights(pts)
@@ -162,9 +185,9 @@ class PlacementProblem:
         out = np.empty((pts.shape[0], K, 2, 2))
         for s in range(0, pts.shape[0], batch):
             ii, ww = idx[s : s + batch], w[s : s + batch]
-            ch = c * self._interp(self._flat[1], ii, ww)
-            z = c * (self._interp(self._flat[0], ii, ww) - d)
-            D = (np.sinh(ch) / (np.cosh(z) + np.cosh(ch))).astype(np.float64)
+            D = sigmoid_difference(
+                self._interp(self._flat[0], ii, ww), self._interp(self._flat[1], ii, ww), c, d
+            ).astype(np.float64)
             D = D.reshape(-1, K, 2, T)
             out[s : s + batch] = D @ D.transpose(0, 1, 3, 2)
         return out * (self.dt / (4.0 * self.eps**2))
@@ -172,8 +195,9 @@ class PlacementProblem:
     def differences(self, pts: np.ndarray) -> np.ndarray:
         """Output differences ``P^{+i} - P^{-i}`` (N, K, 2, T) of sensors at points (N, 2)."""
         center, half = self.stimulus(pts)
-        ch = self.c * half.astype(np.float64)
-        return np.sinh(ch) / (np.cosh(self.c * (center.astype(np.float64) - self.d)) + np.cosh(ch))
+        return sigmoid_difference(
+            center.astype(np.float64), half.astype(np.float64), self.c, self.d
+        )
 
     def layout_gramians(self, layouts: np.ndarray) -> np.ndarray:
         """Layout Gramians (P, K, 2, 2) of layouts (P, r, 2): the sum over sensors."""

@@ -25,6 +25,7 @@ import cvxpy as cp
 import numpy as np
 
 from .. import measures
+from .objective import spacing_mask
 
 __all__ = ["design_cost", "kappa_bound", "relax", "round_design"]
 
@@ -117,18 +118,21 @@ def round_design(
 ) -> dict:
     """Round a relaxed design: the r largest ``gamma`` (keeping the spacing), then 1-swaps."""
     order = np.argsort(-gamma)
+    p = Wn.shape[0]
 
-    def ok(k, chosen):
+    def allowed(chosen):
         if coords is None or d_allowed <= 0:
-            return True
-        return all(np.linalg.norm(coords[k] - coords[c]) >= d_allowed for c in chosen)
+            return np.ones(p, dtype=bool)
+        return spacing_mask(coords, chosen, d_allowed)
 
     chosen: list[int] = []
+    free = allowed([])
     for k in order:
         if len(chosen) == r:
             break
-        if ok(k, chosen):
+        if free[k]:
             chosen.append(int(k))
+            free &= allowed([k])
     if len(chosen) < r:
         raise ValueError(f"cannot round to {r} nodes that keep the spacing")
     cost = design_cost(Wn, chosen, objective)
@@ -137,7 +141,9 @@ def round_design(
         for i in range(r):
             rest = chosen[:i] + chosen[i + 1 :]
             W_rest = Wn[rest].sum(axis=0) if rest else np.zeros(Wn.shape[1:])
-            cand = np.array([k for k in range(Wn.shape[0]) if k not in chosen and ok(k, rest)])
+            mask = allowed(rest)
+            mask[chosen] = False
+            cand = np.flatnonzero(mask)
             if cand.size == 0:
                 continue
             vals = _values(W_rest[None] + Wn[cand], objective)

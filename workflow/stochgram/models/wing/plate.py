@@ -37,6 +37,8 @@ from skfem import (
 )
 from skfem.helpers import dd, ddot, eye, grad, sym_grad, trace
 
+from .maps import mirror_nodes
+
 __all__ = ["PlateParams", "WingModel", "build_plate", "build_wing_model"]
 log = logging.getLogger(__name__)
 
@@ -456,8 +458,7 @@ def mirror_dofs(plate: Plate) -> tuple[np.ndarray, np.ndarray]:
     image and flips the sign of the y-derivatives.
     """
     mesh, nd = plate.mesh, plate.basis.nodal_dofs  # nd: (4, nodes)
-    key = {(round(a, 12), round(b, 12)): i for i, (a, b) in enumerate(mesh.p.T)}
-    mir = np.array([key[(round(a, 12), round(-b, 12))] for a, b in mesh.p.T])
+    mir = mirror_nodes(mesh.p[0], mesh.p[1])
     full_perm = np.empty(plate.basis.N, dtype=int)
     full_sign = np.empty(plate.basis.N)
     for row, sg in zip(range(4), (1.0, 1.0, -1.0, -1.0), strict=True):

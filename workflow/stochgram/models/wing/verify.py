@@ -11,6 +11,7 @@ from scipy.stats import spearmanr
 
 from ... import measures
 from .config import WingSetup
+from .maps import mirror_nodes, tensor_grid
 from .plate import (
     build_plate,
     build_wing_model,
@@ -112,11 +113,6 @@ def modal_convergence(setup: WingSetup, builds: int, seed) -> dict:
     }
 
 
-def _mirror(x, y):
-    key = {(round(a, 9), round(b, 9)): i for i, (a, b) in enumerate(zip(x, y, strict=True))}
-    return np.array([key[(round(a, 9), round(-b, 9))] for a, b in zip(x, y, strict=True)])
-
-
 def claims(maps: xr.Dataset) -> dict:
     """The paper's qualitative claims on Fig. 4, as numbers.
 
@@ -129,8 +125,7 @@ def claims(maps: xr.Dataset) -> dict:
       of each map.
     """
     x, y = maps["x"].values, maps["y"].values
-    xs = np.unique(np.round(x, 12))
-    col = np.searchsorted(xs, np.round(x, 12))
+    xs, _, col, _ = tensor_grid(x, y)
 
     def chord_mean(v):
         return np.array([np.mean(v[col == j]) for j in range(xs.size)])
@@ -142,7 +137,7 @@ def claims(maps: xr.Dataset) -> dict:
     kap = chord_mean(maps["kappa_mean"].values)[order]
     low = kap <= np.percentile(kap, 25)
     regions = int(np.sum(np.diff(np.concatenate([[0], low.astype(int)])) == 1))
-    mirror = _mirror(x, y)
+    mirror = mirror_nodes(x, y)
     asym = {}
     for name in ("nu_mean", "kappa_mean", "nu_deterministic", "kappa_deterministic"):
         v = np.log10(maps[name].values)
