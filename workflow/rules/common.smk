@@ -5,6 +5,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 from stochgram.config import validate_config  # noqa: E402
 from stochgram.deps import library_modules  # noqa: E402
+from stochgram.placement.objective import max_sensors  # noqa: E402
 
 validate_config(
     config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
@@ -51,7 +52,7 @@ def check_placement_fits():
     """Fail before any job if the sensors cannot keep d_allowed on the wing (disc packing)."""
     p, plate = config["placement"], config["wing"]["plate"]
     d = p["d_allowed"]
-    fit = int((plate["span"] + d) * (plate["chord"] + d) * 2 / (3**0.5 * d**2))
+    fit = max_sensors(plate["span"], plate["chord"], d)
     if max(p["sensors"]) > fit:
         raise ValueError(
             f"config key 'placement.sensors': {max(p['sensors'])} sensors cannot be "

@@ -22,6 +22,7 @@ from ..models.wing.maps import tensor_grid
 __all__ = [
     "PlacementProblem",
     "layout_cost",
+    "max_sensors",
     "min_distance",
     "pairwise_distances",
     "sigmoid_difference",
@@ -37,6 +38,15 @@ def sigmoid_difference(center, half, c, d):
     """
     ch = c * half
     return np.sinh(ch) / (np.cosh(c * (center - d)) + np.cosh(ch))
+
+
+def max_sensors(width: float, height: float, d: float) -> int:
+    """Upper bound on how many points at least ``d`` apart fit in a ``width x height`` box.
+
+    Discs of diameter d around the points are disjoint and lie in the box grown by d/2, and
+    no packing of discs is denser than the hexagonal one (pi / sqrt(12)).
+    """
+    return int((width + d) * (height + d) * 2.0 / (np.sqrt(3.0) * d**2))
 
 
 def spacing_mask(coords: np.ndarray, chosen, d: float) -> np.ndarray:

@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 from .baselines import greedy, grid, qr_ranking, random_layouts
-from .objective import PlacementProblem
+from .objective import PlacementProblem, max_sensors
 from .pso import pso
 from .refine import refine
 
@@ -19,19 +19,14 @@ log = logging.getLogger(__name__)
 
 
 def check_feasible(problem: PlacementProblem, r: int) -> None:
-    """Raise if ``r`` sensors cannot be ``d_allowed`` apart on the wing.
-
-    Bound: discs of diameter d around the sensors are disjoint and lie in the wing grown
-    by d/2, and no packing of discs is denser than the hexagonal one (pi / sqrt(12)).
-    """
+    """Raise if ``r`` sensors cannot be ``d_allowed`` apart on the wing (see max_sensors)."""
     lb, ub = problem.bounds
     d = problem.d_allowed
     if r < 1:
         raise ValueError(f"the number of sensors must be >= 1, got {r}")
     if d <= 0:
         raise ValueError(f"d_allowed must be > 0, got {d}")
-    area = np.prod(ub - lb + d)
-    bound = int(area * 2.0 / (np.sqrt(3.0) * d**2))
+    bound = max_sensors(*(ub - lb), d)
     if r > bound:
         raise ValueError(
             f"cannot place {r} sensors at least d_allowed = {d * 1e3:g} mm apart on the "
