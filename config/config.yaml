@@ -38,12 +38,16 @@ wing:
     density: 1180.0         # ρ [kg/m³]
     alpha: 500.0            # Rayleigh mass damping α [1/s]
     beta: 0.0               # Rayleigh stiffness damping β [s]
-    elements_span: 50       # mesh, elements along the span [-]
-    elements_chord: 25      # mesh, elements along the chord [-]
-    modes: 160              # vectors per tension level of the reduction basis [-] (convergence study: README)
-    tension_fractions: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0]  # levels σ of the basis, as fractions of the peak nominal φ̇² [-]
-    static_vectors: true    # add static responses to the transverse loads at each level
-  load_model: full          # full (exact frame inertia + membrane prestress) | reduced (literature: flapping inertia, gyroscopic ∝ φ̇ω·y, centrifugal softening)
+  mesh: graded              # the mesh of every result: a name from `meshes`
+  meshes:                   # uniform elements along span and chord [-]; root_refinement: bisections of the root element towards the root [-]
+    paper: {elements_span: 50, elements_chord: 25, root_refinement: 0}    # the paper's 25 x 50 mesh (1 mm elements)
+    graded: {elements_span: 50, elements_chord: 25, root_refinement: 4}   # root elements 62.5 µm, 62.5 µm, 125 µm, ..., 1 mm (README: mesh convergence)
+  basis:                    # Ritz reduction basis (README: reduction basis, full-order check)
+    modes_per_level: 160    # stressed modes per tension level [-]
+    tension_fractions: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0]  # levels σ, as fractions of the peak nominal φ̇² [-]
+    static_vectors: true    # static responses to the transverse loads at each level
+    krylov_order: 1         # orders of load-dependent Ritz vectors A⁻¹ K_G v per level [-]
+  strain: total             # output strain: total (membrane + bending) | bending (the bending part only)
   kinematics:
     amplitude: 0.5235987755982988  # π/6 [rad]
     f1: 25.0                # first harmonic [Hz]
@@ -70,9 +74,14 @@ wing:
     c: 10.0                 # sigmoid slope [-]
     d: 0.5                  # sigmoid half-maximum [-]
     N: 0.04                 # filter length [s]
-    C_xi: auto              # scale of ξ [strain s]: auto = max nominal filtered strain after the ramp
-  convergence:              # modal convergence study (results/wing/verification.json)
-    builds: 8               # K of the m vs 2m comparison [-]
+    C_xi: auto              # scale of ξ [strain s]: auto = largest chord mean of the nominal filtered strain after the ramp
+  full_order:               # full-order reference of the reduced model (results/wing/full_order.json)
+    builds: 2               # noisy builds simulated at full order (builds 0.. of the ensemble) [-]
+    substeps: 8             # BDF2 steps per Δt [-]
+  mesh_study:               # mesh convergence (results/wing/mesh_convergence.json)
+    meshes: [paper, graded] # named meshes studied (the workflow's mesh always is) [-]
+    builds: 8               # K per mesh, the same noise on every mesh [-]
+    refine: 2               # each named mesh against the one with refine x its elements [-]
 
 placement:
   # Optimal sensor placement on the wing (paper Sec. 5 and 6.2).

@@ -28,12 +28,15 @@ wing:
     density: 1180.0
     alpha: 500.0
     beta: 0.0
-    elements_span: 20
-    elements_chord: 10
-    modes: 10
+  mesh: small
+  meshes:
+    small: {elements_span: 20, elements_chord: 10, root_refinement: 0}
+  basis:
+    modes_per_level: 10
     tension_fractions: [0.0, 0.1, 1.0]
     static_vectors: true
-  load_model: full
+    krylov_order: 1
+  strain: total
   kinematics:
     amplitude: 0.5235987755982988
     f1: 25.0
@@ -61,8 +64,13 @@ wing:
     d: 0.5
     N: 0.04
     C_xi: auto
-  convergence:
+  full_order:
+    builds: 1
+    substeps: 2
+  mesh_study:
+    meshes: [small]
     builds: 2
+    refine: 2
 
 placement:
   sensors: [1, 3]

@@ -3,11 +3,13 @@
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
 from stochgram.models.wing.config import setup_from_config
-from stochgram.models.wing.plate import WingModel
-from stochgram.models.wing.study import ensemble_dataset
+from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.study import ensemble_dataset, nominal_from_dataset
 
 log = job_logger(snakemake.log[0])
 setup = setup_from_config(snakemake.params.wing)
 model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
-write_netcdf(ensemble_dataset(model, setup, builds=1, stochastic=False), snakemake.output[0])
+nominal = nominal_from_dataset(read_netcdf(snakemake.input.nominal))
+ds = ensemble_dataset(model, setup, nominal, builds=1, stochastic=False)
+write_netcdf(ds, snakemake.output[0])
 log.info("wrote %s", snakemake.output[0])

@@ -1,12 +1,13 @@
 """Rule wing_figures: Fig. 4 (maps) and the convergence of the means with K."""
 
-from stochgram import plots
 from stochgram.io import read_netcdf
 from stochgram.logs import job_logger
+from stochgram.models.wing import figures
+from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])
 out = snakemake.output
-plots.save(plots.wing_maps(read_netcdf(snakemake.input.maps)), out.maps_pdf, out.maps_png)
+save(figures.wing_maps(read_netcdf(snakemake.input.maps)), out.maps_pdf, out.maps_png)
 ens = read_netcdf(snakemake.input.ensemble, variables=["W"])
-plots.save(plots.wing_convergence(ens), out.conv_pdf, out.conv_png)
+save(figures.wing_convergence(ens), out.conv_pdf, out.conv_png)
 log.info("wrote the wing figures")

@@ -4,14 +4,13 @@ import time
 
 from stochgram.io import write_netcdf
 from stochgram.logs import job_logger
-from stochgram.models.wing.config import kinematics_from, plate_from
-from stochgram.models.wing.plate import build_wing_model
+from stochgram.models.wing.config import model_params
+from stochgram.models.wing.model import build_wing_model
 
 log = job_logger(snakemake.log[0])
-cfg = snakemake.params.wing
-plate = plate_from(cfg["plate"], kinematics_from(cfg["kinematics"]))
+plate, basis = model_params(snakemake.params.wing)
 start = time.perf_counter()
-model = build_wing_model(plate)
-log.info("model: %d Ritz vectors, built in %.1f s", model.modes, time.perf_counter() - start)
+model = build_wing_model(plate, basis)
+log.info("model: %d Ritz vectors, built in %.1f s", model.dim, time.perf_counter() - start)
 log.info("natural frequencies (Hz): %s", (model.natural_omega / 6.283185307179586).round(3))
 write_netcdf(model.to_dataset(), snakemake.output[0], attrs={"experiment": "wing"})

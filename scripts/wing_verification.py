@@ -1,28 +1,18 @@
-"""Rule wing_verification: frequencies, Southwell coefficient, modal convergence, claims."""
+"""Rule wing_verification: frequencies, Southwell coefficient, the paper's claims on Fig. 4."""
 
 import time
 
 from stochgram.io import read_netcdf, write_json
 from stochgram.logs import job_logger
 from stochgram.models.wing import verify
-from stochgram.models.wing.config import setup_from_config
-from stochgram.seeds import job_seed
+from stochgram.models.wing.config import plate_from
 
 log = job_logger(snakemake.log[0])
-cfg = snakemake.params.wing
-setup = setup_from_config(cfg)
+plate = plate_from(snakemake.params.wing)
 report = {}
 for name, fn in (
-    ("frequencies", lambda: verify.frequencies(setup)),
-    ("southwell", lambda: verify.southwell(setup)),
-    (
-        "modal_convergence",
-        lambda: verify.modal_convergence(
-            setup,
-            cfg["convergence"]["builds"],
-            job_seed(snakemake.params.seed, "wing-convergence"),
-        ),
-    ),
+    ("frequencies", lambda: verify.frequencies(plate)),
+    ("southwell", lambda: verify.southwell(plate)),
     ("claims", lambda: verify.claims(read_netcdf(snakemake.input.maps))),
 ):
     start = time.perf_counter()

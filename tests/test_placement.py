@@ -4,8 +4,9 @@ known optima, and the objective on a real (small) wing ensemble."""
 import numpy as np
 import pytest
 
+from stochgram.geometry import min_distance
 from stochgram.placement.baselines import greedy, grid, random_layouts
-from stochgram.placement.objective import PlacementProblem, min_distance
+from stochgram.placement.objective import PlacementProblem
 from stochgram.placement.pso import pso
 from stochgram.placement.refine import refine
 from stochgram.placement.study import check_feasible, run_case
@@ -152,11 +153,13 @@ def test_node_gramians_reproduce_the_wing_ensemble():
     from test_wing import small_cfg
 
     from stochgram.models.wing.config import setup_from_config
-    from stochgram.models.wing.plate import build_wing_model
-    from stochgram.models.wing.study import ensemble_dataset
+    from stochgram.models.wing.model import build_wing_model
+    from stochgram.models.wing.study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
     s = setup_from_config(small_cfg())
-    ds = ensemble_dataset(build_wing_model(s.plate), s, builds=2, seed=3)
+    model = build_wing_model(s.plate, s.basis)
+    nom = nominal_from_dataset(nominal_dataset(model, s))
+    ds = ensemble_dataset(model, s, nom, builds=2, seed=3)
     p = PlacementProblem.from_ensemble(ds)
     Wn = p.node_gramians()  # row-major over (y, x)
     x, y = ds["x"].values, ds["y"].values

@@ -28,7 +28,9 @@ def test_bound_below_optimum_below_rounding(rng, objective, r):
     assert len(set(rd["nodes"])) == r
 
 
-def test_kappa_bisection_bound_is_below_every_design_of_that_build(rng):
+def test_kappa_bound_is_below_every_design_of_that_build(rng):
+    """The SOCP bound lies below the kappa of every node design (solver tolerance 1e-7 in
+    rho, so 1e-6 relative in kappa) and is exact when the only design is all nodes."""
     Wn = tiny(rng)
     for build in range(Wn.shape[1]):
         kb = kappa_bound(Wn, 2, build)
@@ -36,8 +38,9 @@ def test_kappa_bisection_bound_is_below_every_design_of_that_build(rng):
             np.linalg.cond(Wn[list(c), build].sum(axis=0))
             for c in itertools.combinations(range(9), 2)
         ]
-        assert kb <= min(kappas) * (1 + 1e-3)
-        assert kb >= 1.0
+        assert 1.0 <= kb <= min(kappas) * (1 + 1e-6)
+        everything = np.linalg.cond(Wn[:, build].sum(axis=0))
+        assert kappa_bound(Wn, 9, build) == pytest.approx(everything, rel=1e-5)
 
 
 def test_spacing_is_kept_when_rounding(rng):

@@ -1,18 +1,26 @@
-"""Verification of the wing model: FE frequencies, rotational stiffening, symmetry,
-reduced-model convergence of the strain, and the ensemble's bookkeeping."""
+"""Verification of the wing model: FE frequencies, rotational stiffening, membrane strain,
+symmetry, the reduced model against the full-order one, and the ensemble's bookkeeping."""
 
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from stochgram.encoder import sta_taps
+from stochgram.encoder import p_fire
+from stochgram.geometry import mirror_nodes
 from stochgram.models.wing import verify
-from stochgram.models.wing.config import chunk_range, plate_from, setup_from_config
-from stochgram.models.wing.maps import merge_ensembles, mirror_nodes, xi_from_dataset
-from stochgram.models.wing.plate import PlateParams, WingModel, build_wing_model
-from stochgram.models.wing.simulate import ReducedWing, node_gramians
-from stochgram.models.wing.study import ensemble_dataset, prepare
+from stochgram.models.wing.config import chunk_range, model_params, setup_from_config
+from stochgram.models.wing.fe import PlateParams, build_plate, membrane_fields, span_coordinates
+from stochgram.models.wing.full_order import compare_full_order, full_order_ensemble
+from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
+from stochgram.models.wing.model import WingModel, build_wing_model
+from stochgram.models.wing.simulate import node_gramians, output_matrix
+from stochgram.models.wing.study import (
+    ensemble_dataset,
+    nominal_dataset,
+    nominal_from_dataset,
+    prepare,
+)
 
 CFG = {
     "plate": dict(
@@ -24,13 +32,19 @@ CFG = {
         density=1180.0,
         alpha=500.0,
         beta=0.0,
-        elements_span=50,
-        elements_chord=25,
-        modes=40,
+    ),
+    "mesh": "graded",
+    "meshes": {
+        "paper": dict(elements_span=50, elements_chord=25, root_refinement=0),
+        "graded": dict(elements_span=50, elements_chord=25, root_refinement=4),
+    },
+    "basis": dict(
+        modes_per_level=40,
         tension_fractions=[0.0, 0.01, 0.03, 0.1, 0.3, 1.0],
         static_vectors=True,
+        krylov_order=1,
     ),
-    "load_model": "full",
+    "strain": "total",
     "kinematics": dict(
         amplitude=np.pi / 6,
         f1=25.0,
@@ -57,59 +71,88 @@ CFG = {
 
 
 def small_cfg(**kin):
+    """A 20 x 10 mesh with a small basis (seconds to build)."""
     cfg = {k: dict(v) if isinstance(v, dict) else v for k, v in CFG.items()}
-    cfg["plate"].update(
-        elements_span=20, elements_chord=10, modes=10, tension_fractions=[0.0, 0.1, 1.0]
-    )
-    cfg["kinematics"].update(kin)
+    cfg["meshes"] = {"small": dict(elements_span=20, elements_chord=10, root_refinement=0)}
+    cfg["mesh"] = "small"
+    cfg["basis"] = dict(cfg["basis"], modes_per_level=10, tension_fractions=[0.0, 0.1, 1.0])
+    cfg["kinematics"] = dict(cfg["kinematics"], **kin)
     return cfg
-
-
-@pytest.fixture(scope="module")
-def setup():
-    return setup_from_config(CFG)
 
 
 @pytest.fixture(scope="module")
 def small():
     s = setup_from_config(small_cfg())
-    return s, build_wing_model(s.plate)
+    model = build_wing_model(s.plate, s.basis)
+    return s, model, nominal_from_dataset(nominal_dataset(model, s))
 
 
-def test_natural_frequencies_match_the_reference_and_converge_with_the_mesh(setup):
+@pytest.mark.parametrize("mesh", ["paper", "graded"])
+def test_natural_frequencies_match_the_reference_and_converge_with_the_mesh(mesh):
     """lambda_i = omega_i L^2 sqrt(rho h / D) within 1 % of the converged Ritz values, and
-    within 0.5 % of a mesh twice as fine (the BFS element converges at O(h^4) here)."""
-    f = verify.frequencies(setup)
+    within 0.5 % of a mesh twice as fine (the BFS element converges at O(h^4) here); the
+    root grading must not spoil either."""
+    plate, _ = model_params(CFG, mesh)
+    f = verify.frequencies(plate)
     assert np.max(np.abs(f["rel_error"])) < 0.01, f
     assert np.max(np.abs(f["mesh_change"])) < 0.005, f
 
 
-def test_southwell_coefficient_of_mode_1(setup):
+@pytest.mark.parametrize("mesh", ["paper", "graded"])
+def test_southwell_coefficient_of_mode_1(mesh):
     """Steady spin about the root chord axis: tension part K1 within 2 % of 1.193."""
-    s = verify.southwell(setup)
+    s = verify.southwell(model_params(CFG, mesh)[0])
     assert abs(s["rel_error"]) < 0.02, s
 
 
-def nominal_strain(s, model, sim=None):
-    wing, sim_, _ = prepare(model, s)
-    _, hist = wing.run(np.zeros((1, wing.size)), 0, sim_.index(sim_.t_end), sim or sim_)
-    return hist[0] @ model.strain_shapes.T
+def test_graded_mesh_keeps_the_uniform_nodes():
+    xs = span_coordinates(0.05, 50, 4)
+    uniform = np.linspace(-0.05, 0, 51)
+    assert np.all(np.min(np.abs(xs[:, None] - uniform[None]), axis=0) < 1e-15)
+    np.testing.assert_allclose(np.diff(xs)[-5:], [5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 6.25e-5])
 
 
-def mirror_index(model):
-    return mirror_nodes(model.x, model.y)
+def test_membrane_strain_under_a_uniform_spanwise_load_matches_the_bar_solution():
+    """Body force b per unit rho h towards the tip, root clamped, other edges free: away from
+    the root the plate is a bar, N_xx = rho h b (x + L), eps_xx = rho b (x + L) / E (a
+    linear N_xx satisfies compatibility, so with free lateral edges N_yy = N_xy = 0 exactly).
+    The clamped root's end effect decays over about a chord (Saint-Venant); 35 mm from the
+    root it is below 0.3 % (measured; 0.8 % at 30 mm), so 0.5 % is the tolerance there."""
+    p = PlateParams(0.05, 0.025, 12.7e-6, 0.3e9, 0.35, 1180.0, 500.0, 0.0, 40, 10)
+    plate = build_plate(p)
+    _, eps = membrane_fields(plate, {"uniform": lambda x: (-1.0 + 0 * x[0], 0 * x[0])})
+    x = plate.mesh.p[0]
+    exact = p.density * (x + p.span) / p.youngs_modulus
+    far = x < -0.035
+    assert np.abs(eps[far, 0] - exact[far]).max() < 5e-3 * np.abs(exact[far]).max()
+
+
+def test_output_matrix_holds_the_membrane_part_only_for_total_strain(small):
+    _, model, _ = small
+    total, bending = output_matrix(model, "total"), output_matrix(model, "bending")
+    np.testing.assert_array_equal(total[:, : model.dim], bending[:, : model.dim])
+    assert not np.any(bending[:, model.dim :])
+    np.testing.assert_array_equal(total[:, model.dim :], model.membrane_strain)
+    with pytest.raises(ValueError, match="strain"):
+        output_matrix(model, "membrane")
+
+
+def nominal_strain(s, model):
+    wing, sim = prepare(model, s)
+    _, q, _ = wing.run(np.zeros((1, wing.size)), 0, sim.index(sim.t_end), sim)
+    return q[0] @ output_matrix(model, s.strain).T
 
 
 def test_strain_is_symmetric_without_rotation_and_antisymmetric_part_is_linear_in_omega(small):
-    s0, model = small
-    mir = mirror_index(model)
+    """Total strain (bending + membrane). The basis is split by parity and the membrane
+    fields of s1, s2 are symmetric, so omega = 0 leaves only round-off (eigen-solver
+    tolerance amplified by the second derivatives of the strain, ~1e-9 relative)."""
+    _, model, _ = small
+    mir = mirror_nodes(model.x, model.y)
     parts = {}
     for om in (0.0, 0.02, 0.04):
-        s = setup_from_config(small_cfg(omega=om))
-        e = nominal_strain(s, model)
+        e = nominal_strain(setup_from_config(small_cfg(omega=om)), model)
         parts[om] = (0.5 * (e - e[:, mir]), 0.5 * (e + e[:, mir]))
-    # The reduced basis is split by parity, so omega = 0 leaves only round-off (eigen-solver
-    # tolerance amplified by the second derivatives of the strain, ~1e-9 relative).
     anti0, sym0 = parts[0.0]
     assert np.linalg.norm(anti0) < 1e-8 * np.linalg.norm(sym0)
     a1, a2 = np.linalg.norm(parts[0.02][0]), np.linalg.norm(parts[0.04][0])
@@ -117,43 +160,83 @@ def test_strain_is_symmetric_without_rotation_and_antisymmetric_part_is_linear_i
     assert a2 / a1 == pytest.approx(2.0, rel=1e-3)  # odd in omega: 2 + O(omega^2)
 
 
-def test_reduced_strain_converges_with_the_basis():
-    """Nominal projected stimulus: doubling the basis (80 -> 160 per level) changes xi by less
-    than 1e-3 at the median node (xi is scaled to a maximum of 1)."""
-    from stochgram import encoder
+def short_window_cfg():
+    """The small mesh with a basis that resolves it, and a short window early in the run."""
+    cfg = small_cfg()
+    cfg["basis"] = dict(cfg["basis"], modes_per_level=120, krylov_order=1)
+    cfg["simulation"] = dict(cfg["simulation"], t0=0.1, t1=0.01, t_end=0.11)
+    return cfg
 
-    s = setup_from_config(CFG)
-    xis = []
-    for k in (80, 160):
-        model = build_wing_model(replace(s.plate, modes=k))
-        wing, sim, C = prepare(model, s)
-        sim = replace(sim, substeps=8)
-        _, hist = wing.run(np.zeros((1, wing.size)), 0, sim.index(sim.t_end), sim)
-        xis.append(
-            encoder.project(
-                hist[0] @ model.strain_shapes.T,
-                sta_taps(sim.dt, s.encoder.a, s.encoder.b, s.encoder.omega_sta, s.encoder.N),
-                sim.dt,
-                C,
-                axis=0,
-            )[sim.index(sim.t0) :]
-        )
-    assert np.median(np.abs(xis[0] - xis[1]).max(axis=0)) < 1e-3
+
+def test_reduced_model_matches_the_full_order_model_on_a_short_window():
+    """Reduced (RK4 on the Ritz basis) against full order (BDF2 on every DOF), same noise.
+
+    On this 20 x 10 mesh a basis of about a third of the 880 DOFs reproduces the full
+    model. Tolerances: the stimulus to 1e-3 (its scale is 1); the Gramians to 3 % at the
+    median and 5 % at the 95th percentile of the root region (|x| < 5 mm, where the
+    observability is). Over the whole wing the 95th percentile is not a useful check here:
+    it falls on the two spanwise lines at the free tip, where the strain vanishes, the
+    Gramians are 50 times smaller than at the median node and the full order's own time
+    error dominates (measured: 65 % at the 95th percentile between 8 and 16 steps per dt,
+    0.5 % in the root region)."""
+    s = setup_from_config(short_window_cfg())
+    model = build_wing_model(s.plate, s.basis)
+    nom = nominal_from_dataset(nominal_dataset(model, s))
+    seed = np.random.SeedSequence(3)
+    ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
+    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
+    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=16)
+    W = np.concatenate([det["W"].values, ens["W"].values])
+    report = compare_full_order(full, W, nom.xi, model.x)
+    assert report["stimulus_max_abs_diff"] < 1e-3, report
+    assert report["gramian_rel_diff_median"] < 0.03, report
+    assert report["deterministic"]["gramian_rel_diff_median"] < 0.03, report
+    assert report["root_region"]["gramian_rel_diff_p95"] < 0.05, report
+    # the full order differs from a poor reduced basis: the check can fail
+    s_poor = replace(s, basis=replace(s.basis, modes_per_level=10, krylov_order=0))
+    poor = build_wing_model(s_poor.plate, s_poor.basis)
+    det_poor = ensemble_dataset(poor, s_poor, nom, builds=1, stochastic=False)["W"].values
+    assert (
+        compare_full_order(full, np.concatenate([det_poor, W[1:]]), nom.xi, model.x)[
+            "deterministic"
+        ]["gramian_rel_diff_median"]
+        > 0.05
+    )
+
+
+def test_full_order_time_stepping_converges_at_second_order():
+    """BDF2: halving h divides the error of the nominal stimulus by about 4 (the trapezoidal
+    rule, by comparison, converges at first order here: the tensioned plate is stiff)."""
+    from stochgram.encoder import project, sta_taps
+    from stochgram.models.wing.full_order import FullOrderWing
+
+    s = setup_from_config(short_window_cfg())
+    sim, enc = s.simulation, s.encoder
+    taps = sta_taps(sim.dt, enc.a, enc.b, enc.omega_sta, enc.N)
+    xi = {}
+    for n in (2, 4, 8):
+        wing = FullOrderWing(s, n)
+        _, strain, _ = wing.run(wing.rest(1), sim.index(0.04), sim.index(0.1), sim.dt)
+        xi[n] = project(strain[0], taps, sim.dt, 1.0, axis=0)
+    e1, e2 = np.abs(xi[2] - xi[8]).max(), np.abs(xi[4] - xi[8]).max()
+    # e(h) - e(h/4) over e(h/2) - e(h/4) is (1 - 1/16) / (1/4 - 1/16) = 5 at second order
+    assert 3.5 < e1 / e2 < 6.5, (e1, e2)
 
 
 def test_model_dataset_round_trip(small):
-    _, model = small
+    _, model, _ = small
     back = WingModel.from_dataset(model.to_dataset())
-    assert back.params == model.params
-    np.testing.assert_array_equal(back.G, model.G)
+    assert back.plate == model.plate and back.basis == model.basis
+    np.testing.assert_array_equal(back.geometric, model.geometric)
     np.testing.assert_array_equal(back.strain_shapes, model.strain_shapes)
+    np.testing.assert_array_equal(back.membrane_strain, model.membrane_strain)
 
 
 def test_ensemble_chunks_compose_and_float32_storage_keeps_the_gramians(small):
-    s, model = small
-    whole = ensemble_dataset(model, s, builds=4, seed=5)
+    s, model, nom = small
+    whole = ensemble_dataset(model, s, nom, builds=4, seed=5)
     parts = [
-        ensemble_dataset(model, s, builds=c, first_build=f, seed=5)
+        ensemble_dataset(model, s, nom, builds=c, first_build=f, seed=5)
         for f, c in (chunk_range(4, 2, 0), chunk_range(4, 2, 1))
     ]
     merged = merge_ensembles(parts[::-1])
@@ -163,8 +246,6 @@ def test_ensemble_chunks_compose_and_float32_storage_keeps_the_gramians(small):
     assert W.shape == (4, model.x.size, 2, 2)
     np.testing.assert_allclose(W, W.transpose(0, 1, 3, 2))
     assert np.all(np.linalg.eigvalsh(W)[..., 0] >= -1e-12 * np.abs(W).max())
-    from stochgram.encoder import p_fire
-
     P = p_fire(xi_from_dataset(whole), s.encoder.c, s.encoder.d)
     np.testing.assert_allclose(
         node_gramians(P, s.simulation.eps, s.simulation.dt),
@@ -175,23 +256,23 @@ def test_ensemble_chunks_compose_and_float32_storage_keeps_the_gramians(small):
 
 
 def test_deterministic_builds_are_identical_and_noise_makes_them_differ(small):
-    s, model = small
-    det = ensemble_dataset(model, s, builds=1, stochastic=False)
-    st = ensemble_dataset(model, s, builds=2, seed=1)
+    s, model, nom = small
+    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
+    st = ensemble_dataset(model, s, nom, builds=2, seed=1)
     assert det.sizes["build"] == 1
     assert not np.allclose(st["W"].values[0], st["W"].values[1])
 
 
 def test_noise_from_time_zero_runs(small):
-    s, model = small
+    s, model, nom = small
     s2 = replace(s, simulation=replace(s.simulation, noise_start="zero"))
-    ds = ensemble_dataset(model, s2, builds=1, seed=2)
+    ds = ensemble_dataset(model, s2, nom, builds=1, seed=2)
     assert np.all(np.isfinite(ds["W"].values))
 
 
-def test_bad_parameters_are_rejected():
+def test_bad_parameters_are_rejected(small):
     with pytest.raises(ValueError, match="Poisson"):
-        PlateParams(0.05, 0.025, 1e-5, 1e9, 0.6, 1000.0, 0.0, 0.0, 4, 2, 3)
+        PlateParams(0.05, 0.025, 1e-5, 1e9, 0.6, 1000.0, 0.0, 0.0, 4, 2)
     cfg = small_cfg()
     cfg["simulation"] = dict(cfg["simulation"], t0=0.03)
     with pytest.raises(ValueError, match="filter length N"):
@@ -201,10 +282,12 @@ def test_bad_parameters_are_rejected():
     with pytest.raises(ValueError, match="chunks"):
         setup_from_config(cfg)
     cfg = small_cfg()
+    cfg["mesh"] = "fine"
+    with pytest.raises(ValueError, match="unknown mesh 'fine'"):
+        setup_from_config(cfg)
+    cfg = small_cfg()
     cfg["simulation"] = dict(cfg["simulation"], Q=[[1.0, 2.0], [2.0, 1.0]])
     s = setup_from_config(cfg)
-    model = build_wing_model(plate_from(cfg["plate"], s.kinematics))
+    _, model, nom = small
     with pytest.raises(ValueError, match="positive semi-definite"):
-        ensemble_dataset(model, s, builds=1)
-    with pytest.raises(ValueError, match="load_model"):
-        ReducedWing(model, s.kinematics, "other")
+        ensemble_dataset(model, s, nom, builds=1)

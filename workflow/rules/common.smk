@@ -5,7 +5,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 from stochgram.config import validate_config  # noqa: E402
 from stochgram.deps import library_modules  # noqa: E402
-from stochgram.placement.objective import max_sensors  # noqa: E402
+from stochgram.geometry import max_sensors  # noqa: E402
 
 validate_config(
     config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
@@ -79,10 +79,13 @@ def uav_outputs():
 def wing_outputs():
     return [
         "results/wing/model.nc",
+        "results/wing/nominal.nc",
         "results/wing/ensemble.nc",
         "results/wing/deterministic.nc",
         "results/wing/maps.nc",
         "results/wing/verification.json",
+        "results/wing/full_order.json",
+        "results/wing/mesh_convergence.json",
     ]
 
 
@@ -117,8 +120,11 @@ def figure_outputs():
         "results/figures/{name}.{ext}",
         name=[
             "uav_measures",
+            "wing_model",
+            "encoder",
             "wing_maps",
             "wing_convergence",
+            "wing_mesh_convergence",
             "placement_cost",
             "placement_gap",
             "estimation_wing",

@@ -42,6 +42,32 @@ rule wing_figures:
         "../../scripts/wing_figures.py"
 
 
+rule wing_model_figures:
+    input:
+        model="results/wing/model.nc",
+        nominal="results/wing/nominal.nc",
+        lib=lib("wing_model_figures.py"),
+    output:
+        model_pdf="results/figures/wing_model.pdf",
+        model_png=report(
+            "results/figures/wing_model.png",
+            caption="../report/wing_model.rst",
+            category="Wing",
+        ),
+        encoder_pdf="results/figures/encoder.pdf",
+        encoder_png=report(
+            "results/figures/encoder.png",
+            caption="../report/encoder.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/figures/wing_model.log",
+    params:
+        wing=canonical({k: config["wing"][k] for k in ("simulation", "encoder")}),
+    script:
+        "../../scripts/wing_model_figures.py"
+
+
 rule placement_figures:
     input:
         summary="results/placement/summary.csv",

@@ -1,13 +1,21 @@
-# Flapping wing (paper Sec. 4 and 6.2): FE model, chunked Gramian ensembles, maps.
+# Flapping wing (paper Sec. 4 and 6.2): FE model, nominal run, chunked Gramian ensembles,
+# maps, the full-order check and the mesh study.
 
 
-# The structural model depends on the plate and (for the tension levels of its basis) the
-# kinematics only; the ensembles on everything but the convergence study.
+WING = config["wing"]
+# The structural model depends on the plate, its mesh and basis, and (for the tension
+# levels of the basis) the kinematics only; the ensembles on everything but the studies.
 WING_MODEL = canonical(
-    {"plate": config["wing"]["plate"], "kinematics": config["wing"]["kinematics"]}
+    {
+        "plate": WING["plate"],
+        "mesh": WING["mesh"],
+        "meshes": {WING["mesh"]: WING["meshes"][WING["mesh"]]},
+        "basis": WING["basis"],
+        "kinematics": WING["kinematics"],
+    }
 )
-WING_RUN = canonical({k: v for k, v in config["wing"].items() if k != "convergence"})
-WING_CHUNKS = list(range(config["wing"]["simulation"]["chunks"]))
+WING_RUN = canonical({k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")})
+WING_CHUNKS = list(range(WING["simulation"]["chunks"]))
 
 
 rule wing_model:
@@ -25,9 +33,26 @@ rule wing_model:
         "../../scripts/wing_model.py"
 
 
+rule wing_nominal:
+    input:
+        model="results/wing/model.nc",
+        lib=lib("wing_nominal.py"),
+    output:
+        "results/wing/nominal.nc",
+    log:
+        "results/logs/wing/nominal.log",
+    benchmark:
+        "results/benchmarks/wing/nominal.tsv"
+    params:
+        wing=WING_RUN,
+    script:
+        "../../scripts/wing_nominal.py"
+
+
 rule wing_chunk:
     input:
         model="results/wing/model.nc",
+        nominal="results/wing/nominal.nc",
         lib=lib("wing_chunk.py"),
     output:
         "results/wing/chunks/chunk{c}.nc",
@@ -45,6 +70,7 @@ rule wing_chunk:
 rule wing_deterministic:
     input:
         model="results/wing/model.nc",
+        nominal="results/wing/nominal.nc",
         lib=lib("wing_deterministic.py"),
     output:
         "results/wing/deterministic.nc",
@@ -98,7 +124,104 @@ rule wing_verification:
     benchmark:
         "results/benchmarks/wing/verification.tsv"
     params:
-        wing=canonical(config["wing"]),
-        seed=config["seed"],
+        wing=canonical({k: WING[k] for k in ("plate", "mesh", "meshes")}),
     script:
         "../../scripts/wing_verification.py"
+
+
+rule wing_full_order:
+    input:
+        nominal="results/wing/nominal.nc",
+        ensemble="results/wing/ensemble.nc",
+        deterministic="results/wing/deterministic.nc",
+        lib=lib("wing_full_order.py"),
+    output:
+        report(
+            "results/wing/full_order.json",
+            caption="../report/wing_full_order.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/wing/full_order.log",
+    benchmark:
+        "results/benchmarks/wing/full_order.tsv"
+    params:
+        wing=canonical({k: v for k, v in WING.items() if k != "mesh_study"}),
+        seed=config["seed"],
+    script:
+        "../../scripts/wing_full_order.py"
+
+
+MESH_STUDY = WING["mesh_study"]
+for _name in MESH_STUDY["meshes"]:
+    if _name not in WING["meshes"]:
+        raise ValueError(
+            f"config key 'wing.mesh_study.meshes': unknown mesh {_name!r}; "
+            f"named meshes: {list(WING['meshes'])}"
+        )
+MESH_VARIANTS = [
+    f"{name}_x{f}"
+    for name in sorted(set(MESH_STUDY["meshes"]) | {WING["mesh"]})
+    for f in (1, MESH_STUDY["refine"])
+]
+
+
+def mesh_variant_inputs(wc):
+    """The layouts of the sweep; for the workflow's own mesh its model and builds too."""
+    inputs = {
+        "cases": placement_cases(r=[config["placement"]["layout_r"]]),
+        "lib": lib("wing_mesh_variant.py"),
+    }
+    if wc.mesh == WING["mesh"] and int(wc.f) == 1:
+        inputs.update(
+            model="results/wing/model.nc",
+            nominal="results/wing/nominal.nc",
+            ensemble="results/wing/ensemble.nc",
+        )
+    return inputs
+
+
+rule wing_mesh_variant:
+    input:
+        unpack(mesh_variant_inputs),
+    output:
+        "results/wing/mesh_study/{mesh}_x{f}.nc",
+    log:
+        "results/logs/wing/mesh_{mesh}_x{f}.log",
+    benchmark:
+        "results/benchmarks/wing/mesh_{mesh}_x{f}.tsv"
+    params:
+        wing=lambda wc: canonical(
+            {
+                **{k: v for k, v in WING.items() if k not in ("full_order", "meshes")},
+                "meshes": {wc.mesh: WING["meshes"][wc.mesh]},
+            }
+        ),
+        seed=config["seed"],
+    script:
+        "../../scripts/wing_mesh_variant.py"
+
+
+rule wing_mesh_convergence:
+    input:
+        variants=expand("results/wing/mesh_study/{v}.nc", v=MESH_VARIANTS),
+        lib=lib("wing_mesh_convergence.py"),
+    output:
+        json=report(
+            "results/wing/mesh_convergence.json",
+            caption="../report/wing_mesh_convergence.rst",
+            category="Wing",
+        ),
+        pdf="results/figures/wing_mesh_convergence.pdf",
+        png=report(
+            "results/figures/wing_mesh_convergence.png",
+            caption="../report/wing_mesh_convergence.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/wing/mesh_convergence.log",
+    params:
+        default=WING["mesh"],
+        refine=WING["mesh_study"]["refine"],
+    script:
+        "../../scripts/wing_mesh_convergence.py"

@@ -56,13 +56,13 @@ properties:
   wing:
     type: object
     additionalProperties: false
-    required: [plate, load_model, kinematics, simulation, encoder, convergence]
+    required: [plate, mesh, meshes, basis, strain, kinematics, simulation, encoder, full_order,
+               mesh_study]
     properties:
       plate:
         type: object
         additionalProperties: false
-        required: [span, chord, thickness, youngs_modulus, poisson, density, alpha, beta,
-                   elements_span, elements_chord, modes, tension_fractions, static_vectors]
+        required: [span, chord, thickness, youngs_modulus, poisson, density, alpha, beta]
         properties:
           span: {type: number, exclusiveMinimum: 0, description: "L [m]"}
           chord: {type: number, exclusiveMinimum: 0, description: "c [m]"}
@@ -72,15 +72,31 @@ properties:
           density: {type: number, exclusiveMinimum: 0, description: "rho [kg/m^3]"}
           alpha: {type: number, minimum: 0, description: "[1/s]"}
           beta: {type: number, minimum: 0, description: "[s]"}
-          elements_span: {type: integer, minimum: 1}
-          elements_chord: {type: integer, minimum: 1}
-          modes: {type: integer, minimum: 1}
+      mesh: {type: string, description: "name of the mesh of the results, a key of meshes"}
+      meshes:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [elements_span, elements_chord, root_refinement]
+          properties:
+            elements_span: {type: integer, minimum: 1}
+            elements_chord: {type: integer, minimum: 1}
+            root_refinement: {type: integer, minimum: 0}
+      basis:
+        type: object
+        additionalProperties: false
+        required: [modes_per_level, tension_fractions, static_vectors, krylov_order]
+        properties:
+          modes_per_level: {type: integer, minimum: 1}
           tension_fractions:
             type: array
             minItems: 1
             items: {type: number, minimum: 0}
           static_vectors: {type: boolean}
-      load_model: {enum: [full, reduced]}
+          krylov_order: {type: integer, minimum: 0}
+      strain: {enum: [total, bending]}
       kinematics:
         type: object
         additionalProperties: false
@@ -128,12 +144,21 @@ properties:
             oneOf:
               - {const: auto}
               - {type: number, exclusiveMinimum: 0}
-      convergence:
+      full_order:
         type: object
         additionalProperties: false
-        required: [builds]
+        required: [builds, substeps]
         properties:
           builds: {type: integer, minimum: 1}
+          substeps: {type: integer, minimum: 1}
+      mesh_study:
+        type: object
+        additionalProperties: false
+        required: [meshes, builds, refine]
+        properties:
+          meshes: {type: array, items: {type: string}, uniqueItems: true}
+          builds: {type: integer, minimum: 1}
+          refine: {type: integer, minimum: 2}
   placement:
     type: object
     additionalProperties: false

@@ -28,7 +28,7 @@ import xarray as xr
 
 from .simulate import Dynamics, diffusion_factor, iterate, noise_streams
 
-__all__ = ["empirical_gramian", "perturbed_initial_states"]
+__all__ = ["empirical_gramian", "gramian_from_differences", "perturbed_initial_states"]
 
 Output = Callable[[np.ndarray], np.ndarray]
 
@@ -72,6 +72,37 @@ def perturbed_initial_states(x0: np.ndarray, idx: Sequence[int], eps: np.ndarray
         X[2 * j, i] += eps[j]
         X[2 * j + 1, i] -= eps[j]
     return X
+
+
+def gramian_from_differences(D, weights, eps, *, per_output: bool = False) -> np.ndarray:
+    """The empirical Gramian of output differences: the one kernel of the library.
+
+    ``W_ij = sum_k w_k (D_ik . D_jk) / (4 eps_i eps_j)`` with ``D_ik = y^{+i}(t_k) -
+    y^{-i}(t_k)``: the quadrature of ``(1/4 eps^2) int Phi^T Phi dt``.
+
+    Parameters
+    ----------
+    D : (..., m, T, p) array_like
+        Output differences of the m states of interest at T samples of p outputs.
+    weights : (T,) array_like
+        Quadrature weights of the samples (units of time).
+    eps : float or (m,) array_like
+        Perturbation sizes (units of the states).
+    per_output : bool
+        Return one Gramian per output, shape (..., p, m, m), instead of their sum
+        (..., m, m).
+    """
+    D = np.asarray(D, dtype=float)
+    eps = np.broadcast_to(np.asarray(eps, dtype=float), (D.shape[-3],))
+    w = np.asarray(weights, dtype=float)
+    if w.shape != (D.shape[-2],):
+        raise ValueError(f"weights must have one entry per sample ({D.shape[-2]}), got {w.shape}")
+    B = D * ((1.0 / (2.0 * eps))[:, None, None] * np.sqrt(w)[None, :, None])
+    if per_output:
+        B = np.moveaxis(B, -1, -3)  # (..., p, m, T)
+        return B @ np.swapaxes(B, -1, -2)
+    B = B.reshape(*B.shape[:-2], -1)
+    return B @ np.swapaxes(B, -1, -2)
 
 
 def _quadrature_weights(t: np.ndarray, quadrature: str) -> np.ndarray:
@@ -192,14 +223,11 @@ def empirical_gramian(
             f"h(x) must map states of shape (..., n) to outputs (..., p); for x of shape "
             f"{X0.shape} it returned shape {y0.shape}"
         )
-    p = y0.shape[-1]
     rngs = None
     if stochastic:
         ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
         rngs = noise_streams(ss, first_build + K)[first_build:]
 
-    scale = 1.0 / (2.0 * eps)  # Phi_i / (2 eps_i)
-    sqrt_w = np.sqrt(w)
     block = max(1, min(int(block), t.size))
     xbuf = np.empty((block, K, 2 * m, n))  # states of one block of output samples
     W = np.zeros((K, m, m))
@@ -215,10 +243,8 @@ def empirical_gramian(
                 f"h(x) returned shape {y.shape} for states of shape "
                 f"{xbuf[:count].shape}; expected {(count, *y0.shape)}"
             )
-        diff = y[:, :, 0::2] - y[:, :, 1::2]  # (count, K, m, p)
-        diff *= scale[:, None] * sqrt_w[ks, None, None, None]
-        B = diff.transpose(1, 2, 0, 3).reshape(K, m, count * p)
-        inc = B @ B.transpose(0, 2, 1)
+        diff = (y[:, :, 0::2] - y[:, :, 1::2]).transpose(1, 2, 0, 3)  # (K, m, count, p)
+        inc = gramian_from_differences(diff, w[ks], eps)
         if not np.all(np.isfinite(inc)):
             j, b = np.argwhere(~np.all(np.isfinite(y), axis=(2, 3)))[0]
             raise FloatingPointError(

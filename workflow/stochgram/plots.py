@@ -9,25 +9,21 @@ from __future__ import annotations
 
 import os
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from .io import atomic_path  # noqa: E402
+from .io import atomic_path
 
 __all__ = [
+    "estimation_uav",
+    "estimation_wing",
+    "grid_image",
     "placement_cost",
     "placement_gap",
     "placement_layouts",
-    "estimation_uav",
-    "estimation_wing",
     "save",
     "uav_measures",
-    "wing_convergence",
-    "wing_maps",
 ]
 
 plt.rcParams.update(
@@ -103,88 +99,14 @@ def uav_measures(measures: pd.DataFrame):
     return fig
 
 
-def _grid(x, y, v):
-    """Nodes on a tensor grid -> (X, Y, V) 2-D arrays (x along columns, y along rows)."""
-    from .models.wing.maps import tensor_grid
+def grid_image(x, y, v):
+    """Nodes on a tensor grid -> (xs, ys, V) with V (ny, nx) (x along columns, y along rows)."""
+    from .geometry import tensor_grid
 
     xs, ys, ix, iy = tensor_grid(x, y)
     V = np.full((ys.size, xs.size), np.nan)
     V[iy, ix] = v
     return xs, ys, V
-
-
-def wing_maps(maps):
-    """The paper's Fig. 4: mean nu and mean kappa over the wing, and the noise-free case.
-
-    Parameters
-    ----------
-    maps : xarray.Dataset
-        ``results/wing/maps.nc`` (``nu_mean``, ``kappa_mean``, ``nu_deterministic``,
-        ``kappa_deterministic``, ``x``, ``y`` in m).
-    """
-    from matplotlib.colors import LogNorm
-
-    x, y = maps["x"].values * 100, maps["y"].values * 100  # cm
-    panels = [
-        ("nu_mean", rf"mean $\nu$, stochastic (K = {maps.attrs.get('builds', '?')})"),
-        ("kappa_mean", r"mean $\kappa$, stochastic"),
-        ("nu_deterministic", r"$\nu$, deterministic ($Q = 0$)"),
-        ("kappa_deterministic", r"$\kappa$, deterministic ($Q = 0$)"),
-    ]
-    fig, axes = plt.subplots(2, 2, figsize=(7.0, 4.4), constrained_layout=True)
-    for ax, (name, title) in zip(axes.ravel(), panels, strict=True):
-        xs, ys, V = _grid(x, y, maps[name].values)
-        finite = V[np.isfinite(V) & (V > 0)]
-        norm = LogNorm(vmin=finite.min(), vmax=finite.max())
-        mesh = ax.pcolormesh(
-            xs,
-            ys,
-            np.where(np.isfinite(V), V, np.nan),
-            norm=norm,
-            shading="nearest",
-            cmap="viridis_r",
-        )
-        unit = r"(rad/s)$^2$/s" if name.startswith("nu") else "-"
-        fig.colorbar(mesh, ax=ax, label=f"{name.split('_')[0]} [{unit}]", shrink=0.9)
-        ax.set_title(title)
-        ax.set_aspect("equal")
-        ax.set_xlabel("spanwise x (cm; root at 0, tip at -5)")
-        ax.set_ylabel("chordwise y (cm)")
-    fig.suptitle("Unobservability over the wing (yellow: more observable)")
-    return fig
-
-
-def wing_convergence(ensemble, probes=((-0.5, 0.0), (-2.5, 0.0), (-4.5, 0.0))):
-    """Running ensemble means of nu and kappa vs K at a few nodes (relative to K = all).
-
-    Parameters
-    ----------
-    ensemble : xarray.Dataset
-        ``results/wing/ensemble.nc`` (``W`` with dims build, node, row, col).
-    probes : sequence of (x, y) in cm
-        Locations; the nearest node of each is shown, with the median over all nodes.
-    """
-    from .measures import condition_number, unobservability_index
-
-    W = ensemble["W"].values
-    nu, kappa = unobservability_index(W), condition_number(W)
-    K = np.arange(1, W.shape[0] + 1)
-    x, y = ensemble["x"].values * 100, ensemble["y"].values * 100
-    fig, axes = plt.subplots(1, 2, figsize=(7.0, 2.8), constrained_layout=True, sharey=True)
-    for ax, v, label in ((axes[0], nu, r"$\nu$"), (axes[1], kappa, r"$\kappa$")):
-        run = np.cumsum(v, axis=0) / K[:, None]
-        rel = run / run[-1]
-        ax.plot(K, np.median(rel, axis=1), color="k", lw=2, label="median over nodes")
-        for px, py in probes:
-            i = int(np.argmin((x - px) ** 2 + (y - py) ** 2))
-            ax.plot(K, rel[:, i], lw=1, label=f"node at ({x[i]:.1f}, {y[i]:.1f}) cm")
-        ax.axhline(1.0, color="0.6", lw=0.8)
-        ax.set_xlabel("number of builds K")
-        ax.set_title(f"running mean of {label}")
-        ax.grid(alpha=0.3)
-    axes[0].set_ylabel(f"mean over K / mean over {W.shape[0]}")
-    axes[1].legend(frameon=False, fontsize=7)
-    return fig
 
 
 def placement_cost(
@@ -238,7 +160,7 @@ def placement_layouts(maps, cases: list[dict]):
     from matplotlib.colors import LogNorm
 
     x, y = maps["x"].values * 100, maps["y"].values * 100
-    xs, ys, V = _grid(x, y, maps["nu_mean"].values)
+    xs, ys, V = grid_image(x, y, maps["nu_mean"].values)
     fig, ax = plt.subplots(figsize=(7.0, 3.2), constrained_layout=True)
     mesh = ax.pcolormesh(xs, ys, V, norm=LogNorm(), shading="nearest", cmap="viridis_r")
     fig.colorbar(mesh, ax=ax, label=r"mean $\nu$ [(rad/s)$^2$/s]")

@@ -4,15 +4,16 @@
 - ``greedy``: add the node that lowers the cost most while keeping the spacing.
 - ``grid``: the discrete form on the node grid (``W(gamma) = sum gamma_k W_k``) solved by
   greedy construction followed by 1-swap local search to a local optimum.
-- ``qr_ranking``: PySensors' pivoted-QR ranking of the nodes on the snapshot matrix of the
-  perturbation signals (SVD basis), taken in rank order while keeping the spacing.
+- ``qr_ranking``: PySensors' general QR (GQR) with its distance constraint, on the snapshot
+  matrix of the perturbation signals (SVD basis).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .objective import PlacementProblem, layout_cost, min_distance, spacing_mask
+from ..geometry import far_enough, min_distance, spacing_mask
+from .objective import PlacementProblem, layout_cost
 
 __all__ = ["greedy", "grid", "qr_ranking", "random_layouts"]
 
@@ -26,7 +27,7 @@ def random_layouts(
     tries = 0
     while drawn < n:
         L = lb + rng.random((batch, r, 2)) * (ub - lb)
-        L = L[min_distance(L) >= problem.d_allowed][: n - drawn]
+        L = L[far_enough(min_distance(L), problem.d_allowed)][: n - drawn]
         tries += 1
         if tries > 1000 and drawn == 0:
             raise ValueError(f"cannot draw feasible random layouts of {r} sensors")
@@ -82,28 +83,39 @@ def grid(
 
 
 def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
-    """PySensors QR ranking of nodes on the snapshot matrix of the perturbation signals."""
+    """PySensors' general QR (GQR) with its distance constraint on the perturbation signals.
+
+    The snapshot matrix holds the output differences of every node (samples x nodes); its
+    SVD basis has ``max(modes, r)`` modes, so that all r pivots are chosen by the QR. The
+    constraint zeroes the column norms of nodes closer than ``d_allowed`` to a chosen one;
+    its radius is ``d_allowed (1 - SPACING_RTOL)`` so that it applies the library's spacing
+    rule (PySensors tests ``distance < radius``). The design is checked against the rule.
+    """
+    import pandas as pd
     import pysensors as ps
+
+    from ..geometry import SPACING_RTOL
 
     nodes = problem.nodes()
     D = problem.differences(nodes)  # (p, K, 2, T)
     X = D.reshape(D.shape[0], -1).T  # samples x nodes
-    model = ps.SSPOR(
-        basis=ps.basis.SVD(n_basis_modes=min(modes, X.shape[0])),
-        optimizer=ps.optimizers.QR(),
-        n_sensors=nodes.shape[0],
+    basis = ps.basis.SVD(n_basis_modes=min(max(modes, r), *X.shape), random_state=0)
+    basis.fit(X)
+    info = pd.DataFrame({"x": nodes[:, 0], "y": nodes[:, 1]})
+    gqr = ps.optimizers.GQR().fit(
+        basis.matrix_representation(),
+        idx_constrained=[],
+        n_const_sensors=0,
+        all_sensors=np.arange(nodes.shape[0]),
+        n_sensors=r,
+        constraint_option="distance",
+        info=info,
+        X_axis="x",
+        Y_axis="y",
+        r=problem.d_allowed * (1.0 - SPACING_RTOL),
     )
-    model.fit(X, quiet=True, seed=0)
-    ranking = np.asarray(model.get_all_sensors())
-    chosen: list[int] = []
-    free = np.ones(nodes.shape[0], dtype=bool)
-    for k in ranking:
-        if len(chosen) == r:
-            break
-        if free[k]:
-            chosen.append(int(k))
-            free &= spacing_mask(nodes, [k], problem.d_allowed)
-    if len(chosen) < r:
-        raise ValueError(f"the QR ranking holds fewer than {r} feasible nodes")
+    chosen = [int(k) for k in gqr.get_sensors()[:r]]
+    if len(chosen) < r or not far_enough(min_distance(nodes[chosen][None])[0], problem.d_allowed):
+        raise ValueError(f"PySensors' GQR found no {r} nodes that keep the spacing")
     W = problem.layout_gramians(nodes[chosen][None])[0]
     return {"nodes": chosen, "layout": nodes[chosen], "cost": float(layout_cost(W, problem.w_nu))}

@@ -17,17 +17,9 @@ import numpy as np
 import xarray as xr
 
 from .. import measures
-from ..models.wing.maps import tensor_grid
+from ..geometry import bilinear_weights, far_enough, min_distance, tensor_grid
 
-__all__ = [
-    "PlacementProblem",
-    "layout_cost",
-    "max_sensors",
-    "min_distance",
-    "pairwise_distances",
-    "sigmoid_difference",
-    "spacing_mask",
-]
+__all__ = ["PlacementProblem", "layout_cost", "sigmoid_difference"]
 
 
 def sigmoid_difference(center, half, c, d):
@@ -38,36 +30,6 @@ def sigmoid_difference(center, half, c, d):
     """
     ch = c * half
     return np.sinh(ch) / (np.cosh(c * (center - d)) + np.cosh(ch))
-
-
-def max_sensors(width: float, height: float, d: float) -> int:
-    """Upper bound on how many points at least ``d`` apart fit in a ``width x height`` box.
-
-    Discs of diameter d around the points are disjoint and lie in the box grown by d/2, and
-    no packing of discs is denser than the hexagonal one (pi / sqrt(12)).
-    """
-    return int((width + d) * (height + d) * 2.0 / (np.sqrt(3.0) * d**2))
-
-
-def spacing_mask(coords: np.ndarray, chosen, d: float) -> np.ndarray:
-    """Which of the points ``coords`` (p, 2) are at least ``d`` from every chosen point."""
-    ok = np.ones(coords.shape[0], dtype=bool)
-    for k in chosen:
-        ok &= np.linalg.norm(coords - coords[k], axis=1) >= d
-    return ok
-
-
-def pairwise_distances(pos: np.ndarray) -> np.ndarray:
-    """Distances between the sensors of each layout: (..., r, 2) -> (..., r (r - 1) / 2)."""
-    r = pos.shape[-2]
-    i, j = np.triu_indices(r, k=1)
-    return np.linalg.norm(pos[..., i, :] - pos[..., j, :], axis=-1)
-
-
-def min_distance(pos: np.ndarray) -> np.ndarray:
-    """Smallest sensor spacing of each layout (inf for a single sensor)."""
-    d = pairwise_distances(pos)
-    return d.min(axis=-1) if d.shape[-1] else np.full(pos.shape[:-2], np.inf)
 
 
 def layout_cost(W: np.ndarray, w_nu: float) -> np.ndarray:
@@ -155,17 +117,8 @@ class PlacementProblem:
         self._flat = np.stack([self.center, self.half]).reshape(2, ny * nx, -1)  # (2, p, F)
 
     def _weights(self, pts: np.ndarray):
-        """Node indices (N, 4) and bilinear weights (N, 4) of points (N, 2)."""
-        xs, ys = self.xs, self.ys
-        px = np.clip(pts[:, 0], xs[0], xs[-1])
-        py = np.clip(pts[:, 1], ys[0], ys[-1])
-        i = np.clip(np.searchsorted(xs, px, side="right") - 1, 0, xs.size - 2)
-        j = np.clip(np.searchsorted(ys, py, side="right") - 1, 0, ys.size - 2)
-        fx = (px - xs[i]) / (xs[i + 1] - xs[i])
-        fy = (py - ys[j]) / (ys[j + 1] - ys[j])
-        nx = xs.size
-        idx = np.stack([j * nx + i, j * nx + i + 1, (j + 1) * nx + i, (j + 1) * nx + i + 1], -1)
-        w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], -1)
+        """Node indices (N, 4) and bilinear weights (N, 4, float32) of points (N, 2)."""
+        idx, w = bilinear_weights(self.xs, self.ys, pts)
         return idx, w.astype(np.float32)
 
     def stimulus(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -220,7 +173,7 @@ class PlacementProblem:
         layouts = np.asarray(layouts, dtype=float)
         J = layout_cost(self.layout_gramians(layouts), self.w_nu)
         if penalised:
-            J = np.where(min_distance(layouts) < self.d_allowed, self.penalty, J)
+            J = np.where(far_enough(min_distance(layouts), self.d_allowed), J, self.penalty)
         return J
 
     def build_costs(self, layout: np.ndarray) -> np.ndarray:

@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import Bounds, NonlinearConstraint, minimize
 
-from .objective import PlacementProblem, min_distance, pairwise_distances
+from ..geometry import far_enough, min_distance, pairwise_distances
+from .objective import PlacementProblem
 
 __all__ = ["refine"]
 
@@ -78,7 +79,7 @@ def refine(
         options={"maxiter": maxiter, "initial_tr_radius": 0.5, "verbose": 0},
     )
     cand = np.clip(res.x.reshape(r, 2) / mm, lb, ub)
-    feasible = r == 1 or min_distance(cand[None])[0] >= problem.d_allowed
+    feasible = r == 1 or bool(far_enough(min_distance(cand[None])[0], problem.d_allowed))
     cost = float(problem.cost(cand[None], penalised=True)[0]) if feasible else np.inf
     improved = bool(cost < start_cost)
     return {

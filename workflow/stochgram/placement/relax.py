@@ -14,9 +14,10 @@ programs: with ``W = [[a, b], [b, c]]``, ``lambda_min = (a + c)/2 - ||((a - c)/2
 ``det^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c``. They are solved with cvxpy (Clarabel).
 
 The condition number is quasi-convex for one matrix (``{kappa <= t}`` is convex), not for the
-mean over builds. For each build the bisection bound ``min_gamma kappa(W_i(gamma))`` is
-computed; their mean is a lower bound on the mean-kappa objective of every node design,
-because the minimum of a sum is at least the sum of the minima.
+mean over builds. For each build the bound ``min_gamma kappa(W_i(gamma))`` is computed (for
+2 x 2 Gramians one second-order-cone program, see :func:`kappa_bound`); their mean is a lower
+bound on the mean-kappa objective of every node design, because the minimum of a sum is at
+least the sum of the minima.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ import cvxpy as cp
 import numpy as np
 
 from .. import measures
-from .objective import spacing_mask
+from ..geometry import spacing_mask
 
 __all__ = ["design_cost", "kappa_bound", "relax", "round_design"]
 
@@ -57,12 +58,27 @@ def design_cost(Wn: np.ndarray, nodes, objective: str) -> float:
     return float(_values(Wn[list(nodes)].sum(axis=0), objective))
 
 
-def _solve(prob: cp.Problem) -> None:
-    """Clarabel (interior point), falling back to SCS if it fails numerically."""
-    try:
-        prob.solve(solver=cp.CLARABEL)
-    except cp.error.SolverError:
-        prob.solve(solver=cp.SCS, eps=1e-9, max_iters=200000)
+SOLVERS = ("CLARABEL", "SCS")
+
+
+def _solve(prob: cp.Problem) -> str:
+    """Solve with Clarabel (interior point); if it fails or is inaccurate, with SCS.
+
+    Returns the final status: ``optimal`` or ``infeasible`` when a solver proved it, else
+    the last status seen (``optimal_inaccurate``, ``solver_error``, ...), which callers must
+    not take as an answer.
+    """
+    status = "solver_error"
+    for name in SOLVERS:
+        opts = {"eps": 1e-9, "max_iters": 200000} if name == "SCS" else {}
+        try:
+            prob.solve(solver=name, **opts)
+        except cp.error.SolverError:
+            continue
+        status = prob.status
+        if status in ("optimal", "infeasible"):
+            return status
+    return status
 
 
 def _scale(Wn: np.ndarray) -> float:
@@ -70,9 +86,11 @@ def _scale(Wn: np.ndarray) -> float:
 
 
 def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
-    """Solve the relaxation; return ``bound`` (in the objective's units) and ``gamma``.
+    """Solve the relaxation; return ``bound`` (in the objective's units), ``gamma``, ``status``.
 
     The Gramians are scaled to unit maximum entry for the solver and the bound scaled back.
+    A bound counts only if a solver reports ``optimal``; otherwise ``bound`` and ``gamma``
+    are None and ``status`` says why.
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
@@ -97,9 +115,9 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
         else:
             prob = cp.Problem(cp.Minimize(-2 * cp.sum(cp.log(t)) / K), cons)
             unscale = None
-    _solve(prob)
-    if prob.status not in ("optimal", "optimal_inaccurate"):
-        raise RuntimeError(f"the {objective} relaxation ended {prob.status}")
+    status = _solve(prob)
+    if status != "optimal":
+        return {"bound": None, "gamma": None, "status": status}
     value = float(prob.value)
     # the solver's optimum is accurate to its tolerance: lower it by that, so it stays a bound
     value -= 1e-7 * max(1.0, abs(value))
@@ -155,40 +173,28 @@ def round_design(
     return {"nodes": chosen, "cost": cost}
 
 
-def kappa_bound(Wn: np.ndarray, r: int, build: int, rtol: float = 1e-4) -> float:
-    """Smallest kappa of build ``build`` over relaxed designs, by bisection on t.
+def kappa_bound(Wn: np.ndarray, r: int, build: int) -> float:
+    """Smallest kappa of build ``build`` over relaxed designs.
 
-    ``kappa(W) <= t  <=>  lambda_max(W) <= t lambda_min(W)``: a convex (second-order cone)
-    feasibility problem in gamma for fixed t.
+    For a 2 x 2 Gramian ``W = [[a, b], [b, c]]``, ``kappa = (1 + rho) / (1 - rho)`` with
+    ``rho = ||(a - c, 2b)|| / (a + c)``, increasing in rho. kappa is scale-free, so the design
+    set is homogenised (its perspective: ``g = gamma tau``, ``gamma in [0, 1]^p``, ``sum gamma =
+    r``, ``tau = 1 / trace W(gamma)``) and the trace fixed to 1; the minimum of rho is then one
+    second-order-cone program. A solve that does not end ``optimal`` raises
+    ``RuntimeError`` (never taken as a bound).
     """
     p = Wn.shape[0]
     s = _scale(Wn)
     A, B, C = (m[build] / s for m in _entries(Wn))
-    # kappa is scale-free: homogenise (perspective of the design set) and fix the trace,
-    # g = gamma tau with gamma in [0, 1]^p, sum gamma = r, tau = 1 / trace W(gamma)
     g, tau = cp.Variable(p), cp.Variable(nonneg=True)
-    tpar = cp.Parameter(nonneg=True)
     a, b, c = A @ g, B @ g, C @ g
-    nrm = cp.norm(cp.hstack([(a - c) / 2, b]), 2)
-    lmax, lmin = (a + c) / 2 + nrm, (a + c) / 2 - nrm
     prob = cp.Problem(
-        cp.Minimize(0), [g >= 0, g <= tau, cp.sum(g) == r * tau, a + c == 1, lmax <= tpar * lmin]
+        cp.Minimize(cp.norm(cp.hstack([a - c, 2 * b]), 2)),
+        [g >= 0, g <= tau, cp.sum(g) == r * tau, a + c == 1],
     )
-    lo, hi = 1.0, 2.0
-    while True:
-        tpar.value = hi
-        _solve(prob)
-        if prob.status in ("optimal", "optimal_inaccurate"):
-            break
-        lo, hi = hi, 2 * hi
-        if hi > 1e12:
-            return float("inf")
-    while hi - lo > rtol * lo:
-        mid = 0.5 * (lo + hi)
-        tpar.value = mid
-        _solve(prob)
-        if prob.status in ("optimal", "optimal_inaccurate"):
-            hi = mid
-        else:
-            lo = mid
-    return lo
+    status = _solve(prob)
+    if status != "optimal":
+        raise RuntimeError(f"the kappa bound of build {build} ended {status}")
+    # lower rho by the solver's tolerance, so that the bound stays a bound
+    rho = max(0.0, float(prob.value) - 1e-7)
+    return (1.0 + rho) / (1.0 - rho) if rho < 1 else float("inf")

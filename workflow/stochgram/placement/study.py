@@ -8,8 +8,9 @@ import time
 
 import numpy as np
 
+from ..geometry import max_sensors
 from .baselines import greedy, grid, qr_ranking, random_layouts
-from .objective import PlacementProblem, max_sensors
+from .objective import PlacementProblem
 from .pso import pso
 from .refine import refine
 

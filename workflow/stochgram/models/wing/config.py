@@ -6,15 +6,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .fe import PlateParams
 from .kinematics import Kinematics
-from .plate import PlateParams
+from .reduction import BasisParams
 
 __all__ = [
     "EncoderParams",
     "SimulationParams",
     "WingSetup",
+    "basis_from",
     "chunk_range",
     "kinematics_from",
+    "model_params",
     "peak_centrifugal",
     "plate_from",
     "setup_from_config",
@@ -84,13 +87,17 @@ class EncoderParams:
 
 @dataclass(frozen=True)
 class WingSetup:
-    """All parameters of the wing study, validated (see ``config/config.yaml``)."""
+    """All parameters of the wing study, validated (see ``config/config.yaml``).
+
+    ``strain`` is the output strain: ``"total"`` (membrane + bending) or ``"bending"``.
+    """
 
     plate: PlateParams
+    basis: BasisParams
     kinematics: Kinematics
     simulation: SimulationParams
     encoder: EncoderParams
-    load_model: str
+    strain: str
     Q: np.ndarray
     builds: int
     chunks: int
@@ -109,24 +116,31 @@ def peak_centrifugal(kin: Kinematics) -> float:
 
 def kinematics_from(cfg: dict) -> Kinematics:
     """:class:`Kinematics` from the ``wing.kinematics`` config section."""
-    k = cfg
-    return Kinematics(
-        k["amplitude"],
-        k["f1"],
-        k["f2"],
-        k["harmonic_ratio"],
-        k["omega"],
-        k["ramp_start"],
-        k["ramp_end"],
-    )
+    keys = ("amplitude", "f1", "f2", "harmonic_ratio", "omega", "ramp_start", "ramp_end")
+    return Kinematics(**{k: cfg[k] for k in keys})
 
 
-def plate_from(cfg: dict, kin: Kinematics) -> PlateParams:
-    """:class:`PlateParams` from ``wing.plate``; tension fractions become absolute levels."""
-    p = dict(cfg)
+def plate_from(cfg: dict, mesh: str | None = None) -> PlateParams:
+    """:class:`PlateParams` from the ``wing`` config section: ``plate`` with the named mesh
+    (``mesh``, by default ``wing.mesh``) of ``meshes``."""
+    name = cfg["mesh"] if mesh is None else mesh
+    if name not in cfg["meshes"]:
+        raise ValueError(f"wing.mesh: unknown mesh {name!r}; named meshes: {list(cfg['meshes'])}")
+    return PlateParams(**cfg["plate"], **cfg["meshes"][name])
+
+
+def basis_from(cfg: dict, kin: Kinematics) -> BasisParams:
+    """:class:`BasisParams` from ``wing.basis``; tension fractions become absolute levels."""
+    b = dict(cfg)
     peak = peak_centrifugal(kin)
-    levels = tuple(sorted({float(f) * peak for f in p.pop("tension_fractions")}))
-    return PlateParams(**p, tension_levels=levels)
+    levels = tuple(sorted({float(f) * peak for f in b.pop("tension_fractions")}))
+    return BasisParams(**b, tension_levels=levels)
+
+
+def model_params(cfg: dict, mesh: str | None = None) -> tuple[PlateParams, BasisParams]:
+    """Plate and basis parameters of the reduced model from the ``wing`` config section (its
+    keys ``plate``, ``mesh``, ``meshes``, ``basis`` and ``kinematics`` only)."""
+    return plate_from(cfg, mesh), basis_from(cfg["basis"], kinematics_from(cfg["kinematics"]))
 
 
 def setup_from_config(cfg: dict) -> WingSetup:
@@ -134,32 +148,41 @@ def setup_from_config(cfg: dict) -> WingSetup:
     kin = kinematics_from(cfg["kinematics"])
     s = cfg["simulation"]
     sim = SimulationParams(
-        s["dt"], s["substeps"], s["t_end"], s["t0"], s["t1"], s["eps"], s["noise_start"]
+        dt=s["dt"],
+        substeps=s["substeps"],
+        t_end=s["t_end"],
+        t0=s["t0"],
+        t1=s["t1"],
+        eps=s["eps"],
+        noise_start=s["noise_start"],
     )
     e = cfg["encoder"]
     enc = EncoderParams(
-        e["a"],
-        e["b"],
-        e["omega_sta"],
-        e["c"],
-        e["d"],
-        e["N"],
-        None if e["C_xi"] == "auto" else float(e["C_xi"]),
+        a=e["a"],
+        b=e["b"],
+        omega_sta=e["omega_sta"],
+        c=e["c"],
+        d=e["d"],
+        N=e["N"],
+        C_xi=None if e["C_xi"] == "auto" else float(e["C_xi"]),
     )
     if enc.N > sim.t0:
         raise ValueError("the encoder's filter length N must not exceed the perturbation time t0")
     Q = np.asarray(s["Q"], dtype=float)
     if int(s["chunks"]) > int(s["builds"]):
         raise ValueError(f"wing.simulation.chunks ({s['chunks']}) exceeds builds ({s['builds']})")
+    if cfg["strain"] not in ("total", "bending"):
+        raise ValueError(f"wing.strain must be 'total' or 'bending', got {cfg['strain']!r}")
     return WingSetup(
-        plate_from(cfg["plate"], kin),
-        kin,
-        sim,
-        enc,
-        cfg["load_model"],
-        Q,
-        int(s["builds"]),
-        int(s["chunks"]),
+        plate=plate_from(cfg),
+        basis=basis_from(cfg["basis"], kin),
+        kinematics=kin,
+        simulation=sim,
+        encoder=enc,
+        strain=cfg["strain"],
+        Q=Q,
+        builds=int(s["builds"]),
+        chunks=int(s["chunks"]),
     )
 
 

@@ -33,7 +33,7 @@ __all__ = [
     "acceleration",
     "frame_rates",
     "load_scalars",
-    "reduced_load_scalars",
+    "trajectory_scalars",
 ]
 
 
@@ -80,19 +80,6 @@ def load_scalars(Om, dOm):
     )
 
 
-def reduced_load_scalars(phidot, omega, phiddot):
-    """Load scalars of the reduced model of the flapping-plate literature.
-
-    Flapping inertia ``p = rho h phi'' x``, a gyroscopic (Coriolis) transverse load
-    ``2 rho h phi' omega y`` proportional to the chord position, and centrifugal
-    softening ``rho h phi'^2 w``; no membrane stresses. Same layout as
-    :func:`load_scalars` (s1..s4 are zero).
-    """
-    phidot, omega, phiddot = np.broadcast_arrays(phidot, omega, phiddot)
-    z = np.zeros_like(phidot, dtype=float)
-    return np.stack([z, z, z, z, phidot**2, phiddot, 2.0 * phidot * omega], axis=-1)
-
-
 @dataclass(frozen=True)
 class Kinematics:
     """Nominal flapping and rotation (paper eq. for phi'; linear ramp over the 2nd beat).
@@ -129,11 +116,14 @@ class Kinematics:
                 f"need 0 <= ramp_start < ramp_end, got {self.ramp_start}, {self.ramp_end}"
             )
 
-    def _ramp(self, t):
+    def _ramp(self, t, left: bool = False):
         T = self.ramp_end - self.ramp_start
         r = np.clip((t - self.ramp_start) / T, 0.0, 1.0)
-        dr = np.where((t > self.ramp_start) & (t < self.ramp_end), 1.0 / T, 0.0)
-        return r, dr
+        if left:
+            inside = (t > self.ramp_start) & (t <= self.ramp_end)
+        else:
+            inside = (t >= self.ramp_start) & (t < self.ramp_end)
+        return r, np.where(inside, 1.0 / T, 0.0)
 
     def _steady(self, t):
         w1, w2 = 2 * np.pi * self.f1, 2 * np.pi * self.f2
@@ -142,9 +132,47 @@ class Kinematics:
         dv = -A * (w1**2 * np.sin(w1 * t) + q * w2**2 * np.sin(w2 * t))
         return v, dv
 
-    def rates(self, t):
-        """Nominal ``(phi', omega, phi'', omega')`` at times t (rad/s, rad/s^2)."""
+    def rates(self, t, left: bool = False):
+        """Nominal ``(phi', omega, phi'', omega')`` at times t (rad/s, rad/s^2).
+
+        The accelerations jump at the ends of the ramp; there they are the limits from the
+        right, or from the left with ``left=True`` (for the end of an integration step).
+        """
         t = np.asarray(t, dtype=float)
-        r, dr = self._ramp(t)
+        r, dr = self._ramp(t, left)
         v, dv = self._steady(t)
         return r * v, r * self.omega, dr * v + r * dv, dr * self.omega
+
+
+def trajectory_scalars(
+    kin: Kinematics, t: float, rigid: np.ndarray, rates: np.ndarray, left: bool = False
+):
+    """Load scalars of a batch of trajectories at time t.
+
+    Parameters
+    ----------
+    kin : Kinematics
+        The nominal motion.
+    t : float
+        Time (s).
+    rigid : (B, 3) ndarray
+        ``(dphidot, domega, phi)`` of each trajectory: deviations of the rates from the
+        nominal ones (rad/s) and the flapping angle (rad).
+    rates : (B, 2) ndarray
+        ``d(dphidot)/dt, d(domega)/dt`` (rad/s^2): the realised noise accelerations.
+    left : bool
+        Nominal accelerations as limits from the left (see :meth:`Kinematics.rates`).
+
+    Returns
+    -------
+    s : (B, 7) ndarray
+        :func:`load_scalars` of the realised motion.
+    phidot : (B,) ndarray
+        The realised flapping rate (rad/s).
+    """
+    pd_n, om_n, pdd_n, omd_n = kin.rates(t, left)
+    phidot = pd_n + rigid[:, 0]
+    Om, dOm = frame_rates(
+        rigid[:, 2], phidot, om_n + rigid[:, 1], pdd_n + rates[:, 0], omd_n + rates[:, 1]
+    )
+    return load_scalars(Om, dOm), phidot

@@ -7,25 +7,7 @@ import xarray as xr
 
 from ... import measures
 
-__all__ = ["maps_dataset", "merge_ensembles", "mirror_nodes", "tensor_grid", "xi_from_dataset"]
-
-
-def tensor_grid(x: np.ndarray, y: np.ndarray):
-    """Grid lines and indices of nodes on a tensor grid: ``(xs, ys, ix, iy)``.
-
-    ``xs``, ``ys`` are the sorted distinct coordinates; node ``n`` sits at
-    ``(xs[ix[n]], ys[iy[n]])``. Coordinates are compared to 1e-12 (m).
-    """
-    xr_, yr_ = np.round(x, 12), np.round(y, 12)
-    xs, ys = np.unique(xr_), np.unique(yr_)
-    return xs, ys, np.searchsorted(xs, xr_), np.searchsorted(ys, yr_)
-
-
-def mirror_nodes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Index of each node's mirror image about y = 0 (coordinates compared to 1e-12)."""
-    pts = list(zip(np.round(x, 12), np.round(y, 12), strict=True))
-    key = {p: i for i, p in enumerate(pts)}
-    return np.array([key[(a, -b)] for a, b in pts])
+__all__ = ["maps_dataset", "merge_ensembles", "xi_from_dataset"]
 
 
 def merge_ensembles(parts: list[xr.Dataset]) -> xr.Dataset:

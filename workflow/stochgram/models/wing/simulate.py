@@ -9,80 +9,84 @@ paper's states (rad/s; the deviations carry the perturbation and the integrated 
 ``phi`` the flapping angle (rad, integrated from phidot: it sets the direction of the body
 axis in the wing frame) and ``eta`` the modal coordinates.
 
-Modal equations (mass-normalised modes)::
+Modal equations (mass-normalised Ritz vectors, load scalars of :mod:`.kinematics`)::
 
     eta'' + c eta' + (Lambda + sum_i s_i(t) G_i - s5(t) I) eta = cx(t) fx + cy(t) fy
 
-with the load scalars of :mod:`.kinematics` (``load_model="full"``) or of the reduced
-literature model (``load_model="reduced"``).
+Output coordinates ``q = [eta, s1..s4]``: the top-surface spanwise strain at the nodes is
+``S eta + E s`` (bending plus the quasi-static membrane strain of the in-plane loads;
+``strain="bending"`` drops ``E s``). The load scalars at output time t_k are those of the
+realised motion at t_k, with the noise acceleration of the step that ends there.
 
 Discretisation of the noise (dphidot = u1 dt + dW1, domega = u2 dt + dW2, E dW dW^T = Q dt):
 over each output step ``[t_k, t_k + dt]`` the Wiener increment ``dW_k`` is drawn once and
 the rates change linearly, ``d(dphidot)/dt = dW_k / dt``; the plate is loaded by the
-realised angular acceleration ``phi'' = phi''_nom(t) + dW_k1 / dt`` (the velocity impulse
-of the increment spread over the step). The nominal parts are evaluated exactly at every
-RK4 stage; the whole state is integrated by RK4 with ``substeps`` steps per ``dt``. This is
-the Wong--Zakai (piecewise-linear noise) scheme; for additive noise on the rates it
-converges to the Ito solution.
+realised angular acceleration ``phi'' = phi''_nom(t) + dW_k1 / dt``. The whole state is
+integrated by RK4 with ``substeps`` steps per ``dt``: the Wong--Zakai (piecewise-linear
+noise) scheme, which for additive noise on the rates converges to the Ito solution.
 """
 
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass
 
 import numpy as np
 
 from ... import encoder
+from ...geometry import tensor_grid
+from ...gramian import gramian_from_differences
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
 from .config import EncoderParams, SimulationParams
-from .kinematics import Kinematics, frame_rates, load_scalars, reduced_load_scalars
-from .plate import WingModel
+from .kinematics import Kinematics, trajectory_scalars
+from .model import WingModel
 
 __all__ = [
+    "STATES",
+    "STRAINS",
+    "NominalRun",
+    "chord_mean",
     "ReducedWing",
     "gramian_ensemble",
     "node_gramians",
-    "nominal_c_xi",
+    "nominal_run",
+    "output_matrix",
     "perturbed_histories",
 ]
 
 STATES = ("phidot", "omega")
+STRAINS = ("total", "bending")
 log = logging.getLogger(__name__)
+
+
+def output_matrix(model: WingModel, strain: str = "total") -> np.ndarray:
+    """Map (nodes, m + 4) from output coordinates ``[eta, s1..s4]`` to the nodal strain."""
+    if strain not in STRAINS:
+        raise ValueError(f"strain must be one of {STRAINS}, got {strain!r}")
+    E = model.membrane_strain if strain == "total" else np.zeros_like(model.membrane_strain)
+    return np.hstack([model.strain_shapes, E])
 
 
 class ReducedWing:
     """Right-hand side and RK4 integrator of the modal wing model, batched over trajectories."""
 
-    def __init__(self, model: WingModel, kinematics: Kinematics, load_model: str = "full"):
-        if load_model not in ("full", "reduced"):
-            raise ValueError(f"load_model must be 'full' or 'reduced', got {load_model!r}")
-        self.model, self.kin, self.load_model = model, kinematics, load_model
-        m = model.modes
-        self.m = m
+    def __init__(self, model: WingModel, kinematics: Kinematics):
+        self.model, self.kin = model, kinematics
+        self.m = model.dim
         self.lam = model.omega0**2
         self.damp = model.damping
-        self.Gcat = np.concatenate(list(model.G), axis=1)  # (m, 4m)
+        self.Gcat = np.concatenate(list(model.geometric), axis=1)  # (m, 4m)
         self.fx, self.fy = model.fx, model.fy
 
     @property
     def size(self) -> int:
         return 3 + 2 * self.m
 
-    def scalars(self, t: float, z: np.ndarray, rates: np.ndarray) -> np.ndarray:
-        """Load scalars (B, 7) and the realised phidot (B,) at time t."""
-        pd_n, om_n, pdd_n, omd_n = self.kin.rates(t)
-        phidot = pd_n + z[:, 0]
-        omega = om_n + z[:, 1]
-        phidd = pdd_n + rates[:, 0]
-        if self.load_model == "full":
-            Om, dOm = frame_rates(z[:, 2], phidot, omega, phidd, omd_n + rates[:, 1])
-            return load_scalars(Om, dOm), phidot
-        return reduced_load_scalars(phidot, omega, phidd), phidot
-
-    def rhs(self, t: float, z: np.ndarray, rates: np.ndarray) -> np.ndarray:
-        """dz/dt for a batch ``z`` (B, 3 + 2m) with noise rates ``dW/dt`` (B, 2)."""
+    def rhs(self, t: float, z: np.ndarray, rates: np.ndarray, left: bool = False) -> np.ndarray:
+        """dz/dt for a batch ``z`` (B, 3 + 2m) with noise rates ``dW/dt`` (B, 2); ``left``
+        takes the nominal accelerations' limits from the left (see ``Kinematics.rates``)."""
         m = self.m
-        s, phidot = self.scalars(t, z, rates)
+        s, phidot = trajectory_scalars(self.kin, t, z[:, :3], rates, left)
         eta, etad = z[:, 3 : 3 + m], z[:, 3 + m :]
         geo = (eta @ self.Gcat).reshape(-1, 4, m)
         acc = (
@@ -95,30 +99,44 @@ class ReducedWing:
         )
         return np.concatenate([rates, phidot[:, None], etad, acc], axis=1)
 
-    def advance(self, z, t: float, dt: float, substeps: int, rates=None) -> np.ndarray:
+    def advance(self, z, t: float, dt: float, substeps: int, rates) -> np.ndarray:
         """Integrate the batch over one output step ``[t, t + dt]`` (RK4, ``substeps`` steps)."""
-        if rates is None:
-            rates = np.zeros((z.shape[0], 2))
         h = dt / substeps
         for s in range(substeps):
             ts = t + s * h
             k1 = self.rhs(ts, z, rates)
             k2 = self.rhs(ts + 0.5 * h, z + 0.5 * h * k1, rates)
             k3 = self.rhs(ts + 0.5 * h, z + 0.5 * h * k2, rates)
-            k4 = self.rhs(ts + h, z + h * k3, rates)
+            k4 = self.rhs(ts + h, z + h * k3, rates, left=True)  # the step's own end
             z = z + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
         if not np.all(np.isfinite(z)):
             raise FloatingPointError(f"wing state became non-finite at t = {t + dt:.6g} s")
         return z
 
-    def run(self, z, k_start: int, k_stop: int, sim: SimulationParams, noise=None):
-        """Step ``z`` from output index ``k_start`` to ``k_stop``; return (z, eta history).
+    def outputs(self, t: float, z: np.ndarray, rates: np.ndarray) -> np.ndarray:
+        """Output coordinates ``[eta, s1..s4]`` (B, m + 4) of a batch at time t (the load
+        scalars with the step that ended at t)."""
+        s, _ = trajectory_scalars(self.kin, t, z[:, :3], rates, left=True)
+        return np.concatenate([z[:, 3 : 3 + self.m], s[:, :4]], axis=1)
 
-        The history has shape (B, k_stop - k_start + 1, m), including the start sample.
-        ``noise`` is a callable returning increments dW (B, 2) per step, or None.
+    def run(self, z, k_start: int, k_stop: int, sim: SimulationParams, noise=None, rates=None):
+        """Step ``z`` from output index ``k_start`` to ``k_stop``.
+
+        ``noise`` is a callable returning increments dW (B, 2) per step, or None; ``rates``
+        the noise rates of the step that ended at ``k_start`` (zero if None).
+
+        Returns
+        -------
+        z : (B, size) ndarray
+            The state at ``k_stop``.
+        q : (B, k_stop - k_start + 1, m + 4) ndarray
+            Output coordinates at every output time, the start included.
+        rates : (B, 2) ndarray
+            The noise rates of the last step.
         """
-        hist = np.empty((z.shape[0], k_stop - k_start + 1, self.m))
-        hist[:, 0] = z[:, 3 : 3 + self.m]
+        rates = np.zeros((z.shape[0], 2)) if rates is None else rates
+        q = np.empty((z.shape[0], k_stop - k_start + 1, self.m + 4))
+        q[:, 0] = self.outputs(k_start * sim.dt, z, rates)
         for j, k in enumerate(range(k_start, k_stop)):
             if j and j % 50 == 0:
                 log.info(
@@ -128,14 +146,73 @@ class ReducedWing:
                     j,
                     k_stop - k_start,
                 )
-            rates = None if noise is None else noise() / sim.dt
+            rates = np.zeros((z.shape[0], 2)) if noise is None else noise() / sim.dt
             z = self.advance(z, k * sim.dt, sim.dt, sim.substeps, rates)
-            hist[:, j + 1] = z[:, 3 : 3 + self.m]
-        return z, hist
+            q[:, j + 1] = self.outputs((k + 1) * sim.dt, z, rates)
+        return z, q, rates
 
 
 def _taps(enc: EncoderParams, dt: float) -> np.ndarray:
     return encoder.sta_taps(dt, enc.a, enc.b, enc.omega_sta, enc.N)
+
+
+@dataclass
+class NominalRun:
+    """The noise-free, unperturbed run, shared by every build.
+
+    Attributes
+    ----------
+    z0 : (size,) ndarray
+        State at the perturbation time t0.
+    before : (J + 1, m + 4) ndarray
+        Output coordinates from ``t0 - N`` to ``t0`` (the encoder's filter history).
+    C_xi : float
+        Scale of the projected stimulus (strain s).
+    xi : (T, nodes) ndarray
+        Nominal projected stimulus over the Gramian window ``t0 .. t0 + t1``.
+    """
+
+    z0: np.ndarray
+    before: np.ndarray
+    C_xi: float
+    xi: np.ndarray
+
+
+def chord_mean(x: np.ndarray, y: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """Mean over the chord (trapezoidal rule in y) of nodal values (..., nodes) -> (..., nx)."""
+    xs, ys, ix, iy = tensor_grid(x, y)
+    grid = np.empty((*values.shape[:-1], ys.size, xs.size))
+    grid[..., iy, ix] = values
+    return np.trapezoid(grid, ys, axis=-2) / (ys[-1] - ys[0])
+
+
+def nominal_run(
+    wing: ReducedWing, sim: SimulationParams, enc: EncoderParams, strain: str = "total"
+) -> NominalRun:
+    """Run the nominal motion to ``t_end``.
+
+    ``C_xi`` defaults to the largest chord-mean of the nominal STA-filtered strain, over the
+    span and the times after the ramp. (The largest nodal value, at a corner of the clamped
+    root where the plate's strain is singular, grows without bound under mesh refinement;
+    its chord mean, an integral of that integrable singularity, converges.)
+    """
+    k0, k1, k_end = sim.index(sim.t0), sim.index(sim.t0 + sim.t1), sim.index(sim.t_end)
+    z0, qa, _ = wing.run(np.zeros((1, wing.size)), 0, k0, sim)
+    _, qb, _ = wing.run(z0, k0, k_end, sim)
+    q = np.concatenate([qa[0], qb[0, 1:]])
+    conv = (
+        encoder.project(q, _taps(enc, sim.dt), sim.dt, 1.0, axis=0)
+        @ output_matrix(wing.model, strain).T
+    )
+    if enc.C_xi is None:
+        k_ramp = int(np.ceil(wing.kin.ramp_end / sim.dt - 1e-9))
+        C_xi = float(chord_mean(wing.model.x, wing.model.y, conv[k_ramp:]).max())
+        if not C_xi > 0:
+            raise ValueError("the nominal filtered strain is never positive after the ramp")
+    else:
+        C_xi = float(enc.C_xi)
+    J = int(round(enc.N / sim.dt))
+    return NominalRun(z0[0], qa[0, k0 - J :], C_xi, conv[k0 : k1 + 1] / C_xi)
 
 
 def _perturb(z: np.ndarray, eps: float) -> np.ndarray:
@@ -151,21 +228,21 @@ def _perturb(z: np.ndarray, eps: float) -> np.ndarray:
 def perturbed_histories(
     wing: ReducedWing,
     sim: SimulationParams,
-    window_before: float,
+    nominal: NominalRun,
     *,
     Q=None,
     builds: int = 1,
     seed=0,
     first_build: int = 0,
 ) -> np.ndarray:
-    """Modal histories of the 4 perturbed simulations of each build.
+    """Output coordinates of the 4 perturbed simulations of each build.
 
     Parameters
     ----------
     wing : ReducedWing
     sim : SimulationParams
-    window_before : float
-        History kept before ``t0`` (s), e.g. the encoder's filter length N.
+    nominal : NominalRun
+        The shared state at t0 and the filter history before it.
     Q : (2, 2) array_like, optional
         Wiener covariance rate of the noise on (phidot, omega) ((rad/s)^2/s); None or 0
         for the deterministic case (one build).
@@ -175,67 +252,49 @@ def perturbed_histories(
 
     Returns
     -------
-    ndarray, shape (K, 4, T, m)
-        ``eta`` at ``t0 - window_before, ..., t0 + t1`` for sims (+phidot, -phidot,
-        +omega, -omega).
+    ndarray, shape (K, 4, J + T, m + 4)
+        ``q`` at ``t0 - N, ..., t0 + t1`` for sims (+phidot, -phidot, +omega, -omega); the
+        sample at t0 is the perturbed state's.
     """
     factor = diffusion_factor(Q, None, 2)
     K = builds if factor is not None else 1
     k0, k1 = sim.index(sim.t0), sim.index(sim.t0 + sim.t1)
-    kb = k0 - int(round(window_before / sim.dt))
-    if kb < 0:
-        raise ValueError("the history before t0 reaches before t = 0")
-    size = wing.size
-    noise = None
+    J = nominal.before.shape[0] - 1
+    noise, rates = None, None
     if factor is not None:
         ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
         src = NoiseSource(factor, (K, 4), noise_streams(ss, first_build + K)[first_build:])
         noise = lambda: src(sim.dt).reshape(K * 4, 2)  # noqa: E731
     if noise is None or sim.noise_start == "perturbation":
-        z, warm = wing.run(np.zeros((1, size)), 0, k0, sim)
-        z = np.broadcast_to(z, (K, 4, size))
-        before = np.broadcast_to(warm[:, kb:], (K * 4, k0 - kb + 1, wing.m))
+        z = np.broadcast_to(nominal.z0, (K, 4, wing.size))
+        before = np.broadcast_to(nominal.before, (K * 4, *nominal.before.shape))
     else:
-        z, warm = wing.run(np.zeros((K * 4, size)), 0, k0, sim, noise)
-        z = z.reshape(K, 4, size)
-        before = warm[:, kb:]
-    z = _perturb(z, sim.eps).reshape(K * 4, size)
-    _, after = wing.run(z, k0, k1, sim, noise)
-    hist = np.concatenate([before, after[:, 1:]], axis=1)
-    return hist.reshape(K, 4, hist.shape[1], wing.m)
-
-
-def nominal_c_xi(wing: ReducedWing, sim: SimulationParams, enc: EncoderParams) -> float:
-    """Default C_xi: the largest nominal STA-filtered strain over nodes and t >= ramp end."""
-    k_end = sim.index(sim.t_end)
-    _, hist = wing.run(np.zeros((1, wing.size)), 0, k_end, sim)
-    conv = (
-        encoder.project(hist[0], _taps(enc, sim.dt), sim.dt, 1.0, axis=0)
-        @ wing.model.strain_shapes.T
-    )
-    k_ramp = int(np.ceil(wing.kin.ramp_end / sim.dt - 1e-9))
-    value = float(conv[k_ramp:].max())
-    if not value > 0:
-        raise ValueError("the nominal filtered strain is never positive after the ramp")
-    return value
+        z, warm, rates = wing.run(np.zeros((K * 4, wing.size)), 0, k0, sim, noise)
+        z = z.reshape(K, 4, wing.size)
+        before = warm[:, k0 - J :]
+    z = _perturb(z, sim.eps).reshape(K * 4, wing.size)
+    _, after, _ = wing.run(z, k0, k1, sim, noise, rates)
+    hist = np.concatenate([before[:, :-1], after], axis=1)
+    return hist.reshape(K, 4, hist.shape[1], hist.shape[2])
 
 
 def node_gramians(P: np.ndarray, eps: float, dt: float) -> np.ndarray:
-    """Per-node 2 x 2 Gramians from outputs P (K, 4, T, nodes) of the 4 perturbed sims.
+    """Per-node 2 x 2 Gramians (K, nodes, 2, 2) from outputs P (K, 4, T, nodes).
 
     ``W_ij = dt / (4 eps^2) sum_k (P^{+i}_k - P^{-i}_k)(P^{+j}_k - P^{-j}_k)`` (rectangle rule
-    over all T samples). Returns shape (K, nodes, 2, 2).
+    over all T samples), one Gramian per node (output).
     """
     D = P[:, 0::2] - P[:, 1::2]  # (K, 2, T, nodes)
-    return np.einsum("bitn,bjtn->bnij", D, D) * (dt / (4.0 * eps**2))
+    return gramian_from_differences(D, np.full(D.shape[2], dt), eps, per_output=True)
 
 
 def gramian_ensemble(
     wing: ReducedWing,
     sim: SimulationParams,
     enc: EncoderParams,
-    C_xi: float,
+    nominal: NominalRun,
     *,
+    strain: str = "total",
     Q=None,
     builds: int = 1,
     seed=0,
@@ -250,12 +309,12 @@ def gramian_ensemble(
         ``t0 .. t0 + t1`` for the 4 perturbed simulations; ``W`` (K, nodes, 2, 2): the
         per-node stochastic empirical Gramians of ``P_fire``; ``time`` (T,) in s.
     """
-    hist = perturbed_histories(
-        wing, sim, enc.N, Q=Q, builds=builds, seed=seed, first_build=first_build
+    q = perturbed_histories(
+        wing, sim, nominal, Q=Q, builds=builds, seed=seed, first_build=first_build
     )
-    nb = int(round(enc.N / sim.dt))
-    conv = encoder.project(hist, _taps(enc, sim.dt), sim.dt, C_xi, axis=2)[:, :, nb:]
-    xi = conv @ wing.model.strain_shapes.T  # (K, 4, T, nodes)
+    J = nominal.before.shape[0] - 1
+    conv = encoder.project(q, _taps(enc, sim.dt), sim.dt, nominal.C_xi, axis=2)[:, :, J:]
+    xi = conv @ output_matrix(wing.model, strain).T  # (K, 4, T, nodes)
     P = encoder.p_fire(xi, enc.c, enc.d)
     time = sim.t0 + sim.dt * np.arange(xi.shape[2])
     return {"xi": xi, "W": node_gramians(P, sim.eps, sim.dt), "time": time}

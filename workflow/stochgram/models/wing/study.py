@@ -3,11 +3,14 @@
 Usage without Snakemake::
 
     setup = setup_from_config(config["wing"])
-    model = build_wing_model(setup.plate)
-    ens = ensemble_dataset(model, setup, builds=40, seed=1)
-    maps = maps_dataset(ens, ensemble_dataset(model, setup, builds=1, stochastic=False))
+    model = build_wing_model(setup.plate, setup.basis)
+    nominal = nominal_from_dataset(nominal_dataset(model, setup))
+    ens = ensemble_dataset(model, setup, nominal, builds=40, seed=1)
+    det = ensemble_dataset(model, setup, nominal, builds=1, stochastic=False)
+    maps = maps_dataset(ens, det)
 
-(``setup_from_config`` from :mod:`.config`, ``maps_dataset`` from :mod:`.maps`.)
+(``setup_from_config`` from :mod:`.config`, ``build_wing_model`` from :mod:`.model`,
+``maps_dataset`` from :mod:`.maps`.)
 """
 
 from __future__ import annotations
@@ -18,33 +21,68 @@ import numpy as np
 import xarray as xr
 
 from .config import SimulationParams, WingSetup, peak_centrifugal
-from .plate import WingModel
-from .simulate import STATES, ReducedWing, gramian_ensemble, nominal_c_xi
+from .model import WingModel
+from .simulate import STATES, NominalRun, ReducedWing, gramian_ensemble, nominal_run
 
-__all__ = ["ensemble_dataset", "prepare", "required_substeps"]
+__all__ = [
+    "ensemble_dataset",
+    "nominal_dataset",
+    "nominal_from_dataset",
+    "prepare",
+    "required_substeps",
+]
 
 
 def required_substeps(model: WingModel, sim: SimulationParams, peak: float) -> int:
     """RK4 steps per dt that keep ``omega_max h <= 2`` (stability limit 2.83) at peak tension."""
-    lam_g = max(0.0, float(np.linalg.eigvalsh(model.G[0]).max()))
+    lam_g = max(0.0, float(np.linalg.eigvalsh(model.geometric[0]).max()))
     omega_max = np.sqrt(float(np.max(model.omega0**2)) + peak * lam_g)
     return max(sim.substeps, int(np.ceil(omega_max * sim.dt / 2.0)))
 
 
-def prepare(model: WingModel, setup: WingSetup) -> tuple[ReducedWing, SimulationParams, float]:
-    """The simulator, the simulation parameters with stable substeps, and C_xi."""
+def prepare(model: WingModel, setup: WingSetup) -> tuple[ReducedWing, SimulationParams]:
+    """The simulator and the simulation parameters with stable substeps."""
     sim = replace(
         setup.simulation,
         substeps=required_substeps(model, setup.simulation, peak_centrifugal(setup.kinematics)),
     )
-    wing = ReducedWing(model, setup.kinematics, setup.load_model)
-    C_xi = setup.encoder.C_xi or nominal_c_xi(wing, sim, setup.encoder)
-    return wing, sim, C_xi
+    return ReducedWing(model, setup.kinematics), sim
+
+
+def nominal_dataset(model: WingModel, setup: WingSetup) -> xr.Dataset:
+    """The shared nominal run (``results/wing/nominal.nc``): state at t0, filter history,
+    C_xi and the nominal stimulus over the Gramian window."""
+    wing, sim = prepare(model, setup)
+    nom = nominal_run(wing, sim, setup.encoder, setup.strain)
+    time = sim.t0 + sim.dt * np.arange(nom.xi.shape[0])
+    return xr.Dataset(
+        {
+            "z0": (("state",), nom.z0, {"long_name": "state at the perturbation time t0"}),
+            "before": (
+                ("lag", "output"),
+                nom.before,
+                {"long_name": "output coordinates [eta, s1..s4] from t0 - N to t0"},
+            ),
+            "xi": (("time", "node"), nom.xi, {"long_name": "nominal projected stimulus"}),
+            "x": (("node",), model.x, {"units": "m"}),
+            "y": (("node",), model.y, {"units": "m"}),
+        },
+        coords={"time": ("time", time, {"units": "s"}), "node": np.arange(model.x.size)},
+        attrs={"C_xi": nom.C_xi, "strain": setup.strain, "substeps": sim.substeps},
+    )
+
+
+def nominal_from_dataset(ds: xr.Dataset) -> NominalRun:
+    """Inverse of :func:`nominal_dataset`."""
+    return NominalRun(
+        ds["z0"].values, ds["before"].values, float(ds.attrs["C_xi"]), ds["xi"].values
+    )
 
 
 def ensemble_dataset(
     model: WingModel,
     setup: WingSetup,
+    nominal: NominalRun,
     *,
     builds: int,
     seed=0,
@@ -58,12 +96,13 @@ def ensemble_dataset(
     the half-difference keeps its own relative precision, which the small differences
     caused by eps would lose if each xi were rounded to float32.
     """
-    wing, sim, C_xi = prepare(model, setup)
+    wing, sim = prepare(model, setup)
     out = gramian_ensemble(
         wing,
         sim,
         setup.encoder,
-        C_xi,
+        nominal,
+        strain=setup.strain,
         Q=setup.Q if stochastic else None,
         builds=builds,
         seed=seed,
@@ -112,12 +151,12 @@ def ensemble_dataset(
             "dt": sim.dt,
             "t0": sim.t0,
             "t1": sim.t1,
-            "C_xi": float(C_xi),
+            "C_xi": nominal.C_xi,
             "Q": repr(setup.Q.tolist()) if stochastic else "none",
             "stochastic": int(stochastic),
             "encoder_c": setup.encoder.c,
             "encoder_d": setup.encoder.d,
-            "load_model": setup.load_model,
+            "strain": setup.strain,
             "noise_start": sim.noise_start,
             "substeps": sim.substeps,
         }

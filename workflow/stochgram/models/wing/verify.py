@@ -9,24 +9,14 @@ import numpy as np
 import xarray as xr
 from scipy.stats import spearmanr
 
-from ... import measures
-from .config import WingSetup
-from .maps import mirror_nodes, tensor_grid
-from .plate import (
-    build_plate,
-    build_wing_model,
-    geometric_stiffness,
-    membrane_resultants,
-    natural_modes,
-)
-from .study import ensemble_dataset
+from ...geometry import mirror_nodes, tensor_grid
+from .fe import PlateParams, build_plate, geometric_stiffness, membrane_fields, natural_modes
 
 __all__ = [
     "REFERENCE_LAMBDA",
     "SOUTHWELL_K1",
     "claims",
     "frequencies",
-    "modal_convergence",
     "southwell",
 ]
 
@@ -43,9 +33,8 @@ def _lambda(plate, k=5):
     return omega * p.span**2 * np.sqrt(p.areal_density / p.flexural_rigidity)
 
 
-def frequencies(setup: WingSetup, refine: int = 2) -> dict:
+def frequencies(p: PlateParams, refine: int = 2) -> dict:
     """Nondimensional frequencies vs the reference, and their change on a ``refine``x mesh."""
-    p = setup.plate
     lam = _lambda(build_plate(p))
     fine = replace(
         p, elements_span=refine * p.elements_span, elements_chord=refine * p.elements_chord
@@ -64,7 +53,7 @@ def frequencies(setup: WingSetup, refine: int = 2) -> dict:
     }
 
 
-def southwell(setup: WingSetup) -> dict:
+def southwell(p: PlateParams) -> dict:
     """First-order frequency shift of mode 1 under a steady spin about the root chord axis.
 
     For Omega = Omega e_y the load scalars are s1 = s5 = Omega^2, the rest zero, so
@@ -72,44 +61,16 @@ def southwell(setup: WingSetup) -> dict:
     tension part is the Southwell coefficient K1, the -1 the centrifugal softening of a
     deflection normal to the spin axis.
     """
-    plate = build_plate(setup.plate)
+    plate = build_plate(p)
     _, X = natural_modes(plate, 1)
-    N1 = membrane_resultants(plate)["s1"]
-    KG1 = geometric_stiffness(plate, N1)[plate.free][:, plate.free]
+    N1 = membrane_fields(plate)[0]["s1"]
+    KG1 = plate.restrict(geometric_stiffness(plate, N1))
     k1 = float(X[:, 0] @ (KG1 @ X[:, 0]))
     return {
         "K1": k1,
         "reference": SOUTHWELL_K1,
         "rel_error": k1 / SOUTHWELL_K1 - 1,
         "net_shift_coefficient": k1 - 1.0,
-    }
-
-
-def _maps(model, setup, builds, seed):
-    st = ensemble_dataset(model, setup, builds=builds, seed=seed)["W"].values
-    det = ensemble_dataset(model, setup, builds=1, stochastic=False)["W"].values[0]
-    return {
-        "nu_mean": measures.unobservability_index(st).mean(axis=0),
-        "kappa_mean": measures.condition_number(st).mean(axis=0),
-        "nu_deterministic": measures.unobservability_index(det),
-        "kappa_deterministic": measures.condition_number(det),
-    }
-
-
-def modal_convergence(setup: WingSetup, builds: int, seed) -> dict:
-    """Median (over nodes) relative change of the maps from ``modes`` to ``2 modes`` vectors."""
-    out = {}
-    for k in (setup.plate.modes, 2 * setup.plate.modes):
-        s = replace(setup, plate=replace(setup.plate, modes=k))
-        model = build_wing_model(s.plate)
-        out[k] = (model.modes, _maps(model, s, builds, seed))
-    (m1, a), (m2, b) = out[setup.plate.modes], out[2 * setup.plate.modes]
-    return {
-        "modes_per_level": [setup.plate.modes, 2 * setup.plate.modes],
-        "ritz_vectors": [m1, m2],
-        "builds": builds,
-        "median_rel_change": {k: float(np.median(np.abs(a[k] / b[k] - 1))) for k in a},
-        "p90_rel_change": {k: float(np.percentile(np.abs(a[k] / b[k] - 1), 90)) for k in a},
     }
 
 
@@ -140,6 +101,8 @@ def claims(maps: xr.Dataset) -> dict:
     mirror = mirror_nodes(x, y)
     asym = {}
     for name in ("nu_mean", "kappa_mean", "nu_deterministic", "kappa_deterministic"):
+        if name not in maps:
+            continue
         v = np.log10(maps[name].values)
         asym[name] = float(np.linalg.norm(v - v[mirror]) / np.linalg.norm(v + v[mirror]))
     return {

@@ -1,0 +1,14 @@
+"""Rule wing_nominal: the shared nominal run (state at t0, C_xi) -> results/wing/nominal.nc."""
+
+from stochgram.io import read_netcdf, write_netcdf
+from stochgram.logs import job_logger
+from stochgram.models.wing.config import setup_from_config
+from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.study import nominal_dataset
+
+log = job_logger(snakemake.log[0])
+setup = setup_from_config(snakemake.params.wing)
+model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
+ds = nominal_dataset(model, setup)
+write_netcdf(ds, snakemake.output[0])
+log.info("C_xi = %.6g strain s, %d RK4 substeps per dt", ds.attrs["C_xi"], ds.attrs["substeps"])

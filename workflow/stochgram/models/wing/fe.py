@@ -1,0 +1,342 @@
+"""Finite-element plate of the wing: mesh, assembly, membrane prestress, loads, strain output.
+
+Discretisation: scikit-fem's conforming (C1) Bogner--Fox--Schmit element ``ElementQuadBFS``
+on a tensor mesh of rectangles over x in [-L, 0] (span, root at x = 0), y in [-c/2, c/2]
+(chord). The spanwise lines are ``elements_span`` uniform elements whose root element is
+bisected ``root_refinement`` times towards the root (element sizes h/2^R, h/2^R, h/2^(R-1),
+..., h/2, h, h, ...), so the graded mesh keeps every node of the uniform one. The root
+edge is clamped (w = w_x = w_y = w_xy = 0).
+
+Bending stiffness ``D int (1 - nu) w_,ij v_,ij + nu lap(w) lap(v)``, ``D = E h^3 / (12 (1 -
+nu^2))``; mass ``rho h int w v``; Rayleigh damping ``C = alpha M + beta K``.
+
+The in-plane inertial loads (see :mod:`.kinematics`) load a quasi-static plane-stress
+membrane problem (vector ``ElementQuad2`` on the same mesh and quadrature, root clamped),
+one solve per load field s1..s4. Its stress resultants ``N`` give the geometric stiffness
+``int N_ij w_,i v_,j``, and its spanwise strain ``u_x,x`` the membrane part of the output.
+
+Strain output (top surface, z = +h/2): ``eps_xx = eps_xx^m - (h/2) w_,xx``, evaluated at
+the mesh nodes as the average over the elements that meet there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+from skfem import (
+    Basis,
+    BilinearForm,
+    ElementQuad2,
+    ElementQuadBFS,
+    ElementVector,
+    LinearForm,
+    MeshQuad,
+    asm,
+)
+from skfem.helpers import dd, ddot, eye, grad, sym_grad, trace
+
+from ...geometry import mirror_nodes
+
+__all__ = [
+    "LOADS",
+    "MEMBRANE_FIELDS",
+    "Plate",
+    "PlateParams",
+    "bending_strain_operator",
+    "build_plate",
+    "geometric_stiffness",
+    "membrane_fields",
+    "mirror_dofs",
+    "natural_modes",
+    "span_coordinates",
+    "transverse_loads",
+]
+
+#: The in-plane load fields, in the order of the load scalars s1..s4 (kinematics.load_scalars).
+LOADS = ("s1", "s2", "s3", "s4")
+#: Reference corners of a quadrilateral, in the order of the mesh's element nodes ``t``.
+_CORNERS = np.array([[0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 1.0, 1.0]])
+
+
+@dataclass(frozen=True)
+class PlateParams:
+    """Plate geometry, material and mesh (SI units).
+
+    Attributes
+    ----------
+    span : float
+        L (m), along -x from the root.
+    chord : float
+        c (m), y in [-c/2, c/2].
+    thickness : float
+        h (m).
+    youngs_modulus : float
+        E (Pa).
+    poisson : float
+        Poisson's ratio (-).
+    density : float
+        rho (kg/m^3).
+    alpha : float
+        Rayleigh mass-proportional damping (1/s).
+    beta : float
+        Rayleigh stiffness-proportional damping (s).
+    elements_span, elements_chord : int
+        Uniform elements along the span and the chord.
+    root_refinement : int
+        Times the root element is bisected towards the root (0: uniform mesh).
+    intorder : int
+        Quadrature order (exact for the bicubic products up to degree 6; 8 by default).
+    """
+
+    span: float
+    chord: float
+    thickness: float
+    youngs_modulus: float
+    poisson: float
+    density: float
+    alpha: float
+    beta: float
+    elements_span: int
+    elements_chord: int
+    root_refinement: int = 0
+    intorder: int = 8
+
+    def __post_init__(self):
+        for name in ("span", "chord", "thickness", "youngs_modulus", "density"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"plate parameter {name} must be > 0, got {getattr(self, name)}")
+        if not -1.0 < self.poisson < 0.5:
+            raise ValueError(f"Poisson's ratio must be in (-1, 0.5), got {self.poisson}")
+        if self.alpha < 0 or self.beta < 0:
+            raise ValueError("Rayleigh damping coefficients must be >= 0")
+        if min(self.elements_span, self.elements_chord) < 1 or self.root_refinement < 0:
+            raise ValueError("need elements_span, elements_chord >= 1 and root_refinement >= 0")
+
+    @property
+    def flexural_rigidity(self) -> float:
+        """D = E h^3 / (12 (1 - nu^2)) (N m)."""
+        return self.youngs_modulus * self.thickness**3 / (12 * (1 - self.poisson**2))
+
+    @property
+    def areal_density(self) -> float:
+        """rho h (kg/m^2)."""
+        return self.density * self.thickness
+
+
+def span_coordinates(span: float, elements: int, root_refinement: int = 0) -> np.ndarray:
+    """Spanwise node lines (m, increasing, root at 0): uniform, root element bisected R times."""
+    xs = np.linspace(-span, 0.0, elements + 1)
+    h = span / elements
+    graded = -h * 0.5 ** np.arange(1, root_refinement + 1)
+    return np.unique(np.concatenate([xs, graded]))
+
+
+@dataclass
+class Plate:
+    """Assembled FE matrices of the unstressed plate (all DOFs) and the free DOFs."""
+
+    params: PlateParams
+    mesh: MeshQuad
+    basis: Basis
+    K: sp.csr_matrix
+    M: sp.csr_matrix
+    free: np.ndarray
+
+    def restrict(self, A):
+        """The free-DOF block of a matrix (or the free entries of a vector)."""
+        if sp.issparse(A):
+            return A[self.free][:, self.free].tocsr()
+        return np.asarray(A)[self.free]
+
+
+def build_plate(p: PlateParams) -> Plate:
+    """Assemble bending stiffness and mass of the clamped plate."""
+    mesh = MeshQuad.init_tensor(
+        span_coordinates(p.span, p.elements_span, p.root_refinement),
+        np.linspace(-p.chord / 2, p.chord / 2, p.elements_chord + 1),
+    )
+    basis = Basis(mesh, ElementQuadBFS(), intorder=p.intorder)
+    D, nu, rh = p.flexural_rigidity, p.poisson, p.areal_density
+
+    @BilinearForm
+    def bending(u, v, w):
+        return D * ((1 - nu) * ddot(dd(u), dd(v)) + nu * trace(dd(u)) * trace(dd(v)))
+
+    @BilinearForm
+    def mass(u, v, w):
+        return rh * u * v
+
+    K, M = asm(bending, basis), asm(mass, basis)
+    root = basis.get_dofs(lambda x: np.isclose(x[0], 0.0)).all()
+    return Plate(p, mesh, basis, K.tocsr(), M.tocsr(), basis.complement_dofs(root))
+
+
+def natural_modes(plate: Plate, k: int, extra=None, solve=None):
+    """Lowest ``k`` circular frequencies (rad/s) and mass-normalised modes (free DOFs).
+
+    ``extra`` is an optional sparse matrix added to the stiffness (e.g. a stressed state);
+    ``solve`` an optional solver of the stiffness (a factorisation to reuse).
+    """
+    Kf, Mf = plate.restrict(plate.K), plate.restrict(plate.M)
+    if extra is not None:
+        Kf = Kf + extra
+    # a fixed start vector: ARPACK's default one is random, which makes the modes (and all
+    # results) differ in the last digits from run to run
+    v0 = np.cos(np.arange(Kf.shape[0]) * 0.7) + 1.0
+    opinv = None if solve is None else sla.LinearOperator(Kf.shape, matvec=solve, dtype=float)
+    lam, X = sla.eigsh(Kf.tocsc(), k=k, M=Mf, sigma=0.0, which="LM", v0=v0, OPinv=opinv)
+    order = np.argsort(lam)
+    lam, X = lam[order], X[:, order]
+    X /= np.sqrt(np.einsum("ij,ij->j", X, Mf @ X))
+    # fix the sign of each mode: its largest entry is positive
+    X *= np.sign(X[np.argmax(np.abs(X), axis=0), np.arange(X.shape[1])])
+    return np.sqrt(np.clip(lam, 0.0, None)), X
+
+
+def _corner_average(plate: Plate, values: np.ndarray) -> np.ndarray:
+    """Average element-corner values (elements, 4[, ...]) at the mesh nodes."""
+    t = plate.mesh.t  # (4, elements): corner k of element e is node t[k, e]
+    counts = np.bincount(t.ravel(), minlength=plate.mesh.p.shape[1])
+    out = np.zeros((plate.mesh.p.shape[1], *values.shape[2:]))
+    np.add.at(out, t.T.ravel(), values.reshape(-1, *values.shape[2:]))
+    return out / counts.reshape(-1, *([1] * (values.ndim - 2)))
+
+
+def bending_strain_operator(plate: Plate) -> sp.csr_matrix:
+    """Sparse map (nodes, all DOFs) from w to the top-surface bending strain ``-(h/2) w_,xx``.
+
+    Element values at the corners are averaged at each node.
+    """
+    cb = Basis(plate.mesh, ElementQuadBFS(), quadrature=(_CORNERS, np.full(4, 0.25)))
+    t = plate.mesh.t
+    counts = np.bincount(t.ravel(), minlength=plate.mesh.p.shape[1])
+    h = plate.params.thickness
+    rows, cols, vals = [], [], []
+    for i, phi in enumerate(cb.basis):
+        wxx = phi[0].hess[0, 0]  # (elements, 4)
+        rows.append(t.T)
+        cols.append(np.broadcast_to(cb.element_dofs[i][:, None], wxx.shape))
+        vals.append(-0.5 * h * wxx / counts[t.T])
+    shape = (plate.mesh.p.shape[1], plate.basis.N)
+    A = sp.coo_matrix(
+        (
+            np.concatenate([v.ravel() for v in vals]),
+            (np.concatenate([r.ravel() for r in rows]), np.concatenate([c.ravel() for c in cols])),
+        ),
+        shape=shape,
+    )
+    return A.tocsr()
+
+
+#: In-plane body-force fields per unit load scalar (per unit rho h): s1 (x, 0), s2 (0, y),
+#: s3 (-y, 0), s4 (0, -x); see :mod:`.kinematics`.
+MEMBRANE_FIELDS = {
+    "s1": lambda x: (x[0], 0 * x[0]),
+    "s2": lambda x: (0 * x[0], x[1]),
+    "s3": lambda x: (-x[1], 0 * x[0]),
+    "s4": lambda x: (0 * x[0], -x[0]),
+}
+
+
+def membrane_fields(plate: Plate, fields: dict | None = None):
+    """Quasi-static plane-stress membrane solutions, one per in-plane load field.
+
+    Parameters
+    ----------
+    plate : Plate
+    fields : dict, optional
+        ``{name: b}`` with ``b(x) -> (bx, by)`` the body force per unit ``rho h`` at points
+        x (2, ...); the four fields of :data:`MEMBRANE_FIELDS` by default.
+
+    Returns
+    -------
+    resultants : dict
+        ``{name: N}``: stress resultants N (N/m per unit load scalar) of shape
+        (2, 2, elements, points) at the plate's quadrature points.
+    strain : (nodes, len(fields)) ndarray
+        Spanwise membrane strain ``u_x,x`` at the nodes per unit load scalar (s^2/rad^2 for
+        the default fields).
+    """
+    fields = MEMBRANE_FIELDS if fields is None else fields
+    p = plate.params
+    E, nu, h, rh = p.youngs_modulus, p.poisson, p.thickness, p.areal_density
+    element = ElementVector(ElementQuad2())
+    mb = Basis(plate.mesh, element, quadrature=plate.basis.quadrature)
+    mc = Basis(plate.mesh, element, quadrature=(_CORNERS, np.full(4, 0.25)))
+    A = E * h / (1 - nu**2)
+
+    def resultant(eps):
+        return A * ((1 - nu) * eps + nu * eye(trace(eps), 2))
+
+    @BilinearForm
+    def membrane(u, v, w):
+        return ddot(resultant(sym_grad(u)), sym_grad(v))
+
+    Km = asm(membrane, mb)
+    root = mb.get_dofs(lambda x: np.isclose(x[0], 0.0)).all()
+    free = mb.complement_dofs(root)
+    lu = sla.splu(Km[free][:, free].tocsc())
+    resultants, strain = {}, []
+    for name, field in fields.items():
+
+        @LinearForm
+        def load(v, w, field=field):
+            bx, by = field(w.x)
+            return rh * (bx * v[0] + by * v[1])
+
+        f = asm(load, mb)
+        u = np.zeros(mb.N)
+        u[free] = lu.solve(f[free])
+        resultants[name] = resultant(sym_grad(mb.interpolate(u)))
+        strain.append(_corner_average(plate, np.asarray(mc.interpolate(u).grad[0][0])))
+    return resultants, np.column_stack(strain)
+
+
+def geometric_stiffness(plate: Plate, N: np.ndarray) -> sp.csr_matrix:
+    """``K_G = int N_ij w_,i v_,j`` (all DOFs) for resultants N at the quadrature points."""
+
+    @BilinearForm
+    def geo(u, v, w):
+        Ngu = np.einsum("ij...,j...->i...", w.N, grad(u))
+        return np.einsum("i...,i...->...", Ngu, grad(v))
+
+    return asm(geo, plate.basis, N=N).tocsr()
+
+
+def transverse_loads(plate: Plate) -> tuple[np.ndarray, np.ndarray]:
+    """Load vectors ``int rho h x v`` and ``int rho h y v`` (all DOFs, per unit cx, cy)."""
+    rh = plate.params.areal_density
+
+    @LinearForm
+    def fx(v, w):
+        return rh * w.x[0] * v
+
+    @LinearForm
+    def fy(v, w):
+        return rh * w.x[1] * v
+
+    return asm(fx, plate.basis), asm(fy, plate.basis)
+
+
+def mirror_dofs(plate: Plate) -> tuple[np.ndarray, np.ndarray]:
+    """Reflection y -> -y on the free DOFs: ``(R v)[i] = sign[i] * v[perm[i]]``.
+
+    BFS DOFs per node are (w, w_x, w_y, w_xy); the reflection maps a node to its mirror
+    image and flips the sign of the y-derivatives.
+    """
+    mesh, nd = plate.mesh, plate.basis.nodal_dofs  # nd: (4, nodes)
+    mir = mirror_nodes(mesh.p[0], mesh.p[1])
+    full_perm = np.empty(plate.basis.N, dtype=int)
+    full_sign = np.empty(plate.basis.N)
+    for row, sg in zip(range(4), (1.0, 1.0, -1.0, -1.0), strict=True):
+        full_perm[nd[row]] = nd[row, mir]
+        full_sign[nd[row]] = sg
+    where = -np.ones(plate.basis.N, dtype=int)
+    where[plate.free] = np.arange(plate.free.size)
+    perm = where[full_perm[plate.free]]
+    if np.any(perm < 0):
+        raise ValueError("the constrained DOFs are not symmetric about y = 0")
+    return perm, full_sign[plate.free]

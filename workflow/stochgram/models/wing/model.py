@@ -1,0 +1,179 @@
+"""The reduced wing model: its container, NetCDF form and construction from the FE plate."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import asdict, dataclass, fields
+
+import numpy as np
+import xarray as xr
+
+from .fe import (
+    LOADS,
+    PlateParams,
+    bending_strain_operator,
+    build_plate,
+    geometric_stiffness,
+    membrane_fields,
+    natural_modes,
+    transverse_loads,
+)
+from .reduction import BasisParams, reduction_basis
+
+__all__ = ["WingModel", "build_wing_model"]
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class WingModel:
+    """Everything needed to simulate and observe the reduced (Ritz) wing model.
+
+    Attributes
+    ----------
+    plate : PlateParams
+    basis : BasisParams
+    omega0 : (m,) ndarray
+        Ritz circular frequencies of the basis (rad/s): the reduced stiffness is
+        ``diag(omega0^2)`` (mass-normalised vectors).
+    x, y : (nodes,) ndarray
+        Node coordinates (m).
+    strain_shapes : (nodes, m) ndarray
+        Top-surface bending strain ``-(h/2) w_,xx`` per unit modal coordinate.
+    membrane_strain : (nodes, 4) ndarray
+        Spanwise membrane strain per unit load scalar s1..s4 (s^2/rad^2).
+    geometric : (4, m, m) ndarray
+        Modal geometric stiffness per unit load scalar s1..s4 (1/s^2 per (rad/s)^2).
+    fx, fy : (m,) ndarray
+        Modal transverse loads per unit cx, cy.
+    damping : (m,) ndarray
+        Modal damping ``alpha + beta omega0^2`` (1/s).
+    natural_omega : (k,) ndarray
+        The lowest natural circular frequencies of the unstressed plate (rad/s).
+    """
+
+    plate: PlateParams
+    basis: BasisParams
+    omega0: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    strain_shapes: np.ndarray
+    membrane_strain: np.ndarray
+    geometric: np.ndarray
+    fx: np.ndarray
+    fy: np.ndarray
+    damping: np.ndarray
+    natural_omega: np.ndarray
+
+    @property
+    def dim(self) -> int:
+        """Number of Ritz vectors (the reduced dimension m)."""
+        return self.omega0.size
+
+    def to_dataset(self) -> xr.Dataset:
+        """The model as an xarray Dataset (for ``results/wing/model.nc``)."""
+        ds = xr.Dataset(
+            {
+                "omega0": (
+                    ("mode",),
+                    self.omega0,
+                    {"units": "rad/s", "long_name": "Ritz circular frequencies of the basis"},
+                ),
+                "x": (("node",), self.x, {"units": "m", "long_name": "spanwise coordinate"}),
+                "y": (("node",), self.y, {"units": "m", "long_name": "chordwise coordinate"}),
+                "strain_shapes": (
+                    ("node", "mode"),
+                    self.strain_shapes,
+                    {
+                        "units": "1/(m sqrt(kg))",
+                        "long_name": "top-surface bending strain per modal coordinate",
+                    },
+                ),
+                "membrane_strain": (
+                    ("node", "load"),
+                    self.membrane_strain,
+                    {"units": "s^2/rad^2", "long_name": "membrane strain per load scalar"},
+                ),
+                "geometric": (
+                    ("load", "mode", "mode_2"),
+                    self.geometric,
+                    {"long_name": "modal geometric stiffness per unit load scalar"},
+                ),
+                "fx": (("mode",), self.fx, {"long_name": "modal load per unit cx"}),
+                "fy": (("mode",), self.fy, {"long_name": "modal load per unit cy"}),
+                "damping": (("mode",), self.damping, {"units": "1/s"}),
+                "natural_frequency": (
+                    ("natural_mode",),
+                    self.natural_omega / (2 * np.pi),
+                    {"units": "Hz", "long_name": "natural frequencies of the unstressed plate"},
+                ),
+            },
+            coords={
+                "mode": np.arange(self.dim),
+                "node": np.arange(self.x.size),
+                "load": list(LOADS),
+            },
+        )
+        ds.attrs.update({f"plate_{k}": v for k, v in asdict(self.plate).items()})
+        ds.attrs.update({f"basis_{k}": v for k, v in asdict(self.basis).items()})
+        return ds
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset) -> WingModel:
+        """Inverse of :meth:`to_dataset`."""
+
+        def params(kind, prefix):
+            kw = {}
+            for f in fields(kind):
+                v = ds.attrs[f"{prefix}{f.name}"]
+                if f.name == "tension_levels":
+                    kw[f.name] = tuple(float(a) for a in np.atleast_1d(v))
+                elif f.type in ("int", int):
+                    kw[f.name] = int(v)
+                elif f.type in ("bool", bool):
+                    kw[f.name] = bool(v)
+                else:
+                    kw[f.name] = float(v)
+            return kind(**kw)
+
+        return cls(
+            plate=params(PlateParams, "plate_"),
+            basis=params(BasisParams, "basis_"),
+            omega0=ds["omega0"].values,
+            x=ds["x"].values,
+            y=ds["y"].values,
+            strain_shapes=ds["strain_shapes"].values,
+            membrane_strain=ds["membrane_strain"].values,
+            geometric=ds["geometric"].values,
+            fx=ds["fx"].values,
+            fy=ds["fy"].values,
+            damping=ds["damping"].values,
+            natural_omega=2 * np.pi * ds["natural_frequency"].values,
+        )
+
+
+def build_wing_model(plate: PlateParams, basis: BasisParams, report_modes: int = 10) -> WingModel:
+    """Assemble the plate, solve the membrane problems and reduce onto the Ritz basis."""
+    fe = build_plate(plate)
+    resultants, membrane_strain = membrane_fields(fe)
+    KG = [fe.restrict(geometric_stiffness(fe, N)) for N in resultants.values()]
+    Fx, Fy = (fe.restrict(f) for f in transverse_loads(fe))
+    natural, _ = natural_modes(fe, report_modes)
+    V = reduction_basis(fe, basis, KG, Fx, Fy)
+    Kr = V.T @ (fe.restrict(fe.K) @ V)
+    omega = np.sqrt(np.clip(np.diag(Kr), 0.0, None))
+    G = np.stack([V.T @ (A @ V) for A in KG])
+    S = bending_strain_operator(fe)[:, fe.free] @ V
+    return WingModel(
+        plate=plate,
+        basis=basis,
+        omega0=omega,
+        x=fe.mesh.p[0].copy(),
+        y=fe.mesh.p[1].copy(),
+        strain_shapes=S,
+        membrane_strain=membrane_strain,
+        geometric=0.5 * (G + G.transpose(0, 2, 1)),
+        fx=V.T @ Fx,
+        fy=V.T @ Fy,
+        damping=plate.alpha + plate.beta * omega**2,
+        natural_omega=natural,
+    )
