@@ -39,9 +39,9 @@ wing:
     alpha: 500.0            # Rayleigh mass damping α [1/s]
     beta: 0.0               # Rayleigh stiffness damping β [s]
   mesh: graded              # the mesh of every result: a name from `meshes`
-  meshes:                   # uniform elements along span and chord [-]; root_refinement: bisections of the root element towards the root [-]
-    paper: {elements_span: 50, elements_chord: 25, root_refinement: 0}    # the paper's 25 x 50 mesh (1 mm elements)
-    graded: {elements_span: 50, elements_chord: 25, root_refinement: 4}   # root elements 62.5 µm, 62.5 µm, 125 µm, ..., 1 mm (README: mesh convergence)
+  meshes:                   # elements_span, elements_chord: uniform elements [-]; root_zone: root-side elements halved along the span [-]; root_refinement: further bisections of the root element [-]
+    paper: {elements_span: 50, elements_chord: 25, root_refinement: 0, root_zone: 0, edge_zone: 0}   # the paper's 25 x 50 mesh (1 mm elements)
+    graded: {elements_span: 50, elements_chord: 25, root_refinement: 3, root_zone: 5, edge_zone: 2}  # 0.5 mm elements in the 5 mm at the root (down to 62.5 µm at it) and the 2 mm at each free edge (README: mesh convergence)
   basis:                    # Ritz reduction basis (README: reduction basis, full-order check)
     modes_per_level: 160    # stressed modes per tension level [-]
     tension_fractions: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0]  # levels σ, as fractions of the peak nominal φ̇² [-]
@@ -90,6 +90,7 @@ placement:
   d_allowed: 1.0e-3         # smallest sensor spacing [m]
   penalty: 1.0e+5           # σ, cost of a layout that violates d_allowed [-]
   layout_r: 12              # r of the layout figure (paper Fig. 5 bottom) [-]
+  test_builds: 100          # held-out wing builds (own seed) that score every layout and nothing else [-]
   pso:
     runs: 3                 # independent PSO runs per case [-]
     particles: 40           # swarm size [-]

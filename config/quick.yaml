@@ -30,7 +30,7 @@ wing:
     beta: 0.0
   mesh: small
   meshes:
-    small: {elements_span: 20, elements_chord: 10, root_refinement: 0}
+    small: {elements_span: 20, elements_chord: 10, root_refinement: 0, root_zone: 0, edge_zone: 0}
   basis:
     modes_per_level: 10
     tension_fractions: [0.0, 0.1, 1.0]
@@ -78,6 +78,7 @@ placement:
   d_allowed: 1.0e-3
   penalty: 1.0e+5
   layout_r: 3
+  test_builds: 3
   pso:
     runs: 2
     particles: 8

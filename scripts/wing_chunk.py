@@ -1,4 +1,4 @@
-"""Rule wing_chunk: stochastic Gramian builds [first, first + count) of the wing ensemble."""
+"""Rule wing_chunk: stochastic Gramian builds [first, first + count) of a wing ensemble."""
 
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
@@ -9,11 +9,15 @@ from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])
 setup = setup_from_config(snakemake.params.wing)
+spec = snakemake.params.ensemble  # label (the seed's), builds, chunks
 model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
 nominal = nominal_from_dataset(read_netcdf(snakemake.input.nominal))
-first, count = chunk_range(setup.builds, setup.chunks, int(snakemake.wildcards.c))
-log.info("wing chunk %s: builds %d..%d", snakemake.wildcards.c, first, first + count - 1)
-seed = job_seed(snakemake.params.seed, "wing")
+first, count = chunk_range(spec["builds"], spec["chunks"], int(snakemake.wildcards.c))
+log.info(
+    "%s chunk %s: builds %d..%d", spec["label"], snakemake.wildcards.c, first, first + count - 1
+)
+seed = job_seed(snakemake.params.seed, spec["label"])
 ds = ensemble_dataset(model, setup, nominal, builds=count, first_build=first, seed=seed)
+ds.attrs["seed_label"] = spec["label"]
 write_netcdf(ds, snakemake.output[0])
 log.info("wrote %s", snakemake.output[0])

@@ -35,8 +35,12 @@ CFG = {
     ),
     "mesh": "graded",
     "meshes": {
-        "paper": dict(elements_span=50, elements_chord=25, root_refinement=0),
-        "graded": dict(elements_span=50, elements_chord=25, root_refinement=4),
+        "paper": dict(
+            elements_span=50, elements_chord=25, root_refinement=0, root_zone=0, edge_zone=0
+        ),
+        "graded": dict(
+            elements_span=50, elements_chord=25, root_refinement=3, root_zone=5, edge_zone=2
+        ),
     },
     "basis": dict(
         modes_per_level=40,
@@ -73,7 +77,11 @@ CFG = {
 def small_cfg(**kin):
     """A 20 x 10 mesh with a small basis (seconds to build)."""
     cfg = {k: dict(v) if isinstance(v, dict) else v for k, v in CFG.items()}
-    cfg["meshes"] = {"small": dict(elements_span=20, elements_chord=10, root_refinement=0)}
+    cfg["meshes"] = {
+        "small": dict(
+            elements_span=20, elements_chord=10, root_refinement=0, root_zone=0, edge_zone=0
+        )
+    }
     cfg["mesh"] = "small"
     cfg["basis"] = dict(cfg["basis"], modes_per_level=10, tension_fractions=[0.0, 0.1, 1.0])
     cfg["kinematics"] = dict(cfg["kinematics"], **kin)
@@ -106,10 +114,11 @@ def test_southwell_coefficient_of_mode_1(mesh):
 
 
 def test_graded_mesh_keeps_the_uniform_nodes():
-    xs = span_coordinates(0.05, 50, 4)
+    xs = span_coordinates(0.05, 50, 3, 5)
     uniform = np.linspace(-0.05, 0, 51)
     assert np.all(np.min(np.abs(xs[:, None] - uniform[None]), axis=0) < 1e-15)
-    np.testing.assert_allclose(np.diff(xs)[-5:], [5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 6.25e-5])
+    sizes = np.diff(xs) * 1e3  # mm, from the tip to the root
+    np.testing.assert_allclose(sizes[-14:], [1.0] + [0.5] * 9 + [0.25, 0.125, 0.0625, 0.0625])
 
 
 def test_membrane_strain_under_a_uniform_spanwise_load_matches_the_bar_solution():
@@ -161,10 +170,10 @@ def test_strain_is_symmetric_without_rotation_and_antisymmetric_part_is_linear_i
 
 
 def short_window_cfg():
-    """The small mesh with a basis that resolves it, and a short window early in the run."""
+    """The small mesh with a basis that resolves it, and the window moved early in the run."""
     cfg = small_cfg()
     cfg["basis"] = dict(cfg["basis"], modes_per_level=120, krylov_order=1)
-    cfg["simulation"] = dict(cfg["simulation"], t0=0.1, t1=0.01, t_end=0.11)
+    cfg["simulation"] = dict(cfg["simulation"], t0=0.1, t1=0.04, t_end=0.14)
     return cfg
 
 
@@ -172,26 +181,23 @@ def test_reduced_model_matches_the_full_order_model_on_a_short_window():
     """Reduced (RK4 on the Ritz basis) against full order (BDF2 on every DOF), same noise.
 
     On this 20 x 10 mesh a basis of about a third of the 880 DOFs reproduces the full
-    model. Tolerances: the stimulus to 1e-3 (its scale is 1); the Gramians to 3 % at the
-    median and 5 % at the 95th percentile of the root region (|x| < 5 mm, where the
-    observability is). Over the whole wing the 95th percentile is not a useful check here:
-    it falls on the two spanwise lines at the free tip, where the strain vanishes, the
-    Gramians are 50 times smaller than at the median node and the full order's own time
-    error dominates (measured: 65 % at the 95th percentile between 8 and 16 steps per dt,
-    0.5 % in the root region)."""
+    model. Tolerances: the issue's targets for the workflow's mesh, 2 % at the median and
+    10 % at the 95th percentile of the per-node Gramian differences, and 5e-3 for the
+    stimulus (scale 1). The reference's own time error at 8 BDF2 steps per dt, measured
+    against 16 on this case, is 0.5 % at the median and 3 % at the 95th percentile."""
     s = setup_from_config(short_window_cfg())
     model = build_wing_model(s.plate, s.basis)
     nom = nominal_from_dataset(nominal_dataset(model, s))
     seed = np.random.SeedSequence(3)
     ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
     det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
-    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=16)
+    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=8)
     W = np.concatenate([det["W"].values, ens["W"].values])
     report = compare_full_order(full, W, nom.xi, model.x)
-    assert report["stimulus_max_abs_diff"] < 1e-3, report
-    assert report["gramian_rel_diff_median"] < 0.03, report
-    assert report["deterministic"]["gramian_rel_diff_median"] < 0.03, report
-    assert report["root_region"]["gramian_rel_diff_p95"] < 0.05, report
+    assert report["stimulus_max_abs_diff"] < 5e-3, report
+    for part in (report, report["deterministic"]):
+        assert part["gramian_rel_diff_median"] < 0.02, report
+        assert part["gramian_rel_diff_p95"] < 0.10, report
     # the full order differs from a poor reduced basis: the check can fail
     s_poor = replace(s, basis=replace(s.basis, modes_per_level=10, krylov_order=0))
     poor = build_wing_model(s_poor.plate, s_poor.basis)

@@ -81,6 +81,7 @@ def wing_outputs():
         "results/wing/model.nc",
         "results/wing/nominal.nc",
         "results/wing/ensemble.nc",
+        "results/wing/ensemble_test.nc",
         "results/wing/deterministic.nc",
         "results/wing/maps.nc",
         "results/wing/verification.json",
@@ -89,11 +90,13 @@ def wing_outputs():
     ]
 
 
-def placement_cases(r=None):
-    """Case files of the sweep (all sensor counts, or those in ``r``), every w_nu."""
+def placement_cases(r=None, stage=None):
+    """Case files of the sweep (all sensor counts, or those in ``r``), every w_nu: the
+    scored ones, or with ``stage="train"`` the optimiser's (which never saw the test builds)."""
     p = config["placement"]
+    folder = "results/placement/" + ("" if stage is None else f"{stage}/")
     return expand(
-        "results/placement/r{r}_w{w}.json",
+        folder + "r{r}_w{w}.json",
         r=p["sensors"] if r is None else r,
         w=[qlabel(w) for w in p["w_nu"]],
     )

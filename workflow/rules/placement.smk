@@ -16,7 +16,7 @@ rule placement_case:
         ensemble="results/wing/ensemble.nc",
         lib=lib("placement_case.py"),
     output:
-        "results/placement/r{r}_w{w}.json",
+        "results/placement/train/r{r}_w{w}.json",
     log:
         "results/logs/placement/r{r}_w{w}.log",
     benchmark:
@@ -26,6 +26,22 @@ rule placement_case:
         seed=config["seed"],
     script:
         "../../scripts/placement_case.py"
+
+
+rule placement_score:
+    input:
+        cases=placement_cases(stage="train"),
+        ensemble="results/wing/ensemble.nc",
+        ensemble_test="results/wing/ensemble_test.nc",
+        lib=lib("placement_score.py"),
+    output:
+        placement_cases(),
+    log:
+        "results/logs/placement/score.log",
+    benchmark:
+        "results/benchmarks/placement/score.tsv"
+    script:
+        "../../scripts/placement_score.py"
 
 
 rule placement_summary:
@@ -51,6 +67,7 @@ rule placement_summary:
 rule placement_certificate:
     input:
         ensemble="results/wing/ensemble.nc",
+        ensemble_test="results/wing/ensemble_test.nc",
         cases=lambda wc: placement_cases(r=[int(wc.r)]),
         lib=lib("placement_certificate.py"),
     output:

@@ -15,7 +15,22 @@ WING_MODEL = canonical(
     }
 )
 WING_RUN = canonical({k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")})
-WING_CHUNKS = list(range(WING["simulation"]["chunks"]))
+# The training ensemble of the maps and the placement, and the held-out test ensemble that
+# only scores layouts: same code, own seed label, chunks of the same size.
+_PER_CHUNK = -(-WING["simulation"]["builds"] // WING["simulation"]["chunks"])
+_TEST = config["placement"]["test_builds"]
+WING_ENSEMBLES = {
+    "ensemble": {
+        "label": "wing",
+        "builds": WING["simulation"]["builds"],
+        "chunks": WING["simulation"]["chunks"],
+    },
+    "ensemble_test": {"label": "wing-test", "builds": _TEST, "chunks": -(-_TEST // _PER_CHUNK)},
+}
+
+
+wildcard_constraints:
+    ensemble="ensemble|ensemble_test",
 
 
 rule wing_model:
@@ -55,14 +70,15 @@ rule wing_chunk:
         nominal="results/wing/nominal.nc",
         lib=lib("wing_chunk.py"),
     output:
-        "results/wing/chunks/chunk{c}.nc",
+        "results/wing/chunks/{ensemble}_{c}.nc",
     log:
-        "results/logs/wing/chunk{c}.log",
+        "results/logs/wing/{ensemble}_{c}.log",
     benchmark:
-        "results/benchmarks/wing/chunk{c}.tsv"
+        "results/benchmarks/wing/{ensemble}_{c}.tsv"
     params:
         wing=WING_RUN,
         seed=config["seed"],
+        ensemble=lambda wc: WING_ENSEMBLES[wc.ensemble],
     script:
         "../../scripts/wing_chunk.py"
 
@@ -86,12 +102,18 @@ rule wing_deterministic:
 
 rule wing_merge:
     input:
-        chunks=expand("results/wing/chunks/chunk{c}.nc", c=WING_CHUNKS),
+        chunks=lambda wc: expand(
+            "results/wing/chunks/{ensemble}_{c}.nc",
+            ensemble=wc.ensemble,
+            c=range(WING_ENSEMBLES[wc.ensemble]["chunks"]),
+        ),
         lib=lib("wing_merge.py"),
     output:
-        "results/wing/ensemble.nc",
+        "results/wing/{ensemble}.nc",
     log:
-        "results/logs/wing/merge.log",
+        "results/logs/wing/merge_{ensemble}.log",
+    benchmark:
+        "results/benchmarks/wing/merge_{ensemble}.tsv"
     script:
         "../../scripts/wing_merge.py"
 

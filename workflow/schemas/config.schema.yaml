@@ -79,11 +79,13 @@ properties:
         additionalProperties:
           type: object
           additionalProperties: false
-          required: [elements_span, elements_chord, root_refinement]
+          required: [elements_span, elements_chord, root_refinement, root_zone, edge_zone]
           properties:
             elements_span: {type: integer, minimum: 1}
             elements_chord: {type: integer, minimum: 1}
             root_refinement: {type: integer, minimum: 0}
+            root_zone: {type: integer, minimum: 0}
+            edge_zone: {type: integer, minimum: 0}
       basis:
         type: object
         additionalProperties: false
@@ -162,7 +164,7 @@ properties:
   placement:
     type: object
     additionalProperties: false
-    required: [sensors, w_nu, d_allowed, penalty, layout_r, pso, refine, baselines]
+    required: [sensors, w_nu, d_allowed, penalty, layout_r, test_builds, pso, refine, baselines]
     properties:
       sensors:
         type: array
@@ -177,6 +179,7 @@ properties:
       d_allowed: {type: number, exclusiveMinimum: 0, description: "[m]"}
       penalty: {type: number, exclusiveMinimum: 0}
       layout_r: {type: integer, minimum: 1}
+      test_builds: {type: integer, minimum: 2, description: "held-out builds scoring the layouts"}
       pso:
         type: object
         additionalProperties: false

@@ -112,46 +112,68 @@ def grid_image(x, y, v):
 def placement_cost(
     summary: pd.DataFrame, methods=("pso_ipm", "grid", "greedy", "pysensors_qr", "random")
 ):
-    """The paper's Fig. 5 top: cost vs number of sensors, with a 4th-degree polynomial fit.
+    """The paper's Fig. 5 top: cost vs number of sensors, on the held-out test builds.
 
-    One panel per w_nu (their scales differ by orders of magnitude); the fit is of
-    ``log10`` of the ``pso_ipm`` costs (they span decades, where a polynomial in J itself
-    overshoots to negative values).
+    Filled markers with 2-standard-error bars: the test cost; hollow markers: the same
+    layouts' cost on the training builds (in-sample). One panel per w_nu (their scales
+    differ by orders of magnitude); the 4th-degree polynomial is fitted to ``log10`` of the
+    ``pso_ipm`` test costs (they span decades, where a polynomial in J overshoots).
     """
     weights = sorted(summary["w_nu"].unique())
     fig, axes = plt.subplots(
-        1, len(weights), figsize=(7.0, 2.8), constrained_layout=True, squeeze=False
+        1, len(weights), figsize=(7.0, 3.0), constrained_layout=True, squeeze=False
     )
     styles = {
         "pso_ipm": ("k", "o", "PSO + interior point"),
         "grid": ("tab:blue", "s", "grid"),
         "greedy": ("tab:orange", "^", "greedy"),
-        "pysensors_qr": ("tab:green", "v", "PySensors QR"),
+        "pysensors_qr": ("tab:green", "v", "PySensors GQR"),
         "random": ("tab:gray", "x", "best random"),
     }
     for ax, w in zip(axes[0], weights, strict=True):
         g = summary[summary.w_nu == w]
-        for m in methods:
+        for k, m in enumerate(methods):
             s = g[g.method == m].sort_values("r")
             color, marker, label = styles[m]
-            ax.plot(s.r, s.cost, marker=marker, ls="none", color=color, ms=4, label=label)
+            shift = (k - len(methods) / 2) * 0.08
+            ax.errorbar(
+                s.r + shift,
+                s.cost_test,
+                yerr=2 * s.cost_test_se,
+                fmt=marker,
+                color=color,
+                ms=4,
+                lw=0.8,
+                label=f"{label} (test)",
+            )
+            ax.plot(
+                s.r + shift,
+                s.cost_train,
+                marker=marker,
+                ls="none",
+                mfc="none",
+                color=color,
+                ms=4,
+                alpha=0.6,
+            )
         ours = g[g.method == "pso_ipm"].sort_values("r")
         if len(ours) > 4:
-            coef = np.polyfit(ours.r, np.log10(ours.cost), 4)
+            coef = np.polyfit(ours.r, np.log10(ours.cost_test), 4)
             rr = np.linspace(ours.r.min(), ours.r.max(), 200)
             ax.plot(
                 rr,
                 10 ** np.polyval(coef, rr),
                 color="k",
                 lw=1,
-                label=r"4th-degree fit of $\log_{10}\bar J$",
+                label=r"4th-degree fit of $\log_{10}\bar J$ (test)",
             )
+        ax.plot([], [], "o", mfc="none", color="0.4", label="training builds (in-sample)")
         ax.set_yscale("log")
         ax.set_xlabel("number of sensors r")
         ax.set_ylabel(r"$\bar J = \overline{\kappa + w_\nu \nu}$")
         ax.set_title(rf"$w_\nu = {w:g}$")
         ax.grid(alpha=0.3)
-    axes[0][-1].legend(frameon=False, fontsize=7)
+    axes[0][-1].legend(frameon=False, fontsize=6)
     return fig
 
 
@@ -175,7 +197,8 @@ def placement_layouts(maps, cases: list[dict]):
             mew=1.5,
             ms=7,
             color=["r", "w", "m", "c"][k % 4],
-            label=rf"$w_\nu = {c['w_nu']:g}$ (r = {c['r']}, $\bar J$ = {c['cost']:.4g})",
+            label=rf"$w_\nu = {c['w_nu']:g}$ (r = {c['r']}, test $\bar J$ = "
+            rf"{c['scores']['pso_ipm']['cost_test']:.4g})",
         )
     ax.set_aspect("equal")
     ax.set_xlabel("spanwise x (cm; root at 0)")
@@ -186,7 +209,9 @@ def placement_layouts(maps, cases: list[dict]):
 
 
 def placement_gap(certs: pd.DataFrame, methods=None):
-    """Relative gap to the relaxation bound vs r, one panel per objective (symlog axis)."""
+    """Relative gap to the relaxation bound vs r, one panel per objective (symlog axis):
+    the test ensemble (solid; its own bound and the designs' test costs) and the training
+    ensemble (dashed)."""
     objectives = [o for o in ("nu", "det_root", "log_det", "kappa") if o in set(certs.objective)]
     titles = {
         "nu": r"mean $\nu$",
@@ -211,9 +236,18 @@ def placement_gap(certs: pd.DataFrame, methods=None):
     for ax, obj in zip(axes.ravel(), objectives, strict=False):
         g = certs[certs.objective == obj]
         for k, m in enumerate(methods):  # one colour per method in every panel
-            s = g[g.method == m].sort_values("r")
-            if len(s):
-                ax.plot(s.r, 100 * s.gap, marker=".", lw=1, label=m, color=f"C{k}")
+            for ens, ls in (("test", "-"), ("train", "--")):
+                s = g[(g.method == m) & (g.ensemble == ens)].sort_values("r")
+                if len(s):
+                    ax.plot(
+                        s.r,
+                        100 * s.gap,
+                        marker=".",
+                        lw=1,
+                        ls=ls,
+                        color=f"C{k}",
+                        label=m if ens == "test" else None,
+                    )
         ax.axhline(0, color="0.5", lw=0.8)
         ax.set_yscale("symlog", linthresh=1.0)
         ax.set_title(titles[obj])
@@ -222,7 +256,12 @@ def placement_gap(certs: pd.DataFrame, methods=None):
     for ax in axes[-1]:
         ax.set_xlabel("number of sensors r")
     axes[0][0].legend(frameon=False, fontsize=6)
-    fig.suptitle("Certified optimality gaps (bound: convex relaxation of the node design)")
+    axes[0][0].plot([], [], "k--", lw=1, label="training builds")
+    fig.suptitle(
+        "Certified optimality gaps (bound: convex relaxation of the node design); "
+        "solid: test builds",
+        fontsize=8,
+    )
     return fig
 
 

@@ -11,7 +11,7 @@ The discrete form restricts sensors to nodes: ``W_i(gamma) = sum_k gamma_k W_{k,
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import xarray as xr
@@ -97,6 +97,10 @@ class PlacementProblem:
             float(a["dt"]),
             **kw,
         )
+
+    def with_weight(self, w_nu: float) -> PlacementProblem:
+        """The same problem (sharing its arrays) with another weight of nu."""
+        return replace(self, w_nu=float(w_nu))
 
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:

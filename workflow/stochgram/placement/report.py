@@ -6,31 +6,55 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-__all__ = ["claims", "summary_frame"]
+from .score import paired_difference
+
+__all__ = ["claims", "summary_frame", "versus_baselines"]
 
 METHODS = ("pso_ipm", "pso", "random", "greedy", "grid", "pysensors_qr")
+BASELINES = ("random", "greedy", "grid", "pysensors_qr")
 
 
 def summary_frame(cases: list[dict]) -> pd.DataFrame:
-    """Tidy ``method, w_nu, r, cost, runtime_s`` (runtime of the whole case job)."""
+    """Tidy ``method, w_nu, r, cost_train, cost_test, cost_test_se, runtime_s`` of scored
+    cases (runtime of the whole case job)."""
     rows = []
     for c in cases:
-        costs = {
-            "pso_ipm": c["cost"],
-            "pso": c["pso_cost"],
-            **{k: v["cost"] for k, v in c["baselines"].items()},
-        }
         for m in METHODS:
+            s = c["scores"][m]
             rows.append(
                 {
                     "method": m,
                     "w_nu": c["w_nu"],
                     "r": c["r"],
-                    "cost": costs[m],
+                    "cost_train": s["cost_train"],
+                    "cost_test": s["cost_test"],
+                    "cost_test_se": s["cost_test_se"],
                     "runtime_s": c["runtime_s"],
                 }
             )
     return pd.DataFrame(rows).sort_values(["w_nu", "method", "r"]).reset_index(drop=True)
+
+
+def versus_baselines(cases: list[dict], z: float = 2.0) -> dict:
+    """PSO + IPM against every baseline on the test builds, per weight and r.
+
+    For each baseline: the paired mean difference of the test costs (ours - baseline), its
+    standard error, and whether ours is within ``z`` standard errors of it or better
+    (``difference <= z se``).
+    """
+    out: dict = {}
+    for c in sorted(cases, key=lambda c: (c["w_nu"], c["r"])):
+        ours = c["scores"]["pso_ipm"]["build_costs_test"]
+        per = {}
+        for m in BASELINES:
+            d, se = paired_difference(ours, c["scores"][m]["build_costs_test"])
+            per[m] = {"difference": d, "se": se, "within": bool(d <= z * se)}
+        out.setdefault(f"{c['w_nu']:g}", {})[str(c["r"])] = per
+    summary = {}
+    for w, by_r in out.items():
+        fails = [(r, m) for r, per in by_r.items() for m, v in per.items() if not v["within"]]
+        summary[w] = {"all_within": not fails, "not_within": [f"r={r} {m}" for r, m in fails]}
+    return {"z": z, "per_case": out, "summary": summary}
 
 
 def _edges(pos: np.ndarray, lb, ub, tol: float) -> dict[str, bool]:
@@ -51,6 +75,8 @@ def claims(
 ) -> dict:
     """The paper's claims on Fig. 5, as numbers.
 
+    All costs are the held-out test costs.
+
     - costs converge with r: relative cost decrease from r-1 to r over the last five r;
     - with w_nu > 0 at ``layout_r`` at least one sensor lies on each edge (within
       ``edge_tol``);
@@ -62,19 +88,15 @@ def claims(
     lb, ub = np.array([x.min(), y.min()]), np.array([x.max(), y.max()])
     energy = maps["energy_mean"].values
     high = energy >= np.quantile(energy, energy_quantile)
-    out: dict = {"convergence": {}, "layouts": {}, "pso_ipm_vs_baselines": {}}
+    out: dict = {"convergence": {}, "layouts": {}, "cost": "test (held-out builds)"}
     for w, g in df.groupby("w_nu"):
-        ours = g[g.method == "pso_ipm"].set_index("r")["cost"].sort_index()
+        ours = g[g.method == "pso_ipm"].set_index("r")["cost_test"].sort_index()
         rel = (-(ours.diff() / ours.shift(1))).dropna()
         out["convergence"][f"{w:g}"] = {
             "last5_relative_decrease": rel.tail(5).round(6).tolist(),
             "cost_at_r": ours.round(6).to_dict(),
         }
-        worst = {}
-        for m in ("random", "greedy", "grid", "pysensors_qr"):
-            b = g[g.method == m].set_index("r")["cost"].reindex(ours.index)
-            worst[m] = float(((ours - b) / b).max())  # > 0: ours worse somewhere
-        out["pso_ipm_vs_baselines"][f"{w:g}"] = {"max_relative_excess": worst}
+    out["pso_ipm_vs_baselines"] = versus_baselines(cases)
     for c in cases:
         if c["r"] != layout_r:
             continue

@@ -2,10 +2,10 @@
 
 Discretisation: scikit-fem's conforming (C1) Bogner--Fox--Schmit element ``ElementQuadBFS``
 on a tensor mesh of rectangles over x in [-L, 0] (span, root at x = 0), y in [-c/2, c/2]
-(chord). The spanwise lines are ``elements_span`` uniform elements whose root element is
-bisected ``root_refinement`` times towards the root (element sizes h/2^R, h/2^R, h/2^(R-1),
-..., h/2, h, h, ...), so the graded mesh keeps every node of the uniform one. The root
-edge is clamped (w = w_x = w_y = w_xy = 0).
+(chord). The spanwise lines are ``elements_span`` uniform elements; the ``root_zone``
+elements next to the root are halved and the root element is then bisected
+``root_refinement`` times towards the root (see :func:`span_coordinates`), so the graded
+mesh keeps every node of the uniform one. The root edge is clamped (w = w_x = w_y = w_xy = 0).
 
 Bending stiffness ``D int (1 - nu) w_,ij v_,ij + nu lap(w) lap(v)``, ``D = E h^3 / (12 (1 -
 nu^2))``; mass ``rho h int w v``; Rayleigh damping ``C = alpha M + beta K``.
@@ -47,6 +47,7 @@ __all__ = [
     "PlateParams",
     "bending_strain_operator",
     "build_plate",
+    "chord_coordinates",
     "geometric_stiffness",
     "membrane_fields",
     "mirror_dofs",
@@ -87,6 +88,12 @@ class PlateParams:
         Uniform elements along the span and the chord.
     root_refinement : int
         Times the root element is bisected towards the root (0: uniform mesh).
+    root_zone : int
+        Uniform elements next to the root that are halved along the span.
+    edge_zone : int
+        Uniform elements at each chordwise (free) edge that are halved along the chord;
+        with ``root_zone`` they refine the clamped-free corners, where the strain is
+        singular.
     intorder : int
         Quadrature order (exact for the bicubic products up to degree 6; 8 by default).
     """
@@ -102,6 +109,8 @@ class PlateParams:
     elements_span: int
     elements_chord: int
     root_refinement: int = 0
+    root_zone: int = 0
+    edge_zone: int = 0
     intorder: int = 8
 
     def __post_init__(self):
@@ -114,6 +123,10 @@ class PlateParams:
             raise ValueError("Rayleigh damping coefficients must be >= 0")
         if min(self.elements_span, self.elements_chord) < 1 or self.root_refinement < 0:
             raise ValueError("need elements_span, elements_chord >= 1 and root_refinement >= 0")
+        if not 0 <= self.root_zone <= self.elements_span:
+            raise ValueError(f"root_zone must be in 0..elements_span, got {self.root_zone}")
+        if not 0 <= 2 * self.edge_zone <= self.elements_chord:
+            raise ValueError(f"edge_zone must be in 0..elements_chord/2, got {self.edge_zone}")
 
     @property
     def flexural_rigidity(self) -> float:
@@ -126,12 +139,30 @@ class PlateParams:
         return self.density * self.thickness
 
 
-def span_coordinates(span: float, elements: int, root_refinement: int = 0) -> np.ndarray:
-    """Spanwise node lines (m, increasing, root at 0): uniform, root element bisected R times."""
+def span_coordinates(
+    span: float, elements: int, root_refinement: int = 0, root_zone: int = 0
+) -> np.ndarray:
+    """Spanwise node lines (m, increasing, root at 0).
+
+    ``elements`` uniform elements of size h; the ``root_zone`` elements next to the root are
+    halved, and then the root element (of size h, or h/2 in a zone) is bisected
+    ``root_refinement`` times towards the root. Every node of the uniform mesh is kept.
+    """
     xs = np.linspace(-span, 0.0, elements + 1)
     h = span / elements
-    graded = -h * 0.5 ** np.arange(1, root_refinement + 1)
-    return np.unique(np.concatenate([xs, graded]))
+    zone = xs[elements - root_zone : elements] + h / 2 if root_zone else np.array([])
+    root = h / 2 if root_zone else h
+    graded = -root * 0.5 ** np.arange(1, root_refinement + 1)
+    return np.unique(np.concatenate([xs, zone, graded]))
+
+
+def chord_coordinates(chord: float, elements: int, edge_zone: int = 0) -> np.ndarray:
+    """Chordwise node lines (m, increasing, symmetric about 0): ``elements`` uniform
+    elements, the ``edge_zone`` elements at each free edge halved."""
+    ys = np.linspace(-chord / 2, chord / 2, elements + 1)
+    h = chord / elements
+    lower = ys[:edge_zone] + h / 2
+    return np.unique(np.round(np.concatenate([ys, lower, -lower]), 15))
 
 
 @dataclass
@@ -155,8 +186,8 @@ class Plate:
 def build_plate(p: PlateParams) -> Plate:
     """Assemble bending stiffness and mass of the clamped plate."""
     mesh = MeshQuad.init_tensor(
-        span_coordinates(p.span, p.elements_span, p.root_refinement),
-        np.linspace(-p.chord / 2, p.chord / 2, p.elements_chord + 1),
+        span_coordinates(p.span, p.elements_span, p.root_refinement, p.root_zone),
+        chord_coordinates(p.chord, p.elements_chord, p.edge_zone),
     )
     basis = Basis(mesh, ElementQuadBFS(), intorder=p.intorder)
     D, nu, rh = p.flexural_rigidity, p.poisson, p.areal_density
