@@ -21,14 +21,27 @@ with the horizon.
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
 
+from .noise import noise_floor
 from .simulate import Dynamics, diffusion_factor, iterate, noise_streams
 
-__all__ = ["empirical_gramian", "gramian_from_differences", "perturbed_initial_states"]
+__all__ = [
+    "NOISE",
+    "Perturbations",
+    "empirical_gramian",
+    "gramian_from_differences",
+    "output_differences",
+    "perturbations",
+    "perturbed_initial_states",
+]
+
+#: Noise treatments of a stochastic build.
+NOISE = ("independent", "common")
 
 Output = Callable[[np.ndarray], np.ndarray]
 
@@ -121,6 +134,159 @@ def _quadrature_weights(t: np.ndarray, quadrature: str) -> np.ndarray:
     return w
 
 
+@dataclass
+class Perturbations:
+    """The validated setup of the 2m perturbed simulations of an ensemble.
+
+    Attributes
+    ----------
+    x0 : (n,) ndarray
+        Nominal initial state.
+    idx : list of int
+        Indices of the m states of interest.
+    names : list of str
+        Their names.
+    eps : (m,) ndarray
+        Perturbation sizes.
+    t : (N + 1,) ndarray
+        Output grid.
+    weights : (N + 1,) ndarray
+        Quadrature weights of the output samples.
+    builds : int
+        Builds requested; ``K`` of them are simulated (1 when deterministic).
+    stochastic : bool
+        Whether there is process noise.
+    """
+
+    x0: np.ndarray
+    idx: list
+    names: list
+    eps: np.ndarray
+    t: np.ndarray
+    weights: np.ndarray
+    builds: int
+    stochastic: bool
+
+    @property
+    def K(self) -> int:
+        return self.builds if self.stochastic else 1
+
+
+def perturbations(
+    x0, t, eps, *, states=None, state_names=None, G=None, Q=None, builds=1, quadrature="rectangle"
+) -> Perturbations:
+    """Validate the inputs of :func:`output_differences` (see there) before any work."""
+    x0 = np.asarray(x0, dtype=float)
+    if x0.ndim != 1:
+        raise ValueError(f"x0 must be a 1-D state vector (n,), got shape {x0.shape}")
+    n = x0.size
+    if state_names is not None and len(state_names) != n:
+        raise ValueError(f"state_names has {len(state_names)} names for a state of size {n}")
+    idx = _state_indices(states, n, state_names)
+    m = len(idx)
+    eps = np.broadcast_to(np.asarray(eps, dtype=float), (m,)).copy()
+    if not np.all(np.isfinite(eps)) or np.any(eps <= 0):
+        raise ValueError(f"eps must be > 0 for every state of interest, got {eps.tolist()}")
+    builds = int(builds)
+    if builds < 1:
+        raise ValueError(f"builds must be >= 1, got {builds}")
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 1:
+        raise ValueError(f"t must be a 1-D array of output times, got shape {t.shape}")
+    names = [state_names[i] if state_names is not None else f"x{i}" for i in idx]
+    return Perturbations(
+        x0,
+        idx,
+        names,
+        eps,
+        t,
+        _quadrature_weights(t, quadrature),
+        builds,
+        diffusion_factor(Q, G, n) is not None,
+    )
+
+
+def output_differences(
+    f: Dynamics,
+    h: Output,
+    plan: Perturbations,
+    *,
+    u=None,
+    G=None,
+    Q=None,
+    seed=0,
+    method: str = "euler",
+    substeps: int = 1,
+    first_build: int = 0,
+    block: int = 256,
+    noise: str = "independent",
+) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """Simulate the 2m perturbed trajectories of each build; yield their output differences.
+
+    Yields ``(k, D)`` for consecutive blocks of output samples: the sample indices ``k``
+    (count,) and ``D`` (K, m, count, p) with ``D[b, i] = y^{+i} - y^{-i}`` of build b.
+    Memory is bounded by the block, not by the horizon. Arguments as in
+    :func:`empirical_gramian`; build b draws its noise from child ``first_build + b`` of
+    ``SeedSequence(seed)``.
+    """
+    if noise not in NOISE:
+        raise ValueError(f"noise must be one of {NOISE}, got {noise!r}")
+    K, m, n, t = plan.K, len(plan.idx), plan.x0.size, plan.t
+    X0 = np.broadcast_to(perturbed_initial_states(plan.x0, plan.idx, plan.eps), (K, 2 * m, n))
+    X0 = X0.copy()
+    y0 = np.asarray(h(X0))
+    if y0.ndim < 3 or y0.shape[:2] != (K, 2 * m):
+        raise ValueError(
+            f"h(x) must map states of shape (..., n) to outputs (..., p); for x of shape "
+            f"{X0.shape} it returned shape {y0.shape}"
+        )
+    rngs = None
+    if plan.stochastic:
+        ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+        rngs = noise_streams(ss, first_build + K)[first_build:]
+    block = max(1, min(int(block), t.size))
+    xbuf = np.empty((block, K, 2 * m, n))  # states of one block of output samples
+
+    def differences(count: int, k_last: int):
+        ks = np.arange(k_last - count + 1, k_last + 1)
+        y = np.asarray(h(xbuf[:count]))  # (count, K, 2m, p)
+        if y.shape != (count, *y0.shape):
+            raise ValueError(
+                f"h(x) returned shape {y.shape} for states of shape "
+                f"{xbuf[:count].shape}; expected {(count, *y0.shape)}"
+            )
+        D = (y[:, :, 0::2] - y[:, :, 1::2]).transpose(1, 2, 0, 3)  # (K, m, count, p)
+        if not np.all(np.isfinite(D)):
+            b, j = np.argwhere(~np.all(np.isfinite(D), axis=(1, 3)))[0]
+            raise FloatingPointError(
+                f"state or output is non-finite in build {first_build + int(b)} at output "
+                f"step {int(ks[j])} (t = {t[ks[j]]:.6g})"
+            )
+        return ks, D
+
+    fill = 0
+    for k, _, x in iterate(
+        f,
+        X0,
+        t,
+        u=u,
+        G=G,
+        Q=Q,
+        rngs=rngs,
+        substeps=substeps,
+        method=method,
+        check_finite=False,
+        common_noise=noise == "common",
+    ):
+        xbuf[fill] = x
+        fill += 1
+        if fill == block:
+            yield differences(fill, k)
+            fill = 0
+    if fill:
+        yield differences(fill, t.size - 1)
+
+
 def empirical_gramian(
     f: Dynamics,
     h: Output,
@@ -140,6 +306,8 @@ def empirical_gramian(
     quadrature: str = "rectangle",
     first_build: int = 0,
     block: int = 256,
+    noise: str = "independent",
+    per_output: bool = False,
 ) -> xr.DataArray:
     """Empirical observability Gramian, deterministic or as a stochastic ensemble.
 
@@ -180,13 +348,25 @@ def empirical_gramian(
         Index of the first build's noise stream (to split an ensemble into chunks).
     block : int
         Output samples accumulated per batched matrix product.
+    noise : {"independent", "common"}
+        ``"independent"`` (the paper's 2n-simulation method): each of the 2m simulations of
+        a build has its own noise path, so part of W is the energy of the difference of two
+        independent noise responses (the noise floor, :func:`stochgram.noise.noise_floor`).
+        ``"common"``: the 2m simulations of a build share one path (common random numbers):
+        W is the Gramian of the sensitivity along that noisy trajectory.
+    per_output : bool
+        One Gramian per output: dims ``(build, output, row, col)``; their sum over
+        ``output`` is the Gramian of all outputs.
 
     Returns
     -------
     xarray.DataArray
-        Dims ``("build", "row", "col")``, shape ``(builds, m, m)``; units of
-        output^2 * time / state^2. Attributes record eps, Q, dt, t0, t1, seed, states,
-        method, substeps and quadrature.
+        Dims ``("build", "row", "col")`` (``per_output``: ``("build", "output", "row",
+        "col")``); units of output^2 * time / state^2. Attributes record eps, Q, dt, t0,
+        t1, seed, states, method, substeps, quadrature and noise; for an independent-noise
+        ensemble of at least two builds also ``noise_floor`` (m,) or (p, m), the estimate of
+        :func:`stochgram.noise.noise_floor` from these builds, and ``noise_share``, its
+        share of the mean diagonal.
 
     Raises
     ------
@@ -195,129 +375,94 @@ def empirical_gramian(
         non-uniform grid. ``FloatingPointError`` if a trajectory becomes non-finite
         (the message names the build and output step).
     """
-    x0 = np.asarray(x0, dtype=float)
-    if x0.ndim != 1:
-        raise ValueError(f"x0 must be a 1-D state vector (n,), got shape {x0.shape}")
-    n = x0.size
-    if state_names is not None and len(state_names) != n:
-        raise ValueError(f"state_names has {len(state_names)} names for a state of size {n}")
-    idx = _state_indices(states, n, state_names)
-    m = len(idx)
-    eps = np.broadcast_to(np.asarray(eps, dtype=float), (m,)).copy()
-    if not np.all(np.isfinite(eps)) or np.any(eps <= 0):
-        raise ValueError(f"eps must be > 0 for every state of interest, got {eps.tolist()}")
-    builds = int(builds)
-    if builds < 1:
-        raise ValueError(f"builds must be >= 1, got {builds}")
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or t.size < 1:
-        raise ValueError(f"t must be a 1-D array of output times, got shape {t.shape}")
-    w = _quadrature_weights(t, quadrature)
-    stochastic = diffusion_factor(Q, G, n) is not None
-    K = builds if stochastic else 1
-
-    X0 = np.broadcast_to(perturbed_initial_states(x0, idx, eps), (K, 2 * m, n)).copy()
-    y0 = np.asarray(h(X0))
-    if y0.ndim < 3 or y0.shape[:2] != (K, 2 * m):
-        raise ValueError(
-            f"h(x) must map states of shape (..., n) to outputs (..., p); for x of shape "
-            f"{X0.shape} it returned shape {y0.shape}"
-        )
-    rngs = None
-    if stochastic:
-        ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-        rngs = noise_streams(ss, first_build + K)[first_build:]
-
-    block = max(1, min(int(block), t.size))
-    xbuf = np.empty((block, K, 2 * m, n))  # states of one block of output samples
-    W = np.zeros((K, m, m))
-    max_y = float(np.abs(y0).max())
-
-    def flush(count: int, k_last: int) -> None:
-        """Add the block's output samples k_last-count+1 .. k_last to W."""
-        nonlocal max_y
-        ks = np.arange(k_last - count + 1, k_last + 1)
-        y = np.asarray(h(xbuf[:count]))  # (count, K, 2m, p)
-        if y.shape != (count, *y0.shape):
-            raise ValueError(
-                f"h(x) returned shape {y.shape} for states of shape "
-                f"{xbuf[:count].shape}; expected {(count, *y0.shape)}"
-            )
-        diff = (y[:, :, 0::2] - y[:, :, 1::2]).transpose(1, 2, 0, 3)  # (K, m, count, p)
-        inc = gramian_from_differences(diff, w[ks], eps)
-        if not np.all(np.isfinite(inc)):
-            j, b = np.argwhere(~np.all(np.isfinite(y), axis=(2, 3)))[0]
-            raise FloatingPointError(
-                f"state or output is non-finite in build {first_build + int(b)} at output "
-                f"step {int(ks[j])} (t = {t[ks[j]]:.6g})"
-            )
-        W[...] += inc
-        max_y = max(max_y, float(np.abs(y[-1]).max()))
-
-    fill = 0
-    for k, _, x in iterate(
-        f,
-        X0,
+    plan = perturbations(
+        x0,
         t,
+        eps,
+        states=states,
+        state_names=state_names,
+        G=G,
+        Q=Q,
+        builds=builds,
+        quadrature=quadrature,
+    )
+    if noise not in NOISE:
+        raise ValueError(f"noise must be one of {NOISE}, got {noise!r}")
+    w, eps = plan.weights, plan.eps
+    K, m = plan.K, len(plan.idx)
+    W = W_mean = None
+    diag_energy, max_y = np.zeros(m), 0.0
+    for ks, D in output_differences(
+        f,
+        h,
+        plan,
         u=u,
         G=G,
         Q=Q,
-        rngs=rngs,
-        substeps=substeps,
+        seed=seed,
         method=method,
-        check_finite=False,
+        substeps=substeps,
+        first_build=first_build,
+        block=block,
+        noise=noise,
     ):
-        xbuf[fill] = x
-        fill += 1
-        if fill == block:
-            flush(fill, k)
-            fill = 0
-    if fill:
-        flush(fill, t.size - 1)
-
-    # Round-off check: RMS output difference per state (from W's diagonal) vs |y|.
-    rms_diff = (
-        2.0 * eps * np.sqrt(np.clip(W.diagonal(axis1=1, axis2=2).mean(axis=0), 0, None) / w.sum())
-    )
-    ratio = rms_diff / max(max_y, np.finfo(float).tiny)
-    small = (ratio > 0) & (ratio < 1e-8)
+        inc = gramian_from_differences(D, w[ks], eps, per_output=per_output)
+        inc_mean = gramian_from_differences(D.mean(axis=0), w[ks], eps, per_output=per_output)
+        W = inc if W is None else W + inc
+        W_mean = inc_mean if W_mean is None else W_mean + inc_mean
+        diag_energy += np.einsum("bitp,t->i", D**2, w[ks]) / K
+        max_y = max(max_y, float(np.abs(D).max()))
+    # Round-off check: RMS output difference per state vs the largest difference.
+    rms_diff = np.sqrt(np.clip(diag_energy, 0, None) / w.sum())
+    small = (rms_diff > 0) & (rms_diff < 1e-8 * _output_scale(h, plan))
     if np.any(small):
         warnings.warn(
-            f"eps may be too small: for states {[idx[i] for i in np.flatnonzero(small)]} the "
-            f"RMS output difference is below 1e-8 of the output magnitude, so round-off "
+            f"eps may be too small: for states {[plan.idx[i] for i in np.flatnonzero(small)]} "
+            f"the RMS output difference is below 1e-8 of the output magnitude, so round-off "
             f"can dominate the Gramian",
             RuntimeWarning,
             stacklevel=2,
         )
-    W = 0.5 * (W + W.transpose(0, 2, 1))
-    if K != builds:
-        W = np.repeat(W, builds, axis=0)
-
-    names = [state_names[i] if state_names is not None else f"x{i}" for i in idx]
+    W = 0.5 * (W + np.swapaxes(W, -1, -2))
+    floor = None
+    if plan.stochastic and noise == "independent" and K >= 2:
+        floor = noise_floor(W, W_mean)
+    if K != plan.builds:
+        W = np.repeat(W, plan.builds, axis=0)
+    names = plan.names
     attrs = {
         "long_name": "empirical observability Gramian",
         "units": "output^2 s / state^2",
         "eps": eps,
-        "Q": "none" if not stochastic else repr(np.asarray(Q, dtype=float).tolist()),
-        "dt": float(w[0] if quadrature == "rectangle" else (t[1] - t[0] if t.size > 1 else 1.0)),
-        "t0": float(t[0]),
-        "t1": float(t[-1] - t[0]),
+        "Q": "none" if not plan.stochastic else repr(np.asarray(Q, dtype=float).tolist()),
+        "dt": float(
+            w[0] if quadrature == "rectangle" else (plan.t[1] - plan.t[0] if w.size > 1 else 1.0)
+        ),
+        "t0": float(plan.t[0]),
+        "t1": float(plan.t[-1] - plan.t[0]),
         "seed": repr(seed.entropy if isinstance(seed, np.random.SeedSequence) else seed),
         "states": names,
         "method": method,
         "substeps": int(substeps),
         "quadrature": quadrature,
-        "stochastic": int(stochastic),
+        "stochastic": int(plan.stochastic),
         "first_build": int(first_build),
+        "noise": noise if plan.stochastic else "none",
     }
-    return xr.DataArray(
-        W,
-        dims=("build", "row", "col"),
-        coords={
-            "build": np.arange(first_build, first_build + builds),
-            "row": names,
-            "col": names,
-        },
-        attrs=attrs,
-        name="W",
-    )
+    if floor is not None:
+        attrs["noise_floor"] = floor
+        attrs["noise_share"] = floor / W.diagonal(axis1=-2, axis2=-1).mean(axis=0)
+    dims = ("build", "output", "row", "col") if per_output else ("build", "row", "col")
+    coords = {
+        "build": np.arange(first_build, first_build + plan.builds),
+        "row": names,
+        "col": names,
+    }
+    if per_output:
+        coords["output"] = np.arange(W.shape[1])
+    return xr.DataArray(W, dims=dims, coords=coords, attrs=attrs, name="W")
+
+
+def _output_scale(h: Output, plan: Perturbations) -> float:
+    """The output magnitude at the nominal initial state (for the round-off check)."""
+    return max(float(np.abs(np.asarray(h(plan.x0[None]))).max()), np.finfo(float).tiny)

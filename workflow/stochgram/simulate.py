@@ -132,9 +132,19 @@ class NoiseSource:
         One generator per index of the first batch axis.
     block : int
         Number of steps drawn at once.
+    common : bool
+        One noise path per stream, shared by every trajectory of the stream (common random
+        numbers); otherwise every trajectory has its own path.
     """
 
-    def __init__(self, factor, batch, rngs: Sequence[np.random.Generator], block: int = 64):
+    def __init__(
+        self,
+        factor,
+        batch,
+        rngs: Sequence[np.random.Generator],
+        block: int = 64,
+        common: bool = False,
+    ):
         if len(batch) == 0:
             batch = (1,)
         if len(rngs) != batch[0]:
@@ -152,7 +162,8 @@ class NoiseSource:
         self.rngs = list(rngs)
         self.block = int(block)
         q = self.factor_T.shape[0]
-        self._z = np.empty((self.batch[0], self.block, *self.batch[1:], q))
+        inner = tuple(1 for _ in self.batch[1:]) if common else self.batch[1:]
+        self._z = np.empty((self.batch[0], self.block, *inner, q))
         fT = self.factor_T
         #: With a diagonal factor the increment is z scaled per component (no product).
         self._diag = fT.shape[0] == fT.shape[1] and not np.any(fT - np.diag(np.diag(fT)))
@@ -230,6 +241,7 @@ def iterate(
     method: str = "euler",
     block: int = 64,
     check_finite: bool = True,
+    common_noise: bool = False,
 ) -> Iterator[tuple[int, float, np.ndarray]]:
     """Step a batch of trajectories and yield ``(k, t[k], x(t[k]))`` at every output time.
 
@@ -261,6 +273,8 @@ def iterate(
     check_finite : bool
         Raise ``FloatingPointError`` (naming the step and trajectory) as soon as a state
         becomes non-finite. A caller that checks its own buffers may switch it off.
+    common_noise : bool
+        All trajectories of a stream share one noise path (see :class:`NoiseSource`).
     """
     t = _validated_grid(t)
     x = np.array(x0, dtype=float)
@@ -286,7 +300,7 @@ def iterate(
         if rngs is None:
             raise ValueError("a noisy simulation needs noise streams (rngs)")
         batch = x.shape[:-1]
-        noise = NoiseSource(factor, batch if batch else (1,), rngs, block)
+        noise = NoiseSource(factor, batch if batch else (1,), rngs, block, common_noise)
     _check_f(f, x, _input_at(u, 0, t[0]), t[0])
 
     yield 0, t[0], x

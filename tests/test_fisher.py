@@ -1,0 +1,98 @@
+"""The Kalman-whitened Fisher information against the dense linear-Gaussian formula."""
+
+import numpy as np
+import pytest
+from conftest import random_stable_system
+
+from stochgram import empirical_gramian
+from stochgram.fisher import fisher_information
+
+
+def dense_fisher(A, C, G, Q, R, x_idx, t, substeps):
+    """F = Obs^T Sigma^-1 Obs for y = Obs theta + (process-noise response) + v, built densely for
+    the Euler-Maruyama recursion x <- (I + hA) x + G dW, E dW dW^T = Q h."""
+    n, p = A.shape[0], C.shape[0]
+    h = (t[1] - t[0]) / substeps
+    F = np.eye(n) + h * A
+    E = np.eye(n)[:, x_idx]
+    steps = (t.size - 1) * substeps
+    Phi = [np.linalg.matrix_power(F, j) for j in range(steps + 1)]
+    Obs = np.vstack([C @ Phi[k * substeps] @ E for k in range(t.size)])
+    # noise response: y_k gets C F^(k s - 1 - j) G dW_j for j < k s
+    M = np.zeros((t.size * p, steps * G.shape[1]))
+    for k in range(t.size):
+        for j in range(k * substeps):
+            M[k * p : (k + 1) * p, j * G.shape[1] : (j + 1) * G.shape[1]] = (
+                C @ Phi[k * substeps - 1 - j] @ G
+            )
+    Sigma = M @ np.kron(np.eye(steps), Q * h) @ M.T + np.kron(np.eye(t.size), R)
+    return Obs.T @ np.linalg.solve(Sigma, Obs)
+
+
+@pytest.mark.parametrize("substeps", [1, 2])
+def test_kalman_whitening_equals_the_dense_fisher_information(rng, substeps):
+    """Exact for a linear system (the same discrete model): 1e-8 relative, round-off of the
+    dense solve with a condition number ~1e4."""
+    A, C = random_stable_system(rng, n=3, p=2)
+    G = np.array([[1.0, 0.0], [0.0, 1.0], [0.5, -0.3]])
+    Q = np.array([[0.3, 0.05], [0.05, 0.2]])
+    R = np.diag([0.02, 0.05])
+    t = np.linspace(0.0, 1.5, 31)
+    Fk = fisher_information(
+        lambda x, u, tt: x @ A.T,
+        lambda x: x @ C.T,
+        np.array([0.3, -0.1, 0.2]),
+        t,
+        1e-3,
+        states=[0, 2],
+        G=G,
+        Q=Q,
+        R=R,
+        substeps=substeps,
+    ).values[0]
+    Fd = dense_fisher(A, C, G, Q, R, [0, 2], t, substeps)
+    np.testing.assert_allclose(Fk, Fd, rtol=1e-8, atol=1e-10 * np.abs(Fd).max())
+
+
+def test_without_process_noise_it_is_the_gramian_over_dt_sigma2(rng):
+    """Q = 0, R = sigma^2 I: F = sum_k S_k^T S_k / sigma^2 = W / (dt sigma^2)."""
+    A, C = random_stable_system(rng, n=3, p=2)
+    f, h = (lambda x, u, tt: x @ A.T), (lambda x: x @ C.T)
+    t = np.linspace(0.0, 2.0, 41)
+    x0 = np.array([0.3, -0.1, 0.2])
+    F = fisher_information(f, h, x0, t, 1e-3, R=0.04).values[0]
+    W = empirical_gramian(f, h, x0, t, 1e-3).values[0]
+    np.testing.assert_allclose(F, W / ((t[1] - t[0]) * 0.04), rtol=1e-9)
+
+
+def test_process_noise_lowers_the_information_while_the_gramian_grows(rng):
+    """The UAV's trap in one line: more process noise, less information, larger W."""
+    A, C = random_stable_system(rng, n=3, p=2)
+    f, h = (lambda x, u, tt: x @ A.T), (lambda x: x @ C.T)
+    t = np.linspace(0.0, 2.0, 41)
+    x0 = np.array([0.3, -0.1, 0.2])
+    info = [
+        np.trace(fisher_information(f, h, x0, t, 1e-3, R=0.04, Q=q * np.eye(3)).values[0])
+        for q in (0.0, 0.1, 1.0)
+    ]
+    assert info[0] > info[1] > info[2]
+    gram = [
+        np.trace(
+            empirical_gramian(f, h, x0, t, 1e-3, Q=q * np.eye(3), builds=20).values.mean(axis=0)
+        )
+        for q in (0.1, 1.0)
+    ]
+    assert gram[1] > gram[0]
+
+
+def test_bad_measurement_covariance_is_rejected(rng):
+    A, C = random_stable_system(rng, n=3, p=2)
+    with pytest.raises(ValueError, match="positive definite"):
+        fisher_information(
+            lambda x, u, tt: x @ A.T,
+            lambda x: x @ C.T,
+            np.ones(3),
+            np.linspace(0, 1, 5),
+            1e-3,
+            R=np.diag([1.0, -1.0]),
+        )

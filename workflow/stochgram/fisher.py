@@ -1,0 +1,161 @@
+"""Fisher information about the initial state under process noise (empirical, whitened).
+
+The stochastic Gramian of the 2n-simulation method grows with the process noise (its noise
+floor); the information the outputs carry about the initial state shrinks with it. For
+
+    dx = f(x, u, t) dt + G dW,  E[dW dW^T] = Q dt,      y_k = h(x(t_k)) + v_k,  Cov v_k = R,
+
+linearised along the nominal trajectory, the outputs are ``y_k = S_k theta + C_k e_k +
+v_k``: the sensitivity ``S_k = dy_k / dtheta`` to the states of interest theta (here from
+the same +/- eps simulations as the empirical Gramian, noise-free or along a common noisy
+path), plus the response ``e_k`` to the process noise and the measurement noise. The noise
+is correlated in time, so ``F = S^T Sigma^{-1} S`` (Sigma the covariance of all the noisy
+outputs) is whitened by a Kalman filter instead of forming Sigma: the filter, run on the
+columns of S as if they were measurements, turns them into innovations ``psi_k`` with
+covariances ``Sigma_k``, and ``F = sum_k psi_k^T Sigma_k^{-1} psi_k``.
+
+The linearisation ``A(t) = df/dx``, ``C_k = dh/dx`` comes from central differences of the
+user's f and h along the nominal (noise-free) trajectory; the filter uses the same
+Euler--Maruyama discretisation as :func:`stochgram.simulate.iterate` (``F = I + h A``,
+process noise ``G Q G^T h`` per step), so for a linear system it is the exact Fisher
+information of the discrete model.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+
+import numpy as np
+import xarray as xr
+
+from .gramian import output_differences, perturbations
+from .simulate import Dynamics, _input_at, diffusion_factor
+
+__all__ = ["fisher_information"]
+
+
+def _jacobian(fun, x: np.ndarray, step: np.ndarray) -> np.ndarray:
+    """Central-difference Jacobian (out, n) of fun at x (n,), vectorised over the n columns."""
+    n = x.size
+    X = np.concatenate([x + np.diag(step), x - np.diag(step)])  # (2n, n)
+    Y = np.asarray(fun(X))
+    return ((Y[:n] - Y[n:]) / (2 * step[:, None])).T
+
+
+def fisher_information(
+    f: Dynamics,
+    h: Callable[[np.ndarray], np.ndarray],
+    x0,
+    t,
+    eps,
+    *,
+    R,
+    states: Sequence[int | str] | None = None,
+    state_names: Sequence[str] | None = None,
+    u=None,
+    G=None,
+    Q=None,
+    substeps: int = 1,
+    sensitivity: str = "deterministic",
+    builds: int = 1,
+    seed=0,
+    jacobian_step: float = 1e-6,
+) -> xr.DataArray:
+    """Fisher information about the initial states of interest from noisy outputs.
+
+    Parameters
+    ----------
+    f, h, x0, t, eps, states, state_names, u, G, Q, substeps, seed
+        As in :func:`stochgram.empirical_gramian` (Euler--Maruyama only).
+    R : (p, p) array_like or float
+        Covariance of the measurement noise of each output sample (output units squared);
+        must be positive definite.
+    sensitivity : {"deterministic", "common"}
+        Sensitivity S from the noise-free +/- simulations (one result), or along the noisy
+        trajectory of each of ``builds`` builds (common random numbers).
+    jacobian_step : float
+        Relative step of the central differences of f and h.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dims ``(build, row, col)``: F in 1 / state^2 (the inverse Cramer--Rao bound of an
+        unbiased estimate of the initial states of interest).
+    """
+    plan = perturbations(
+        x0, t, eps, states=states, state_names=state_names, G=G, Q=Q, builds=builds
+    )
+    if sensitivity not in ("deterministic", "common"):
+        raise ValueError(f"sensitivity must be 'deterministic' or 'common', got {sensitivity!r}")
+    if sensitivity == "common" and not plan.stochastic:
+        raise ValueError("sensitivity='common' needs process noise (Q)")
+    if sensitivity == "deterministic":
+        plan = replace(plan, stochastic=False)
+    x, t, n, m = plan.x0.copy(), plan.t, plan.x0.size, len(plan.idx)
+    L = diffusion_factor(Q, G, n)
+    LLt = np.zeros((n, n)) if L is None else L @ L.T
+    K = plan.K
+    F_info = np.zeros((K, m, m))
+    Xhat = np.zeros((K, n, m))  # the filter's state estimates, fed with the columns of S
+    P = np.zeros((n, n))  # x0 is the parameter: the noise response starts at zero
+    scale = jacobian_step * np.maximum(np.abs(plan.x0), 1.0)
+    Rm = None
+    blocks = output_differences(
+        f,
+        h,
+        plan,
+        u=u,
+        G=G,
+        Q=Q if plan.stochastic else None,
+        seed=seed,
+        substeps=substeps,
+        noise="common",
+    )
+    for ks, D in blocks:  # D (K, m, count, p): the sensitivities, 2 eps S
+        S = np.moveaxis(D, 1, -1) / (2.0 * plan.eps)  # (K, count, p, m)
+        for j, k in enumerate(ks):
+            Ck = _jacobian(h, x, scale)
+            if Rm is None:
+                Rm = _measurement_covariance(R, Ck.shape[0])
+            Sk = Ck @ P @ Ck.T + Rm
+            Sinv = np.linalg.inv(Sk)
+            psi = S[:, j] - Ck @ Xhat  # (K, p, m) innovations of the sensitivity
+            F_info += np.swapaxes(psi, 1, 2) @ Sinv @ psi
+            gain = P @ Ck.T @ Sinv
+            Xhat = Xhat + gain @ psi
+            P = (np.eye(n) - gain @ Ck) @ P
+            P = 0.5 * (P + P.T)
+            if k == t.size - 1:
+                break
+            step = (t[k + 1] - t[k]) / substeps
+            uk = None if callable(u) else _input_at(u, k, t[k])
+            for s in range(substeps):
+                ts = t[k] + s * step
+                us = u(ts) if callable(u) else uk
+                A = _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, scale)
+                Fk = np.eye(n) + step * A
+                Xhat = Fk @ Xhat
+                P = Fk @ P @ Fk.T + LLt * step
+                x = x + step * np.asarray(f(x[None], us, ts))[0]
+    return xr.DataArray(
+        0.5 * (F_info + np.swapaxes(F_info, 1, 2)),
+        dims=("build", "row", "col"),
+        coords={"build": np.arange(K), "row": plan.names, "col": plan.names},
+        attrs={
+            "long_name": "Fisher information about the initial states of interest",
+            "units": "1 / state^2",
+            "sensitivity": sensitivity,
+            "R": repr(Rm.tolist()),
+        },
+        name="F",
+    )
+
+
+def _measurement_covariance(R, p: int) -> np.ndarray:
+    R = np.atleast_2d(np.asarray(R, dtype=float))
+    if R.shape == (1, 1) and p > 1:
+        R = R[0, 0] * np.eye(p)
+    if R.shape != (p, p) or np.any(np.linalg.eigvalsh(0.5 * (R + R.T)) <= 0):
+        raise ValueError(f"R must be a positive definite ({p}, {p}) matrix")
+    return R
