@@ -12,6 +12,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/uav.smk"
 include: "workflow/rules/wing.smk"
 include: "workflow/rules/placement.smk"
+include: "workflow/rules/noise_study.smk"
 include: "workflow/rules/estimation.smk"
 include: "workflow/rules/report.smk"
 
@@ -22,5 +23,6 @@ rule all:
         uav_outputs(),
         wing_outputs(),
         placement_outputs(),
+        noise_study_outputs(),
         estimation_outputs(),
         figure_outputs(),

@@ -63,7 +63,9 @@ wing:
     t0: 0.16                # perturbation time [s]
     t1: 0.04                # Gramian horizon [s]
     eps: 0.01               # perturbation ε of φ̇ and ω [rad/s]
-    Q: [[1.0, 0.0], [0.0, 1.0e-4]]  # Wiener covariance rate on (φ̇, ω) [(rad/s)²/s]
+    Q: [[1.0, 0.0], [0.0, 1.0e-4]]  # noise on (φ̇, ω): the paper's diag(1, 1e-4) [(rad/s)²], read as Q_units says
+    Q_units: rate           # rate: Q is the Wiener covariance rate [(rad/s)²/s] | per_step: the variance of one Δt step [(rad/s)²]
+    noise: independent      # independent (the paper's 2n-simulation method) | common (one noise path per build)
     noise_start: perturbation       # perturbation (noise from t0) | zero (from t = 0)
     builds: 40              # K [-]
     chunks: 4               # jobs the K builds are split into [-]
@@ -105,6 +107,12 @@ placement:
   baselines:
     random_layouts: 1000    # feasible random layouts drawn [-]
     qr_modes: 20            # SVD modes of the PySensors QR baseline [-]
+
+noise_study:
+  # Information, not noise: the Gramian variants side by side (results/noise_study/).
+  uav:
+    heading_noise: 1.0e-3   # heading noise rate of the 'heading' scenario, added to the position noise [rad²/s]
+    sigma: 0.5              # position measurement noise of the Fisher information [m]
 
 estimation:
   # Does a better Gramian measure give a better estimator? (issue 5, part 2)

@@ -53,6 +53,8 @@ wing:
     t1: 0.04
     eps: 0.01
     Q: [[1.0, 0.0], [0.0, 1.0e-4]]
+    Q_units: rate
+    noise: independent
     noise_start: perturbation
     builds: 4
     chunks: 2
@@ -93,6 +95,11 @@ placement:
   baselines:
     random_layouts: 50
     qr_modes: 5
+
+noise_study:
+  uav:
+    heading_noise: 1.0e-3
+    sigma: 0.5
 
 estimation:
   wing:

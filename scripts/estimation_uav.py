@@ -5,7 +5,7 @@ import pandas as pd
 from stochgram.estimation import uav_table
 from stochgram.io import atomic_path
 from stochgram.logs import job_logger
-from stochgram.models.uav import initial_state
+from stochgram.models.uav.model import initial_state
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

@@ -2,7 +2,7 @@
 
 from stochgram.io import write_netcdf
 from stochgram.logs import job_logger
-from stochgram.models.uav import gramian_ensemble
+from stochgram.models.uav.model import gramian_ensemble
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

@@ -96,3 +96,33 @@ def test_bad_measurement_covariance_is_rejected(rng):
             1e-3,
             R=np.diag([1.0, -1.0]),
         )
+
+
+def test_common_sensitivity_on_a_linear_system_is_the_deterministic_one(rng):
+    """Linear: the sensitivity and the linearisation do not depend on the noise path."""
+    A, C = random_stable_system(rng, n=3, p=2)
+    f, h = (lambda x, u, tt: x @ A.T), (lambda x: x @ C.T)
+    t = np.linspace(0.0, 1.0, 21)
+    kw = dict(R=0.04, Q=0.2 * np.eye(3))
+    det = fisher_information(f, h, np.ones(3), t, 1e-3, **kw).values[0]
+    com = fisher_information(f, h, np.ones(3), t, 1e-3, sensitivity="common", builds=3, **kw)
+    np.testing.assert_allclose(com.values, np.broadcast_to(det, com.shape), rtol=1e-7)
+
+
+def test_heading_noise_makes_the_wind_observable_only_along_the_noisy_path():
+    """UAV, u = 0: about the nominal straight flight the wind is unobservable (F singular);
+    heading noise turns the aircraft, and along the turns it is observable."""
+    from stochgram.models.uav import model as uav
+
+    t = np.arange(0.0, 30.0001, 0.05)
+    x0 = uav.initial_state({"x_E": 0, "y_N": 0, "theta": 0.5, "W_x": 0.35, "W_y": -0.15})
+    Gm, Qm = uav.noise_model(0.1, 1e-2)
+    kw = dict(states=[2, 3, 4], G=Gm, Q=Qm, R=0.25 * np.eye(2))
+    det = fisher_information(uav.dynamics(10.0), uav.output, x0, t, 1e-3, **kw).values[0]
+    com = fisher_information(
+        uav.dynamics(10.0), uav.output, x0, t, 1e-3, sensitivity="common", builds=3, **kw
+    ).values
+    lam_det = np.linalg.eigvalsh(det)
+    lam_com = np.linalg.eigvalsh(com)
+    assert lam_det[0] < 1e-8 * lam_det[-1]
+    assert np.all(lam_com[:, 0] > 1e-6 * lam_com[:, -1])

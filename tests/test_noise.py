@@ -93,3 +93,23 @@ def test_noise_floor_needs_two_builds_and_bad_noise_is_rejected(rng):
         empirical_gramian(f, h, np.zeros(3), np.arange(3.0), 0.1, noise="shared")
     with pytest.raises(ValueError, match="noise_floor"):
         bias_corrected(empirical_gramian(f, h, np.ones(3), np.arange(3.0), 0.1))
+
+
+def test_common_noise_simulations_follow_the_unperturbed_noisy_path():
+    """The simulations of a stream share its path: a +/- eps pair's centre is the
+    unperturbed trajectory on that path (simulated alone, one trajectory per stream) up to
+    O(eps^2). The Fisher information's linearisation relies on this."""
+    from stochgram.simulate import noise_streams, simulate
+
+    def f(x, u, t):
+        return np.stack([x[..., 1], -np.sin(x[..., 0])], axis=-1)
+
+    t = np.arange(0, 3.0001, 0.01)
+    G, Qn, eps, seed = [[0.0], [1.0]], [[0.1]], 1e-4, np.random.SeedSequence(4)
+    path = simulate(f, np.tile([1.0, 0.0], (3, 1, 1)), t, G=G, Q=Qn, rngs=noise_streams(seed, 3))
+    X0 = np.tile([1.0, 0.0], (3, 2, 1))
+    X0[:, 0, 0] += eps
+    X0[:, 1, 0] -= eps
+    pm = simulate(f, X0, t, G=G, Q=Qn, rngs=noise_streams(seed, 3), common_noise=True)
+    np.testing.assert_allclose(0.5 * (pm[:, :, 0] + pm[:, :, 1]), path[:, :, 0], atol=1e-6)
+    assert np.ptp(path[-1, :, 0, 0]) > 0.05  # the streams' paths do differ

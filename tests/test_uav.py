@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from stochgram.measures import condition_number, numerical_rank, unobservability_index
-from stochgram.models import uav
+from stochgram.models.uav import model as uav
 
 X0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
 PARAMS = dict(

@@ -66,6 +66,8 @@ CFG = {
         t1=0.04,
         eps=0.01,
         Q=[[1.0, 0.0], [0.0, 1e-4]],
+        Q_units="rate",
+        noise="independent",
         noise_start="perturbation",
         builds=4,
         chunks=2,
@@ -297,3 +299,27 @@ def test_bad_parameters_are_rejected(small):
     _, model, nom = small
     with pytest.raises(ValueError, match="positive semi-definite"):
         ensemble_dataset(model, s, nom, builds=1)
+
+
+def test_common_noise_removes_the_floor_and_per_step_reading_scales_q(small):
+    """Independent noise on the wing: the floor dominates both diagonals (the issue measured
+    ~70x); common noise keeps the Gramian near the noise-free one. The per-step reading of
+    Q is the rate Q / dt."""
+    s, model, nom = small
+    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)["W"].values[0]
+    indep = ensemble_dataset(model, s, nom, builds=4, seed=2)["W"].values
+    common = ensemble_dataset(model, replace(s, noise="common"), nom, builds=4, seed=2)
+    diag = np.diagonal  # (..., nodes, 2, 2) -> (..., nodes, 2)
+    ratio_indep = np.median(
+        diag(indep, axis1=-2, axis2=-1).mean(axis=0) / diag(det, axis1=-2, axis2=-1), axis=0
+    )
+    ratio_common = np.median(
+        diag(common["W"].values, axis1=-2, axis2=-1).mean(axis=0) / diag(det, axis1=-2, axis2=-1),
+        axis=0,
+    )
+    assert np.all(ratio_indep > 5), ratio_indep
+    assert np.all((ratio_common > 0.5) & (ratio_common < 2)), ratio_common
+    assert common.attrs["noise"] == "common"
+    cfg = small_cfg()
+    cfg["simulation"] = dict(cfg["simulation"], Q_units="per_step")
+    np.testing.assert_allclose(setup_from_config(cfg).Q, s.Q / s.simulation.dt)

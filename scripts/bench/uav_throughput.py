@@ -16,7 +16,7 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from stochgram.models import uav  # noqa: E402
+from stochgram.models.uav import model as uav  # noqa: E402
 from stochgram.simulate import iterate, noise_streams  # noqa: E402
 
 X0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
@@ -68,7 +68,7 @@ def peak_memory_mib(t1: float) -> float:
     # VmHWM (peak resident set) is reset by exec, unlike ru_maxrss, which a child
     # inherits from its parent's high-water mark.
     code = (
-        "import numpy as np; from stochgram.models import uav; "
+        "import numpy as np; from stochgram.models.uav import model as uav; "
         f"uav.gramian_ensemble(0.1, builds=100, t1={t1}, seed=1, **{PARAMS!r}); "
         "print([l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM')][0])"
     )

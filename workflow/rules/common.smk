@@ -110,6 +110,10 @@ def placement_outputs():
     ]
 
 
+def noise_study_outputs():
+    return ["results/noise_study/uav_summary.json"]
+
+
 def estimation_outputs():
     return [
         "results/estimation/wing.csv",
@@ -132,6 +136,7 @@ def figure_outputs():
             "placement_gap",
             "estimation_wing",
             "estimation_uav",
+            "noise_study_uav",
             f"placement_r{config['placement']['layout_r']}",
         ],
         ext=["pdf", "png"],

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the stochastic-Gramian sensor-placement workflow.
 type: object
 additionalProperties: false
-required: [seed, uav, wing, placement, estimation]
+required: [seed, uav, wing, placement, noise_study, estimation]
 properties:
   seed:
     type: integer
@@ -114,7 +114,8 @@ properties:
       simulation:
         type: object
         additionalProperties: false
-        required: [dt, substeps, t_end, t0, t1, eps, Q, noise_start, builds, chunks]
+        required: [dt, substeps, t_end, t0, t1, eps, Q, Q_units, noise, noise_start, builds,
+                   chunks]
         properties:
           dt: {type: number, exclusiveMinimum: 0, description: "[s]"}
           substeps: {type: integer, minimum: 1}
@@ -129,6 +130,8 @@ properties:
             items: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
             description: "[(rad/s)^2/s], symmetric positive semi-definite"
           noise_start: {enum: [perturbation, zero]}
+          Q_units: {enum: [rate, per_step]}
+          noise: {enum: [independent, common]}
           builds: {type: integer, minimum: 1}
           chunks: {type: integer, minimum: 1}
       encoder:
@@ -206,6 +209,18 @@ properties:
         properties:
           random_layouts: {type: integer, minimum: 1}
           qr_modes: {type: integer, minimum: 1}
+  noise_study:
+    type: object
+    additionalProperties: false
+    required: [uav]
+    properties:
+      uav:
+        type: object
+        additionalProperties: false
+        required: [heading_noise, sigma]
+        properties:
+          heading_noise: {type: number, exclusiveMinimum: 0, description: "[rad^2/s]"}
+          sigma: {type: number, exclusiveMinimum: 0, description: "[m]"}
   estimation:
     type: object
     additionalProperties: false

@@ -128,7 +128,7 @@ def uav_wind_filter(
         ``rmse`` (2,) of the final wind estimates over runs (m/s), ``cov_trace`` the
         filter's final wind covariance trace ((m/s)^2), averaged over runs.
     """
-    from .models import uav
+    from .models.uav import model as uav
 
     n_steps = int(round(t1 / dt))
     V = float(airspeed)

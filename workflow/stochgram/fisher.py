@@ -30,17 +30,17 @@ import numpy as np
 import xarray as xr
 
 from .gramian import output_differences, perturbations
-from .simulate import Dynamics, _input_at, diffusion_factor
+from .simulate import Dynamics, NoiseSource, _input_at, diffusion_factor, noise_streams
 
 __all__ = ["fisher_information"]
 
 
 def _jacobian(fun, x: np.ndarray, step: np.ndarray) -> np.ndarray:
-    """Central-difference Jacobian (out, n) of fun at x (n,), vectorised over the n columns."""
-    n = x.size
-    X = np.concatenate([x + np.diag(step), x - np.diag(step)])  # (2n, n)
-    Y = np.asarray(fun(X))
-    return ((Y[:n] - Y[n:]) / (2 * step[:, None])).T
+    """Central-difference Jacobians (K, out, n) of fun at the states x (K, n), batched."""
+    n = x.shape[-1]
+    X = np.concatenate([x[:, None] + np.diag(step), x[:, None] - np.diag(step)], axis=1)
+    Y = np.asarray(fun(X))  # (K, 2n, out)
+    return np.swapaxes((Y[:, :n] - Y[:, n:]) / (2 * step[:, None]), 1, 2)
 
 
 def fisher_information(
@@ -72,8 +72,11 @@ def fisher_information(
         Covariance of the measurement noise of each output sample (output units squared);
         must be positive definite.
     sensitivity : {"deterministic", "common"}
-        Sensitivity S from the noise-free +/- simulations (one result), or along the noisy
-        trajectory of each of ``builds`` builds (common random numbers).
+        Sensitivity S and linearisation from the noise-free trajectory (one result, the
+        first-order information of an estimator that linearises about the nominal motion),
+        or along the noisy trajectory of each of ``builds`` builds (common random numbers:
+        the information an estimator linearising about the true, noise-driven motion
+        sees).
     jacobian_step : float
         Relative step of the central differences of f and h.
 
@@ -92,13 +95,20 @@ def fisher_information(
         raise ValueError("sensitivity='common' needs process noise (Q)")
     if sensitivity == "deterministic":
         plan = replace(plan, stochastic=False)
-    x, t, n, m = plan.x0.copy(), plan.t, plan.x0.size, len(plan.idx)
+    t, n, m, K = plan.t, plan.x0.size, len(plan.idx), plan.K
     L = diffusion_factor(Q, G, n)
     LLt = np.zeros((n, n)) if L is None else L @ L.T
-    K = plan.K
+    # the linearisation follows each build's own trajectory: the nominal one, or the
+    # unperturbed trajectory along the build's common noise path (the same draws as its
+    # 2m perturbed simulations: one path per stream, consumed step by step)
+    x = np.tile(plan.x0, (K, 1))
+    noise = None
+    if sensitivity == "common":
+        ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+        noise = NoiseSource(L, (K, 1), noise_streams(ss, K))
     F_info = np.zeros((K, m, m))
     Xhat = np.zeros((K, n, m))  # the filter's state estimates, fed with the columns of S
-    P = np.zeros((n, n))  # x0 is the parameter: the noise response starts at zero
+    P = np.zeros((K, n, n))  # x0 is the parameter: the noise response starts at zero
     scale = jacobian_step * np.maximum(np.abs(plan.x0), 1.0)
     Rm = None
     blocks = output_differences(
@@ -115,29 +125,30 @@ def fisher_information(
     for ks, D in blocks:  # D (K, m, count, p): the sensitivities, 2 eps S
         S = np.moveaxis(D, 1, -1) / (2.0 * plan.eps)  # (K, count, p, m)
         for j, k in enumerate(ks):
-            Ck = _jacobian(h, x, scale)
+            Ck = _jacobian(h, x, scale)  # (K, p, n)
             if Rm is None:
-                Rm = _measurement_covariance(R, Ck.shape[0])
-            Sk = Ck @ P @ Ck.T + Rm
-            Sinv = np.linalg.inv(Sk)
+                Rm = _measurement_covariance(R, Ck.shape[1])
+            Ct = np.swapaxes(Ck, 1, 2)
+            Sinv = np.linalg.inv(Ck @ P @ Ct + Rm)
             psi = S[:, j] - Ck @ Xhat  # (K, p, m) innovations of the sensitivity
             F_info += np.swapaxes(psi, 1, 2) @ Sinv @ psi
-            gain = P @ Ck.T @ Sinv
+            gain = P @ Ct @ Sinv
             Xhat = Xhat + gain @ psi
-            P = (np.eye(n) - gain @ Ck) @ P
-            P = 0.5 * (P + P.T)
+            P = P - gain @ Ck @ P
+            P = 0.5 * (P + np.swapaxes(P, 1, 2))
             if k == t.size - 1:
                 break
             step = (t[k + 1] - t[k]) / substeps
             uk = None if callable(u) else _input_at(u, k, t[k])
-            for s in range(substeps):
-                ts = t[k] + s * step
+            for sub in range(substeps):
+                ts = t[k] + sub * step
                 us = u(ts) if callable(u) else uk
-                A = _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, scale)
-                Fk = np.eye(n) + step * A
+                Fk = np.eye(n) + step * _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, scale)
                 Xhat = Fk @ Xhat
-                P = Fk @ P @ Fk.T + LLt * step
-                x = x + step * np.asarray(f(x[None], us, ts))[0]
+                P = Fk @ P @ np.swapaxes(Fk, 1, 2) + LLt * step
+                x = x + step * np.asarray(f(x, us, ts))
+                if noise is not None:
+                    x[:, noise.rows] += noise(step)[:, 0]
     return xr.DataArray(
         0.5 * (F_info + np.swapaxes(F_info, 1, 2)),
         dims=("build", "row", "col"),

@@ -340,12 +340,13 @@ def simulate(
     rngs: Sequence[np.random.Generator] | None = None,
     substeps: int = 1,
     method: str = "euler",
+    common_noise: bool = False,
 ) -> np.ndarray:
     """Simulate a batch of trajectories and return them on the output grid.
 
     Parameters
     ----------
-    f, x0, t, u, G, Q, substeps, method
+    f, x0, t, u, G, Q, substeps, method, common_noise
         As in :func:`iterate`.
     seed : int, sequence of int or SeedSequence, optional
         Root seed; one stream per index of the first batch axis is spawned from it
@@ -364,6 +365,18 @@ def simulate(
         rngs = noise_streams(0 if seed is None else seed, x0.shape[0] if x0.ndim > 1 else 1)
     t = _validated_grid(t)
     out = np.empty((t.size, *x0.shape))
-    for k, _, x in iterate(f, x0, t, u=u, G=G, Q=Q, rngs=rngs, substeps=substeps, method=method):
+    steps = iterate(
+        f,
+        x0,
+        t,
+        u=u,
+        G=G,
+        Q=Q,
+        rngs=rngs,
+        substeps=substeps,
+        method=method,
+        common_noise=common_noise,
+    )
+    for k, _, x in steps:
         out[k] = x
     return out

@@ -90,6 +90,11 @@ class WingSetup:
     """All parameters of the wing study, validated (see ``config/config.yaml``).
 
     ``strain`` is the output strain: ``"total"`` (membrane + bending) or ``"bending"``.
+    ``Q`` is the Wiener covariance rate ((rad/s)^2/s) after the config's reading of its
+    units (``Q_units``: ``"rate"`` takes the number as the rate, ``"per_step"`` as the
+    variance of one output step's increment, so the rate is Q / dt). ``noise`` is
+    ``"independent"`` (the paper's method) or ``"common"`` (see
+    :func:`stochgram.empirical_gramian`).
     """
 
     plate: PlateParams
@@ -101,6 +106,7 @@ class WingSetup:
     Q: np.ndarray
     builds: int
     chunks: int
+    noise: str = "independent"
 
 
 def peak_centrifugal(kin: Kinematics) -> float:
@@ -169,6 +175,12 @@ def setup_from_config(cfg: dict) -> WingSetup:
     if enc.N > sim.t0:
         raise ValueError("the encoder's filter length N must not exceed the perturbation time t0")
     Q = np.asarray(s["Q"], dtype=float)
+    if s["Q_units"] not in ("rate", "per_step"):
+        raise ValueError(
+            f"wing.simulation.Q_units must be 'rate' or 'per_step', got {s['Q_units']!r}"
+        )
+    if s["Q_units"] == "per_step":
+        Q = Q / sim.dt
     if int(s["chunks"]) > int(s["builds"]):
         raise ValueError(f"wing.simulation.chunks ({s['chunks']}) exceeds builds ({s['builds']})")
     if cfg["strain"] not in ("total", "bending"):
@@ -183,6 +195,7 @@ def setup_from_config(cfg: dict) -> WingSetup:
         Q=Q,
         builds=int(s["builds"]),
         chunks=int(s["chunks"]),
+        noise=s["noise"],
     )
 
 

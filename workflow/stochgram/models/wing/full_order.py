@@ -262,12 +262,14 @@ def full_order_ensemble(
     state["rigid"][1:, 0] += np.tile([sim.eps, -sim.eps, 0.0, 0.0], 1 + builds)
     state["rigid"][1:, 1] += np.tile([0.0, 0.0, sim.eps, -sim.eps], 1 + builds)
     factor = diffusion_factor(setup.Q, None, 2)
-    src = NoiseSource(factor, (builds, 4), noise_streams(seed, builds))
+    src = NoiseSource(
+        factor, (builds, 4), noise_streams(seed, builds), common=setup.noise == "common"
+    )
     idx = np.arange(5, B)
 
     def noise():
         dW = np.zeros((B, 2))
-        dW[idx] = src(sim.dt).reshape(-1, 2)
+        dW[idx] = np.broadcast_to(src(sim.dt), (builds, 4, 2)).reshape(-1, 2)
         return dW
 
     _, after, _ = wing.run(state, k0, k1, sim.dt, noise=noise)

@@ -234,6 +234,7 @@ def perturbed_histories(
     builds: int = 1,
     seed=0,
     first_build: int = 0,
+    noise: str = "independent",
 ) -> np.ndarray:
     """Output coordinates of the 4 perturbed simulations of each build.
 
@@ -246,9 +247,10 @@ def perturbed_histories(
     Q : (2, 2) array_like, optional
         Wiener covariance rate of the noise on (phidot, omega) ((rad/s)^2/s); None or 0
         for the deterministic case (one build).
-    builds, seed, first_build
+    builds, seed, first_build, noise
         As in :func:`stochgram.empirical_gramian`: build b uses child ``first_build + b``
-        of ``SeedSequence(seed)``.
+        of ``SeedSequence(seed)``; ``noise="common"`` gives the 4 simulations of a build one
+        noise path.
 
     Returns
     -------
@@ -256,15 +258,21 @@ def perturbed_histories(
         ``q`` at ``t0 - N, ..., t0 + t1`` for sims (+phidot, -phidot, +omega, -omega); the
         sample at t0 is the perturbed state's.
     """
+    if noise not in ("independent", "common"):
+        raise ValueError(f"noise must be 'independent' or 'common', got {noise!r}")
     factor = diffusion_factor(Q, None, 2)
     K = builds if factor is not None else 1
     k0, k1 = sim.index(sim.t0), sim.index(sim.t0 + sim.t1)
     J = nominal.before.shape[0] - 1
-    noise, rates = None, None
+    rates = None
     if factor is not None:
         ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-        src = NoiseSource(factor, (K, 4), noise_streams(ss, first_build + K)[first_build:])
-        noise = lambda: src(sim.dt).reshape(K * 4, 2)  # noqa: E731
+        streams = noise_streams(ss, first_build + K)[first_build:]
+        src = NoiseSource(factor, (K, 4), streams, common=noise == "common")
+        increments = lambda: np.broadcast_to(src(sim.dt), (K, 4, 2)).reshape(K * 4, 2)  # noqa: E731
+    else:
+        increments = None
+    noise = increments
     if noise is None or sim.noise_start == "perturbation":
         z = np.broadcast_to(nominal.z0, (K, 4, wing.size))
         before = np.broadcast_to(nominal.before, (K * 4, *nominal.before.shape))
@@ -299,6 +307,7 @@ def gramian_ensemble(
     builds: int = 1,
     seed=0,
     first_build: int = 0,
+    noise: str = "independent",
 ) -> dict[str, np.ndarray]:
     """Projected stimuli and per-node Gramians of an ensemble of builds.
 
@@ -310,7 +319,7 @@ def gramian_ensemble(
         per-node stochastic empirical Gramians of ``P_fire``; ``time`` (T,) in s.
     """
     q = perturbed_histories(
-        wing, sim, nominal, Q=Q, builds=builds, seed=seed, first_build=first_build
+        wing, sim, nominal, Q=Q, builds=builds, seed=seed, first_build=first_build, noise=noise
     )
     J = nominal.before.shape[0] - 1
     conv = encoder.project(q, _taps(enc, sim.dt), sim.dt, nominal.C_xi, axis=2)[:, :, J:]

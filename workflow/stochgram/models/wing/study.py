@@ -107,6 +107,7 @@ def ensemble_dataset(
         builds=builds,
         seed=seed,
         first_build=first_build,
+        noise=setup.noise,
     )
     xi = out["xi"]
     K = xi.shape[0]
@@ -154,6 +155,7 @@ def ensemble_dataset(
             "C_xi": nominal.C_xi,
             "Q": repr(setup.Q.tolist()) if stochastic else "none",
             "stochastic": int(stochastic),
+            "noise": setup.noise if stochastic else "none",
             "encoder_c": setup.encoder.c,
             "encoder_d": setup.encoder.d,
             "strain": setup.strain,

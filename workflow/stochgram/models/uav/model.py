@@ -21,8 +21,22 @@ STATE_UNITS = ("m", "m", "rad", "m/s", "m/s")
 OUTPUT_NAMES = ("x_E", "y_N")
 #: Noise input matrix: the two noise components drive the two positions.
 G = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]])
+#: With a third component on the heading (the noise study's "heading" scenario).
+G_HEADING = np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [0, 0, 0], [0, 0, 0]])
 
-__all__ = ["G", "OUTPUT_NAMES", "STATE_NAMES", "STATE_UNITS", "dynamics", "output"]
+__all__ = [
+    "G",
+    "G_HEADING",
+    "OUTPUT_NAMES",
+    "STATE_NAMES",
+    "STATE_UNITS",
+    "dynamics",
+    "gramian_ensemble",
+    "initial_state",
+    "noise_model",
+    "output",
+    "output_grid",
+]
 
 
 def dynamics(V: float):
@@ -64,6 +78,31 @@ def initial_state(x0: dict) -> np.ndarray:
     return np.array([float(x0[s]) for s in STATE_NAMES])
 
 
+def noise_model(q: float | None, heading: float = 0.0):
+    """``(G, Q)`` of position noise ``q`` (m^2/s) and heading noise ``heading`` (rad^2/s);
+    ``(None, None)`` without noise."""
+    if q is not None and (not np.isfinite(q) or q < 0):
+        raise ValueError(f"the noise level q must be >= 0, got {q}")
+    if not np.isfinite(heading) or heading < 0:
+        raise ValueError(f"the heading noise must be >= 0, got {heading}")
+    q = float(q or 0.0)
+    if q == 0 and heading == 0:
+        return None, None
+    if heading:
+        return G_HEADING, np.diag([q, q, heading])
+    return G, q * np.eye(2)
+
+
+def output_grid(dt: float, t1: float) -> np.ndarray:
+    """Output times ``0, dt, ..., t1`` (s)."""
+    if dt <= 0 or t1 <= 0:
+        raise ValueError(f"dt and t1 must be > 0, got dt={dt}, t1={t1}")
+    nsteps = int(round(t1 / dt))
+    if not np.isclose(nsteps * dt, t1, rtol=1e-9):
+        raise ValueError(f"t1 = {t1} s is not a whole number of steps dt = {dt} s")
+    return dt * np.arange(nsteps + 1)
+
+
 def gramian_ensemble(
     q: float | None,
     *,
@@ -76,41 +115,41 @@ def gramian_ensemble(
     states_of_interest,
     substeps: int = 1,
     seed=0,
+    noise: str = "independent",
+    heading_noise: float = 0.0,
 ):
     """Stochastic empirical Gramians of the UAV model with ``Q = q I_2`` (m^2/s).
 
-    ``q`` None (or 0) gives the deterministic Gramian (one build). The output grid is
-    ``t = 0, dt, ..., t1`` (s); see :func:`stochgram.empirical_gramian` for the rest.
+    ``q`` None (or 0, without heading noise) gives the deterministic Gramian (one build).
+    ``heading_noise`` (rad^2/s) adds noise on the heading, so that the noise changes the
+    trajectory. The output grid is ``t = 0, dt, ..., t1`` (s); see
+    :func:`stochgram.empirical_gramian` for the rest (``noise``: independent or common).
 
     Returns
     -------
     xarray.DataArray
         Dims ``(build, row, col)``.
     """
-    from ..gramian import empirical_gramian
+    from ...gramian import empirical_gramian
 
-    if q is not None and (not np.isfinite(q) or q < 0):
-        raise ValueError(f"the noise level q must be >= 0, got {q}")
-    if dt <= 0 or t1 <= 0:
-        raise ValueError(f"dt and t1 must be > 0, got dt={dt}, t1={t1}")
-    nsteps = int(round(t1 / dt))
-    if not np.isclose(nsteps * dt, t1, rtol=1e-9):
-        raise ValueError(f"t1 = {t1} s is not a whole number of steps dt = {dt} s")
-    t = dt * np.arange(nsteps + 1)
-    noisy = q is not None and q > 0
+    Gm, Qm = noise_model(q, heading_noise)
+    noisy = Qm is not None
     W = empirical_gramian(
         dynamics(airspeed),
         output,
         initial_state(x0),
-        t,
+        output_grid(dt, t1),
         eps,
         states=list(states_of_interest),
         state_names=STATE_NAMES,
-        G=G if noisy else None,
-        Q=q * np.eye(2) if noisy else None,
+        G=Gm,
+        Q=Qm,
         builds=builds if noisy else 1,
         seed=seed,
         substeps=substeps,
+        noise=noise,
     )
-    W.attrs.update({"q": float(q or 0.0), "airspeed": float(airspeed)})
+    W.attrs.update(
+        {"q": float(q or 0.0), "heading_noise": float(heading_noise), "airspeed": float(airspeed)}
+    )
     return W
