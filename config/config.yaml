@@ -119,7 +119,7 @@ estimation:
   wing:
     sigma_y: 0.01           # measurement noise on every P_fire sample [-]
     delta: [0.01, 0.01]     # true perturbation of (φ̇, ω) [rad/s]
-    draws: 100              # noise draws per build [-]
+    realisations: 200       # simulated measurements (true δ at t0, own process noise) [-]
   uav:
     sigma: 0.5              # position measurement noise [m]
     dt: 0.1                 # measurement and filter step [s]

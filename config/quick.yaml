@@ -105,7 +105,7 @@ estimation:
   wing:
     sigma_y: 0.01
     delta: [0.01, 0.01]
-    draws: 10
+    realisations: 8
   uav:
     sigma: 0.5
     dt: 0.5

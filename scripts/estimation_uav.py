@@ -2,9 +2,9 @@
 
 import pandas as pd
 
-from stochgram.estimation import uav_table
 from stochgram.io import atomic_path
 from stochgram.logs import job_logger
+from stochgram.models.uav.estimation import uav_table
 from stochgram.models.uav.model import initial_state
 from stochgram.seeds import job_seed
 

@@ -1,28 +1,43 @@
-"""Rule estimation_wing: LS estimation error of every placement layout vs its measures."""
+"""Rule estimation_wing: LS estimation error of every layout on simulated measurements,
+against the candidate measures of every Gramian variant."""
 
 import json
 
-from stochgram.estimation import ranking_summary, wing_table
 from stochgram.io import atomic_path, read_netcdf, write_json
 from stochgram.logs import job_logger
+from stochgram.models.wing.estimation import LayoutEstimation, layout_table, spearman_summary
 from stochgram.placement.objective import PlacementProblem
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])
 e = snakemake.params.est
-ens = read_netcdf(snakemake.input.ensemble, variables=["xi_center", "xi_halfdiff"])
-problem = PlacementProblem.from_ensemble(ens)
+variables = ["xi_center", "xi_halfdiff"]
+problems = {
+    name: PlacementProblem.from_ensemble(read_netcdf(getattr(snakemake.input, name), variables))
+    for name in ("deterministic", "common", "independent")
+}
+problems["corrected"] = problems["independent"]  # its mean minus its noise floor
+nominal = read_netcdf(snakemake.input.nominal)
+truth = read_netcdf(snakemake.input.truth)
+det = problems["deterministic"]
+study = LayoutEstimation(truth, nominal["xi"].values, det, det.c, det.d, e["sigma_y"])
 cases = [json.loads(open(p).read()) for p in snakemake.input.cases]
-table = wing_table(
-    problem,
-    cases,
-    sigma_y=e["sigma_y"],
-    delta=e["delta"],
-    draws=e["draws"],
-    seed=job_seed(snakemake.params.seed, "estimation", "wing"),
+table = layout_table(
+    study, problems, cases, seed=job_seed(snakemake.params.seed, "estimation", "wing")
 )
 with atomic_path(snakemake.output.table) as tmp:
     table.to_csv(tmp, index=False, float_format="%.10g")
-summary = ranking_summary(table)
+measures = [c for c in table.columns if "/" in c] + ["crb_trace"]
+summary = {
+    "data_model": "simulated",
+    "realisations": int(truth.sizes["realisation"]),
+    "layouts": int(len(table)),
+    "estimator": "least squares on the deterministic sensitivity",
+    "sigma_y": e["sigma_y"],
+    "delta": e["delta"],
+    "spearman": spearman_summary(table, measures),
+    "error_over_crb_median": float((table["err_trace"] / table["crb_trace"]).median()),
+    "error_over_fisher_median": float((table["err_trace"] / table["fisher/trace_inv"]).median()),
+}
 write_json(summary, snakemake.output.summary)
-log.info("%s", summary)
+log.info("%s", summary["spearman"])

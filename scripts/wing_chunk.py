@@ -8,8 +8,10 @@ from stochgram.models.wing.study import ensemble_dataset, nominal_from_dataset
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])
-setup = setup_from_config(snakemake.params.wing)
-spec = snakemake.params.ensemble  # label (the seed's), builds, chunks
+spec = snakemake.params.ensemble  # label (the seed's), builds, chunks, simulation overrides
+cfg = dict(snakemake.params.wing)
+cfg["simulation"] = {**cfg["simulation"], **spec["simulation"]}
+setup = setup_from_config(cfg)
 model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
 nominal = nominal_from_dataset(read_netcdf(snakemake.input.nominal))
 first, count = chunk_range(spec["builds"], spec["chunks"], int(snakemake.wildcards.c))

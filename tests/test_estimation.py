@@ -1,6 +1,8 @@
 import numpy as np
 
-from stochgram.estimation import crb, ekf, ls_study, sensitivity, uav_wind_filter
+from stochgram.estimation import crb, ekf, ls_study
+from stochgram.gramian import gramian_from_differences
+from stochgram.models.uav.estimation import uav_wind_filter
 
 
 def test_least_squares_is_unbiased_and_attains_the_bound_on_a_linear_system(rng):
@@ -19,15 +21,14 @@ def test_least_squares_is_unbiased_and_attains_the_bound_on_a_linear_system(rng)
     np.testing.assert_allclose(C, 0.09 * np.linalg.inv(H1.T @ H1))
 
 
-def test_sensitivity_and_gramian_scaling(rng):
-    """W = dt H^T H for H from sensitivity(): the bound is sigma^2 dt W^-1."""
-    P = rng.random((3, 4, 10, 2))
+def test_gramian_scaling_of_the_bound(rng):
+    """W = dt H^T H for H = D / (2 eps) on the same samples: the bound is sigma^2 dt W^-1."""
+    D = rng.standard_normal((2, 10, 3))  # (m, T, p) output differences
     eps, dt = 0.01, 5e-4
-    H = sensitivity(P, eps)
-    D = P[:, 0::2] - P[:, 1::2]
-    W = np.einsum("kitn,kjtn->kij", D, D) * dt / (4 * eps**2)
-    np.testing.assert_allclose(dt * np.einsum("kmi,kmj->kij", H, H), W, rtol=1e-12)
-    np.testing.assert_allclose(crb(H[0], 0.2), 0.04 * dt * np.linalg.inv(W[0]), rtol=1e-10)
+    W = gramian_from_differences(D, np.full(10, dt), eps)
+    H = np.moveaxis(D, 0, -1).reshape(-1, 2) / (2 * eps)
+    np.testing.assert_allclose(dt * H.T @ H, W, rtol=1e-12)
+    np.testing.assert_allclose(crb(H, 0.2), 0.04 * dt * np.linalg.inv(W), rtol=1e-10)
 
 
 def test_ekf_equals_the_kalman_filter_on_a_linear_gaussian_system(rng):
@@ -74,3 +75,47 @@ def test_uav_filter_is_consistent_and_cannot_learn_the_unobservable_direction():
     mse = float((out["rmse"] ** 2).sum())
     assert 0.5 < out["cov_trace"] / mse < 2.0
     assert mse > 0.25 * 2 * 0.5**2
+
+
+def test_simulated_measurement_estimator_is_unbiased_at_its_bound_when_linear(rng):
+    """The wing's estimation machinery on a synthetic linear-Gaussian case: the truth's
+    stimulus is the nominal plus the exact linear response to delta, no process noise, so
+    least squares on the deterministic sensitivity is unbiased and attains sigma^2 (H^T H)^-1
+    (delta 1e-5: the sigmoid's curvature adds O(delta^2), far below the noise). Tolerance:
+    4 Monte Carlo standard errors (R = 4000; s.e. of a variance estimate var sqrt(2 / R))."""
+    import xarray as xr
+
+    from stochgram.models.wing.estimation import LayoutEstimation
+    from stochgram.placement.objective import PlacementProblem
+
+    xs, ys, T, eps = np.arange(5.0), np.arange(3.0), 30, 1e-3
+    nominal = 0.5 + 0.1 * rng.standard_normal((T, 3, 5))  # (T, ny, nx)
+    response = rng.standard_normal((2, T, 3, 5))  # d xi / d delta
+    center = np.broadcast_to(np.moveaxis(nominal, 0, -1)[:, :, None, None], (3, 5, 1, 2, T))
+    half = eps * np.moveaxis(response, 1, -1).transpose(1, 2, 0, 3)[:, :, None]  # (3, 5, 1, 2, T)
+    det = PlacementProblem(
+        xs, ys, center.astype(np.float32), half.astype(np.float32), 10.0, 0.5, eps, 0.01
+    )
+    delta, R = np.array([1e-5, -2e-5]), 4000
+    X, Y = np.meshgrid(xs, ys)
+    truth_xi = nominal + np.einsum("i,itjk->tjk", delta, response)
+    truth = xr.Dataset(
+        {
+            "xi": (
+                ("realisation", "time", "node"),
+                np.broadcast_to(truth_xi.reshape(T, -1), (R, T, 15)),
+            ),
+            "x": ("node", X.ravel()),
+            "y": ("node", Y.ravel()),
+        },
+        attrs={"delta": delta.tolist()},
+    )
+    study = LayoutEstimation(truth, nominal.reshape(T, -1), det, 10.0, 0.5, sigma_y=1e-3)
+    pos = np.array([[1.0, 0.0], [2.5, 1.5], [4.0, 2.0]])
+    out = study.errors(pos, rng)
+    crb = out["crb_trace"]
+    assert abs(out["err_trace"] / crb - 1) < 4 * np.sqrt(2 / R)
+    for k, name in enumerate(("bias_phidot", "bias_omega")):
+        H = study.sensitivity(pos)
+        sd = 1e-3 * np.sqrt(np.linalg.inv(H.T @ H)[k, k])
+        assert abs(out[name]) < 4 * sd / np.sqrt(R)

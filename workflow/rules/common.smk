@@ -111,7 +111,11 @@ def placement_outputs():
 
 
 def noise_study_outputs():
-    return ["results/noise_study/uav_summary.json"]
+    return [
+        "results/noise_study/uav_summary.json",
+        "results/noise_study/wing_maps.nc",
+        "results/noise_study/wing_summary.json",
+    ]
 
 
 def estimation_outputs():
@@ -137,6 +141,7 @@ def figure_outputs():
             "estimation_wing",
             "estimation_uav",
             "noise_study_uav",
+            "noise_study_wing",
             f"placement_r{config['placement']['layout_r']}",
         ],
         ext=["pdf", "png"],

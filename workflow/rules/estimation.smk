@@ -1,9 +1,32 @@
 # Does a better Gramian measure give a better estimator? (beyond the paper, Sec. 7)
 
 
+rule estimation_truth:
+    input:
+        model="results/wing/model.nc",
+        nominal="results/wing/nominal.nc",
+        lib=lib("estimation_truth.py"),
+    output:
+        "results/estimation/wing_truth.nc",
+    log:
+        "results/logs/estimation/truth.log",
+    benchmark:
+        "results/benchmarks/estimation/truth.tsv"
+    params:
+        est=canonical({k: config["estimation"]["wing"][k] for k in ("delta", "realisations")}),
+        wing=WING_RUN,
+        seed=config["seed"],
+    script:
+        "../../scripts/estimation_truth.py"
+
+
 rule estimation_wing:
     input:
-        ensemble="results/wing/ensemble.nc",
+        truth="results/estimation/wing_truth.nc",
+        nominal="results/wing/nominal.nc",
+        deterministic="results/wing/deterministic.nc",
+        common="results/wing/ensemble_common.nc",
+        independent="results/wing/ensemble.nc",
         cases=placement_cases(),
         lib=lib("estimation_wing.py"),
     output:

@@ -48,3 +48,31 @@ rule noise_study_uav_summary:
         w_nu=config["uav"]["w_nu"],
     script:
         "../../scripts/noise_study_uav_summary.py"
+
+
+rule noise_study_wing:
+    input:
+        deterministic="results/wing/deterministic.nc",
+        common="results/wing/ensemble_common.nc",
+        independent="results/wing/ensemble.nc",
+        per_step="results/wing/ensemble_per_step.nc",
+        lib=lib("noise_study_wing.py"),
+    output:
+        maps="results/noise_study/wing_maps.nc",
+        summary="results/noise_study/wing_summary.json",
+        pdf="results/figures/noise_study_wing.pdf",
+        png=report(
+            "results/figures/noise_study_wing.png",
+            caption="../report/noise_study_wing.rst",
+            category="Noise study",
+        ),
+    log:
+        "results/logs/noise_study/wing.log",
+    benchmark:
+        "results/benchmarks/noise_study/wing.tsv"
+    params:
+        r=config["placement"]["layout_r"],
+        w_nu=config["placement"]["w_nu"],
+        d_allowed=config["placement"]["d_allowed"],
+    script:
+        "../../scripts/noise_study_wing.py"

@@ -19,18 +19,28 @@ WING_RUN = canonical({k: v for k, v in WING.items() if k not in ("full_order", "
 # only scores layouts: same code, own seed label, chunks of the same size.
 _PER_CHUNK = -(-WING["simulation"]["builds"] // WING["simulation"]["chunks"])
 _TEST = config["placement"]["test_builds"]
+# The noise study's variants: the same builds (seeds) with common noise, or with Q read as
+# the variance of one output step.
+_TRAIN = {
+    "label": "wing",
+    "builds": WING["simulation"]["builds"],
+    "chunks": WING["simulation"]["chunks"],
+}
 WING_ENSEMBLES = {
-    "ensemble": {
-        "label": "wing",
-        "builds": WING["simulation"]["builds"],
-        "chunks": WING["simulation"]["chunks"],
+    "ensemble": {**_TRAIN, "simulation": {}},
+    "ensemble_test": {
+        "label": "wing-test",
+        "builds": _TEST,
+        "chunks": -(-_TEST // _PER_CHUNK),
+        "simulation": {},
     },
-    "ensemble_test": {"label": "wing-test", "builds": _TEST, "chunks": -(-_TEST // _PER_CHUNK)},
+    "ensemble_common": {**_TRAIN, "simulation": {"noise": "common"}},
+    "ensemble_per_step": {**_TRAIN, "simulation": {"Q_units": "per_step", "noise": "independent"}},
 }
 
 
 wildcard_constraints:
-    ensemble="ensemble|ensemble_test",
+    ensemble="|".join(WING_ENSEMBLES),
 
 
 rule wing_model:

@@ -229,11 +229,11 @@ properties:
       wing:
         type: object
         additionalProperties: false
-        required: [sigma_y, delta, draws]
+        required: [sigma_y, delta, realisations]
         properties:
           sigma_y: {type: number, exclusiveMinimum: 0}
           delta: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
-          draws: {type: integer, minimum: 1}
+          realisations: {type: integer, minimum: 3}
       uav:
         type: object
         additionalProperties: false

@@ -16,4 +16,9 @@ from .gramian import empirical_gramian
 from .simulate import simulate
 
 __all__ = ["empirical_gramian", "measures", "simulate"]
-__version__ = "0.1.0"
+try:  # the version lives in pyproject.toml only
+    from importlib.metadata import PackageNotFoundError, version
+
+    __version__ = version("stochgram")
+except PackageNotFoundError:  # running from a checkout without installing
+    __version__ = "unknown"

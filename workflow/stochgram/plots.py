@@ -266,24 +266,22 @@ def placement_gap(certs: pd.DataFrame, methods=None):
 
 
 def estimation_wing(table: pd.DataFrame):
-    """Estimation error of each layout against its Gramian measures (one colour per method)."""
-    fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.6), constrained_layout=True, sharey=True)
-    for ax, (col, label) in zip(
-        axes,
-        (
-            ("nu_mean", r"mean $\nu$ [(rad/s)$^2$/s]"),
-            ("kappa_mean", r"mean $\kappa$"),
-            ("crb_trace", r"tr CRB [(rad/s)$^2$]"),
-        ),
-        strict=True,
-    ):
+    """Estimation error of each layout (simulated measurements) against candidate measures."""
+    panels = (
+        ("independent/nu", r"mean $\nu$, independent noise (paper)"),
+        ("deterministic/nu", r"$\nu$, noise-free"),
+        ("crb_trace", r"tr CRB, measurement noise only"),
+        ("fisher/trace_inv", r"tr $F^{-1}$, with process noise"),
+    )
+    fig, axes = plt.subplots(1, 4, figsize=(7.0, 2.5), constrained_layout=True, sharey=True)
+    for ax, (col, label) in zip(axes, panels, strict=True):
         for k, (m, g) in enumerate(table.groupby("method")):
-            ax.loglog(g[col], g["err_trace"], ".", ms=4, color=f"C{k}", label=m)
-        ax.set_xlabel(label)
+            ax.loglog(g[col], g["err_trace"], ".", ms=3, color=f"C{k}", label=m)
+        ax.set_xlabel(label, fontsize=7)
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel(r"LS error, tr $E[ee^T]$ [(rad/s)$^2$]")
-    axes[-1].legend(frameon=False, fontsize=6)
-    fig.suptitle("Wing: estimation error of every layout of the sweep vs its measures")
+    axes[0].set_ylabel(r"LS error tr $E[ee^T]$ [(rad/s)$^2$]")
+    axes[-1].legend(frameon=False, fontsize=5)
+    fig.suptitle("Wing: estimation error on simulated measurements vs each layout's measures")
     return fig
 
 

@@ -18,6 +18,8 @@ import xarray as xr
 
 from .. import measures
 from ..geometry import bilinear_weights, far_enough, min_distance, tensor_grid
+from ..gramian import gramian_from_differences
+from ..noise import noise_floor
 
 __all__ = ["PlacementProblem", "layout_cost", "sigmoid_difference"]
 
@@ -149,15 +151,25 @@ class PlacementProblem:
         idx, w = self._weights(pts)
         K, _, T = self.center.shape[2:]
         c, d = np.float32(self.c), np.float32(self.d)
+        weights = np.full(T, self.dt)
         out = np.empty((pts.shape[0], K, 2, 2))
         for s in range(0, pts.shape[0], batch):
             ii, ww = idx[s : s + batch], w[s : s + batch]
             D = sigmoid_difference(
                 self._interp(self._flat[0], ii, ww), self._interp(self._flat[1], ii, ww), c, d
             ).astype(np.float64)
-            D = D.reshape(-1, K, 2, T)
-            out[s : s + batch] = D @ D.transpose(0, 1, 3, 2)
-        return out * (self.dt / (4.0 * self.eps**2))
+            D = D.reshape(-1, K, 2, T, 1)  # one output per point
+            out[s : s + batch] = gramian_from_differences(D, weights, self.eps)
+        return out
+
+    def point_noise_floor(self, pts: np.ndarray) -> np.ndarray:
+        """Noise floor (N, 2) of the Gramians of sensors at points (N, 2), estimated from the
+        ensemble's builds (:func:`stochgram.noise.noise_floor`); meaningful for an
+        independent-noise ensemble."""
+        D = self.differences(pts)[..., None]  # (N, K, 2, T, 1)
+        weights = np.full(D.shape[-2], self.dt)
+        W = gramian_from_differences(D, weights, self.eps)
+        return noise_floor(W, gramian_from_differences(D.mean(axis=1), weights, self.eps))
 
     def differences(self, pts: np.ndarray) -> np.ndarray:
         """Output differences ``P^{+i} - P^{-i}`` (N, K, 2, T) of sensors at points (N, 2)."""

@@ -19,6 +19,7 @@ from ...plots import grid_image
 
 __all__ = [
     "encoder_figure",
+    "noise_study_maps",
     "wing_convergence",
     "wing_maps",
     "wing_mesh_convergence",
@@ -253,4 +254,41 @@ def wing_mesh_convergence(variants: dict):
     axes[2].legend(frameon=False, fontsize=6)
     for ax in axes:
         ax.grid(alpha=0.3)
+    return fig
+
+
+def noise_study_maps(maps):
+    """Mean nu and mean kappa over the wing for each Gramian variant (rows)."""
+    variants = list(maps["variant"].values)
+    x, y = maps["x"].values * 100, maps["y"].values * 100
+    fig, axes = plt.subplots(
+        len(variants),
+        2,
+        figsize=(7.0, 1.55 * len(variants)),
+        constrained_layout=True,
+        squeeze=False,
+    )
+    for row, variant in zip(axes, variants, strict=True):
+        for ax, name, label in (
+            (row[0], "nu_mean", r"mean $\nu$"),
+            (row[1], "kappa_mean", r"mean $\kappa$"),
+        ):
+            xs, ys, V = grid_image(x, y, maps[name].sel(variant=variant).values)
+            ok = np.isfinite(V) & (V > 0)
+            if ok.any():
+                mesh = ax.pcolormesh(
+                    xs,
+                    ys,
+                    np.where(ok, V, np.nan),
+                    shading="nearest",
+                    cmap="viridis_r",
+                    norm=LogNorm(V[ok].min(), V[ok].max()),
+                )
+                fig.colorbar(mesh, ax=ax, label=label, shrink=0.9)
+            ax.set_aspect("equal")
+            ax.set_title(f"{variant}: {label}", fontsize=8)
+            ax.set_ylabel("y (cm)")
+    for ax in axes[-1]:
+        ax.set_xlabel("spanwise x (cm; root at 0)")
+    fig.suptitle("Wing: the maps of each Gramian variant (yellow: more observable)")
     return fig

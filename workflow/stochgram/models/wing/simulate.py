@@ -50,8 +50,10 @@ __all__ = [
     "gramian_ensemble",
     "node_gramians",
     "nominal_run",
+    "histories",
     "output_matrix",
-    "perturbed_histories",
+    "perturbation_offsets",
+    "stimulus",
 ]
 
 STATES = ("phidot", "omega")
@@ -215,20 +217,17 @@ def nominal_run(
     return NominalRun(z0[0], qa[0, k0 - J :], C_xi, conv[k0 : k1 + 1] / C_xi)
 
 
-def _perturb(z: np.ndarray, eps: float) -> np.ndarray:
-    """Apply +eps, -eps to phidot (sims 0, 1) and omega (sims 2, 3); z is (K, 4, size)."""
-    z = z.copy()
-    z[:, 0, 0] += eps
-    z[:, 1, 0] -= eps
-    z[:, 2, 1] += eps
-    z[:, 3, 1] -= eps
-    return z
+def perturbation_offsets(eps: float) -> np.ndarray:
+    """Offsets (4, 2) of (phidot, omega) of the Gramian's simulations: +eps, -eps on phidot,
+    then on omega (rad/s)."""
+    return eps * np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
 
 
-def perturbed_histories(
+def histories(
     wing: ReducedWing,
     sim: SimulationParams,
     nominal: NominalRun,
+    offsets: np.ndarray,
     *,
     Q=None,
     builds: int = 1,
@@ -236,7 +235,8 @@ def perturbed_histories(
     first_build: int = 0,
     noise: str = "independent",
 ) -> np.ndarray:
-    """Output coordinates of the 4 perturbed simulations of each build.
+    """Output coordinates of S simulations per build that start at t0 from the nominal state
+    with the rates offset by ``offsets`` (S, 2) (rad/s on phidot, omega).
 
     Parameters
     ----------
@@ -244,46 +244,49 @@ def perturbed_histories(
     sim : SimulationParams
     nominal : NominalRun
         The shared state at t0 and the filter history before it.
+    offsets : (S, 2) array_like
+        The simulations' offsets; :func:`perturbation_offsets` for a Gramian build.
     Q : (2, 2) array_like, optional
         Wiener covariance rate of the noise on (phidot, omega) ((rad/s)^2/s); None or 0
         for the deterministic case (one build).
     builds, seed, first_build, noise
         As in :func:`stochgram.empirical_gramian`: build b uses child ``first_build + b``
-        of ``SeedSequence(seed)``; ``noise="common"`` gives the 4 simulations of a build one
+        of ``SeedSequence(seed)``; ``noise="common"`` gives the S simulations of a build one
         noise path.
 
     Returns
     -------
-    ndarray, shape (K, 4, J + T, m + 4)
-        ``q`` at ``t0 - N, ..., t0 + t1`` for sims (+phidot, -phidot, +omega, -omega); the
-        sample at t0 is the perturbed state's.
+    ndarray, shape (K, S, J + T, m + 4)
+        ``q`` at ``t0 - N, ..., t0 + t1``; the sample at t0 is the offset state's.
     """
     if noise not in ("independent", "common"):
         raise ValueError(f"noise must be 'independent' or 'common', got {noise!r}")
+    offsets = np.atleast_2d(np.asarray(offsets, dtype=float))
+    S = offsets.shape[0]
     factor = diffusion_factor(Q, None, 2)
     K = builds if factor is not None else 1
     k0, k1 = sim.index(sim.t0), sim.index(sim.t0 + sim.t1)
     J = nominal.before.shape[0] - 1
-    rates = None
+    rates, increments = None, None
     if factor is not None:
         ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
         streams = noise_streams(ss, first_build + K)[first_build:]
-        src = NoiseSource(factor, (K, 4), streams, common=noise == "common")
-        increments = lambda: np.broadcast_to(src(sim.dt), (K, 4, 2)).reshape(K * 4, 2)  # noqa: E731
+        src = NoiseSource(factor, (K, S), streams, common=noise == "common")
+
+        def increments():
+            return np.broadcast_to(src(sim.dt), (K, S, 2)).reshape(K * S, 2)
+
+    if increments is None or sim.noise_start == "perturbation":
+        z = np.broadcast_to(nominal.z0, (K, S, wing.size)).copy()
+        before = np.broadcast_to(nominal.before, (K * S, *nominal.before.shape))
     else:
-        increments = None
-    noise = increments
-    if noise is None or sim.noise_start == "perturbation":
-        z = np.broadcast_to(nominal.z0, (K, 4, wing.size))
-        before = np.broadcast_to(nominal.before, (K * 4, *nominal.before.shape))
-    else:
-        z, warm, rates = wing.run(np.zeros((K * 4, wing.size)), 0, k0, sim, noise)
-        z = z.reshape(K, 4, wing.size)
+        z, warm, rates = wing.run(np.zeros((K * S, wing.size)), 0, k0, sim, increments)
+        z = z.reshape(K, S, wing.size)
         before = warm[:, k0 - J :]
-    z = _perturb(z, sim.eps).reshape(K * 4, wing.size)
-    _, after, _ = wing.run(z, k0, k1, sim, noise, rates)
+    z[:, :, :2] += offsets
+    _, after, _ = wing.run(z.reshape(K * S, wing.size), k0, k1, sim, increments, rates)
     hist = np.concatenate([before[:, :-1], after], axis=1)
-    return hist.reshape(K, 4, hist.shape[1], hist.shape[2])
+    return hist.reshape(K, S, hist.shape[1], hist.shape[2])
 
 
 def node_gramians(P: np.ndarray, eps: float, dt: float) -> np.ndarray:
@@ -318,12 +321,25 @@ def gramian_ensemble(
         ``t0 .. t0 + t1`` for the 4 perturbed simulations; ``W`` (K, nodes, 2, 2): the
         per-node stochastic empirical Gramians of ``P_fire``; ``time`` (T,) in s.
     """
-    q = perturbed_histories(
-        wing, sim, nominal, Q=Q, builds=builds, seed=seed, first_build=first_build, noise=noise
+    q = histories(
+        wing,
+        sim,
+        nominal,
+        perturbation_offsets(sim.eps),
+        Q=Q,
+        builds=builds,
+        seed=seed,
+        first_build=first_build,
+        noise=noise,
     )
-    J = nominal.before.shape[0] - 1
-    conv = encoder.project(q, _taps(enc, sim.dt), sim.dt, nominal.C_xi, axis=2)[:, :, J:]
-    xi = conv @ output_matrix(wing.model, strain).T  # (K, 4, T, nodes)
+    xi = stimulus(wing, sim, enc, nominal, q, strain)  # (K, 4, T, nodes)
     P = encoder.p_fire(xi, enc.c, enc.d)
     time = sim.t0 + sim.dt * np.arange(xi.shape[2])
     return {"xi": xi, "W": node_gramians(P, sim.eps, sim.dt), "time": time}
+
+
+def stimulus(wing, sim, enc, nominal: NominalRun, q: np.ndarray, strain: str) -> np.ndarray:
+    """Projected stimulus (..., T, nodes) over the window of histories q (..., J + T, m + 4)."""
+    J = nominal.before.shape[0] - 1
+    conv = encoder.project(q, _taps(enc, sim.dt), sim.dt, nominal.C_xi, axis=-2)[..., J:, :]
+    return conv @ output_matrix(wing.model, strain).T
