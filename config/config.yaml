@@ -41,7 +41,7 @@ wing:
   mesh: graded              # the mesh of every result: a name from `meshes`
   meshes:                   # elements_span, elements_chord: uniform elements [-]; root_zone: root-side elements halved along the span [-]; root_refinement: further bisections of the root element [-]
     paper: {elements_span: 50, elements_chord: 25, root_refinement: 0, root_zone: 0, edge_zone: 0}   # the paper's 25 x 50 mesh (1 mm elements)
-    graded: {elements_span: 50, elements_chord: 25, root_refinement: 3, root_zone: 5, edge_zone: 2}  # 0.5 mm elements in the 5 mm at the root (down to 62.5 µm at it) and the 2 mm at each free edge (README: mesh convergence)
+    graded: {elements_span: 75, elements_chord: 25, root_refinement: 3, root_zone: 5, edge_zone: 2}  # 0.67 x 1 mm elements, halved in the 3.3 mm at the root (down to 42 µm at it) and the 2 mm at each free edge (README: mesh convergence)
   basis:                    # Ritz reduction basis (README: reduction basis, full-order check)
     modes_per_level: 160    # stressed modes per tension level [-]
     tension_fractions: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0]  # levels σ, as fractions of the peak nominal φ̇² [-]

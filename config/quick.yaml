@@ -48,9 +48,9 @@ wing:
   simulation:
     dt: 5.0e-4
     substeps: 2
-    t_end: 0.2
-    t0: 0.16
-    t1: 0.04
+    t_end: 0.12
+    t0: 0.1
+    t1: 0.02
     eps: 0.01
     Q: [[1.0, 0.0], [0.0, 1.0e-4]]
     Q_units: rate

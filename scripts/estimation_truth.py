@@ -3,9 +3,8 @@
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.logs import job_logger
 from stochgram.models.wing.config import setup_from_config
-from stochgram.models.wing.estimation import truth_dataset
 from stochgram.models.wing.model import WingModel
-from stochgram.models.wing.study import nominal_from_dataset
+from stochgram.models.wing.study import nominal_from_dataset, truth_dataset
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

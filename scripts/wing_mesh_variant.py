@@ -17,13 +17,13 @@ layouts = {}
 for path in snakemake.input.cases:
     case = json.loads(open(path).read())
     layouts[f"w{case['w_nu']:g}"] = case["positions"]
-given = {}
-if "model" in snakemake.input.keys():  # the workflow's own mesh: reuse its model and builds
-    given = {
-        "model": WingModel.from_dataset(read_netcdf(snakemake.input.model)),
-        "nominal": read_netcdf(snakemake.input.nominal),
-        "ensemble": read_netcdf(snakemake.input.ensemble),
-    }
+given = {}  # the workflow's own mesh: reuse its model (and, with its strain, its builds)
+inputs = snakemake.input.keys()
+if "model" in inputs:
+    given["model"] = WingModel.from_dataset(read_netcdf(snakemake.input.model))
+if "ensemble" in inputs:
+    given["nominal"] = read_netcdf(snakemake.input.nominal)
+    given["ensemble"] = read_netcdf(snakemake.input.ensemble)
 ds = mesh_variant(
     setup,
     builds=int(cfg["mesh_study"]["builds"]),
@@ -31,5 +31,8 @@ ds = mesh_variant(
     layouts=layouts,
     **given,
 )
-write_netcdf(ds, snakemake.output[0], attrs={"mesh": mesh, "refine": factor})
+name = mesh + snakemake.wildcards.strain
+write_netcdf(
+    ds, snakemake.output[0], attrs={"mesh": name, "refine": factor, "strain": setup.strain}
+)
 log.info("mesh %s x%d: %s", mesh, factor, ds.attrs)

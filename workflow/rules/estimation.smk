@@ -13,7 +13,9 @@ rule estimation_truth:
     benchmark:
         "results/benchmarks/estimation/truth.tsv"
     params:
-        est=canonical({k: config["estimation"]["wing"][k] for k in ("delta", "realisations")}),
+        est=canonical(
+            {k: config["estimation"]["wing"][k] for k in ("delta", "realisations")}
+        ),
         wing=WING_RUN,
         seed=config["seed"],
     script:
@@ -27,7 +29,7 @@ rule estimation_wing:
         deterministic="results/wing/deterministic.nc",
         common="results/wing/ensemble_common.nc",
         independent="results/wing/ensemble.nc",
-        cases=placement_cases(),
+        cases=placement_cases(stage="train"),
         lib=lib("estimation_wing.py"),
     output:
         table="results/estimation/wing.csv",

@@ -32,7 +32,9 @@ rule noise_study_uav:
 
 rule noise_study_uav_summary:
     input:
-        tables=expand("results/noise_study/uav_{scenario}.csv", scenario=NOISE_SCENARIOS),
+        tables=expand(
+            "results/noise_study/uav_{scenario}.csv", scenario=NOISE_SCENARIOS
+        ),
         lib=lib("noise_study_uav_summary.py"),
     output:
         summary="results/noise_study/uav_summary.json",

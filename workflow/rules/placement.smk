@@ -28,22 +28,6 @@ rule placement_case:
         "../../scripts/placement_case.py"
 
 
-rule placement_score:
-    input:
-        cases=placement_cases(stage="train"),
-        ensemble="results/wing/ensemble.nc",
-        ensemble_test="results/wing/ensemble_test.nc",
-        lib=lib("placement_score.py"),
-    output:
-        placement_cases(),
-    log:
-        "results/logs/placement/score.log",
-    benchmark:
-        "results/benchmarks/placement/score.tsv"
-    script:
-        "../../scripts/placement_score.py"
-
-
 rule placement_summary:
     input:
         cases=placement_cases(),
@@ -64,22 +48,31 @@ rule placement_summary:
         "../../scripts/placement_summary.py"
 
 
-rule placement_certificate:
+rule placement_evaluate:
+    """Score the layouts of the r-sensor cases on the held-out builds and certify them.
+
+    The only reader of the test ensemble (with the estimation stage, which reads nothing
+    of it but its noise-free sensitivity).
+    """
     input:
+        cases=lambda wc: placement_cases(r=[int(wc.r)], stage="train"),
         ensemble="results/wing/ensemble.nc",
         ensemble_test="results/wing/ensemble_test.nc",
-        cases=lambda wc: placement_cases(r=[int(wc.r)]),
-        lib=lib("placement_certificate.py"),
+        lib=lib("placement_evaluate.py"),
     output:
-        "results/placement/certificates/r{r}.csv",
+        cases=expand(
+            "results/placement/r{{r}}_w{w}.json",
+            w=[qlabel(w) for w in config["placement"]["w_nu"]],
+        ),
+        certificates="results/placement/certificates/r{r}.csv",
     log:
-        "results/logs/placement/certificate_r{r}.log",
+        "results/logs/placement/evaluate_r{r}.log",
     benchmark:
-        "results/benchmarks/placement/certificate_r{r}.tsv"
+        "results/benchmarks/placement/evaluate_r{r}.tsv"
     params:
         d_allowed=config["placement"]["d_allowed"],
     script:
-        "../../scripts/placement_certificate.py"
+        "../../scripts/placement_evaluate.py"
 
 
 rule placement_certificates:

@@ -14,7 +14,9 @@ WING_MODEL = canonical(
         "kinematics": WING["kinematics"],
     }
 )
-WING_RUN = canonical({k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")})
+WING_RUN = canonical(
+    {k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")}
+)
 # The training ensemble of the maps and the placement, and the held-out test ensemble that
 # only scores layouts: same code, own seed label, chunks of the same size.
 _PER_CHUNK = -(-WING["simulation"]["builds"] // WING["simulation"]["chunks"])
@@ -35,7 +37,10 @@ WING_ENSEMBLES = {
         "simulation": {},
     },
     "ensemble_common": {**_TRAIN, "simulation": {"noise": "common"}},
-    "ensemble_per_step": {**_TRAIN, "simulation": {"Q_units": "per_step", "noise": "independent"}},
+    "ensemble_per_step": {
+        **_TRAIN,
+        "simulation": {"Q_units": "per_step", "noise": "independent"},
+    },
 }
 
 
@@ -195,21 +200,22 @@ MESH_VARIANTS = [
     f"{name}_x{f}"
     for name in sorted(set(MESH_STUDY["meshes"]) | {WING["mesh"]})
     for f in (1, MESH_STUDY["refine"])
-]
+] + [
+    f"{WING['mesh']}-bending_x1"
+]  # the workflow's mesh with the old output (bending strain)
 
 
 def mesh_variant_inputs(wc):
     """The layouts of the sweep; for the workflow's own mesh its model and builds too."""
     inputs = {
-        "cases": placement_cases(r=[config["placement"]["layout_r"]]),
+        "cases": placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
         "lib": lib("wing_mesh_variant.py"),
     }
     if wc.mesh == WING["mesh"] and int(wc.f) == 1:
-        inputs.update(
-            model="results/wing/model.nc",
-            nominal="results/wing/nominal.nc",
-            ensemble="results/wing/ensemble.nc",
-        )
+        inputs["model"] = "results/wing/model.nc"
+        if not wc.strain:
+            inputs["nominal"] = "results/wing/nominal.nc"
+            inputs["ensemble"] = "results/wing/ensemble.nc"
     return inputs
 
 
@@ -217,16 +223,20 @@ rule wing_mesh_variant:
     input:
         unpack(mesh_variant_inputs),
     output:
-        "results/wing/mesh_study/{mesh}_x{f}.nc",
+        "results/wing/mesh_study/{mesh}{strain}_x{f}.nc",
     log:
-        "results/logs/wing/mesh_{mesh}_x{f}.log",
+        "results/logs/wing/mesh_{mesh}{strain}_x{f}.log",
     benchmark:
-        "results/benchmarks/wing/mesh_{mesh}_x{f}.tsv"
+        "results/benchmarks/wing/mesh_{mesh}{strain}_x{f}.tsv"
+    wildcard_constraints:
+        mesh="[a-zA-Z0-9]+",
+        strain="|-bending",
     params:
         wing=lambda wc: canonical(
             {
                 **{k: v for k, v in WING.items() if k not in ("full_order", "meshes")},
                 "meshes": {wc.mesh: WING["meshes"][wc.mesh]},
+                "strain": "bending" if wc.strain else WING["strain"],
             }
         ),
         seed=config["seed"],

@@ -76,6 +76,7 @@ properties:
       meshes:
         type: object
         minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9]+$"}
         additionalProperties:
           type: object
           additionalProperties: false

@@ -10,8 +10,9 @@ on every feasible node design (also those obeying a minimum spacing, a further r
 - ``-(1/K) sum_i det(W_i)^(1/n)`` and ``-(1/K) sum_i log det W_i``.
 
 For the 2 x 2 Gramians of the wing these are second-order-cone (and exponential-cone)
-programs: with ``W = [[a, b], [b, c]]``, ``lambda_min = (a + c)/2 - ||((a - c)/2, b)||`` and
-``det^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c``. They are solved with cvxpy (Clarabel).
+programs: with ``W = [[a, b], [b, c]]``, ``lambda_min(W) >= t  <=>  ||(2b, a - c)|| <= a + c
+- 2t`` and ``det^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c``. They are solved with cvxpy
+(Clarabel; SCS only where Clarabel fails).
 
 The condition number is quasi-convex for one matrix (``{kappa <= t}`` is convex), not for the
 mean over builds. For each build the bound ``min_gamma kappa(W_i(gamma))`` is computed (for
@@ -70,7 +71,7 @@ def _solve(prob: cp.Problem) -> str:
     """
     status = "solver_error"
     for name in SOLVERS:
-        opts = {"eps": 1e-9, "max_iters": 200000} if name == "SCS" else {}
+        opts = {"eps": 1e-8, "max_iters": 20000} if name == "SCS" else {}
         try:
             prob.solve(solver=name, **opts)
         except cp.error.SolverError:
@@ -103,8 +104,10 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
     a, b, c = A @ g, B @ g, C @ g
     cons = [g >= 0, g <= 1, cp.sum(g) == r]
     if objective == "nu":
-        lam = (a + c) / 2 - cp.norm(cp.vstack([(a - c) / 2, b]), 2, axis=0)
-        prob = cp.Problem(cp.Minimize(cp.sum(cp.inv_pos(lam)) / K), cons)
+        # lambda_min(W) >= t  <=>  W - t I psd  <=>  ||(2b, a - c)|| <= a + c - 2t
+        t = cp.Variable(K)
+        cons.append(cp.norm(cp.vstack([2 * b, a - c]), 2, axis=0) <= a + c - 2 * t)
+        prob = cp.Problem(cp.Minimize(cp.sum(cp.inv_pos(t)) / K), cons)
         unscale = 1.0 / s
     else:
         t = cp.Variable(K)

@@ -1,9 +1,10 @@
 """Does a better Gramian measure give a better estimator? The wing, with simulated data.
 
-The truth is the wing simulated as the world would produce it: the perturbation delta of
-(phidot, omega) applied at t0, the process noise of its own realisation (the SDE of the
-Gramians), read at a layout's sensors through the encoder, plus measurement noise of
-standard deviation sigma_y on every P_fire sample. No realisation builds a Gramian.
+The truth (:func:`.study.truth_dataset`) is the wing simulated as the world would produce
+it: the perturbation delta of (phidot, omega) applied at t0, the process noise of its own
+realisation (the SDE of the Gramians), read at a layout's sensors through the encoder, plus
+measurement noise of standard deviation sigma_y on every P_fire sample. No realisation
+builds a Gramian.
 
 The estimator is least squares on the deterministic (noise-free) sensitivity H of the
 layout's outputs, ``delta_hat = (H^T H)^-1 H^T (y - P_nominal)``; its errors over the
@@ -21,37 +22,13 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-import xarray as xr
 from scipy.stats import spearmanr
 
 from ... import encoder, measures
 from ...geometry import interpolate_nodes
 from ...placement.objective import PlacementProblem
-from .config import WingSetup
-from .model import WingModel
-from .simulate import NominalRun, histories, stimulus
-from .study import prepare
 
-__all__ = ["LayoutEstimation", "layout_measures", "spearman_summary", "truth_dataset"]
-
-
-def truth_dataset(
-    model: WingModel, setup: WingSetup, nominal: NominalRun, *, delta, realisations: int, seed
-) -> xr.Dataset:
-    """Projected stimulus (realisation, time, node) of the truth: delta at t0, own noise."""
-    wing, sim = prepare(model, setup)
-    q = histories(
-        wing, sim, nominal, [delta], Q=setup.Q, builds=realisations, seed=seed, noise="common"
-    )
-    xi = stimulus(wing, sim, setup.encoder, nominal, q, setup.strain)[:, 0]
-    return xr.Dataset(
-        {
-            "xi": (("realisation", "time", "node"), xi.astype(np.float32)),
-            "x": (("node",), model.x, {"units": "m"}),
-            "y": (("node",), model.y, {"units": "m"}),
-        },
-        attrs={"delta": list(map(float, delta)), "C_xi": nominal.C_xi},
-    )
+__all__ = ["LayoutEstimation", "layout_measures", "layout_table", "spearman_summary"]
 
 
 class LayoutEstimation:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.colors import LogNorm, TwoSlopeNorm
+from matplotlib.colors import LogNorm
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
 from ...encoder import p_fire, sta
@@ -102,8 +102,8 @@ def _arrow(ax, start, end, text, **kw):
 
 
 def wing_model_figure(x, y, strain, t: float):
-    """The paper's Fig. 1: the plate and its boundary conditions, the mesh, and the
-    top-surface spanwise strain at one instant.
+    """The paper's Fig. 1: the plate and its boundary conditions, the mesh (and its grading
+    at the root), and the top-surface spanwise strain at one instant.
 
     Parameters
     ----------
@@ -112,65 +112,67 @@ def wing_model_figure(x, y, strain, t: float):
     strain : (nodes,) ndarray
         Top-surface spanwise normal strain at time ``t`` (s).
     """
+    from matplotlib.colors import SymLogNorm
+
     xs, ys, _, _ = tensor_grid(x, y)
     X, Y = xs * 100, ys * 100
     L, c = -X[0], Y[-1] - Y[0]
-    fig = plt.figure(figsize=(7.0, 5.2), constrained_layout=True)
-    grid = fig.add_gridspec(2, 2, height_ratios=[1.0, 1.1])
+    fig = plt.figure(figsize=(7.0, 5.4), constrained_layout=True)
+    grid = fig.add_gridspec(2, 3, height_ratios=[1.0, 1.15], width_ratios=[1.2, 1.2, 0.7])
     ax = fig.add_subplot(grid[0, 0])
     ax.add_patch(Rectangle((-L, Y[0]), L, c, fc="0.9", ec="k"))
     ax.add_patch(Rectangle((0, Y[0]), 0.25, c, fc="none", ec="k", hatch="////"))
-    _arrow(ax, (0.6, 0), (0.6, Y[-1] + 0.6), r"flapping axis $y$: $\dot\phi$", color="C0")
-    _arrow(ax, (0.0, 0.0), (-1.5, 0.0), "span $x$", color="k")
+    _arrow(ax, (0.6, Y[0] - 0.2), (0.6, Y[-1] + 0.7), r"$y$: flapping $\dot\phi$", color="C0")
+    _arrow(ax, (-L - 0.1, Y[0] - 0.45), (-L + 1.6, Y[0] - 0.45), "", color="k")
+    ax.text(-L + 1.7, Y[0] - 0.45, "span x (root at 0)", va="center", fontsize=7)
     ax.plot([0.6], [0.0], "o", mfc="none", mec="C3", ms=9)
     ax.plot([0.6], [0.0], ".", color="C3")
     ax.annotate(
-        r"body axis $n(\phi)$: $\omega$",
+        r"$n(\phi)$: body $\omega$",
         (0.6, 0),
-        xytext=(6, -12),
+        xytext=(8, -3),
         textcoords="offset points",
-        fontsize=8,
+        fontsize=7,
         color="C3",
     )
-    ax.text(0.35, Y[0] - 0.35, "clamped root", fontsize=8)
-    ax.text(-L / 2, 0, "free edges, thin plate\nh = 12.7 µm", ha="center", va="center", fontsize=8)
-    ax.set_xlim(-L - 0.3, 2.2)
-    ax.set_ylim(Y[0] - 0.7, Y[-1] + 1.1)
+    ax.text(0.3, Y[-1] + 0.15, "clamped", fontsize=7)
+    ax.text(-L / 2, 0, "free edges\nh = 12.7 µm", ha="center", va="center", fontsize=7)
+    ax.set_xlim(-L - 0.3, 2.6)
+    ax.set_ylim(Y[0] - 0.8, Y[-1] + 1.2)
     ax.set_aspect("equal")
     ax.set_xlabel("x (cm)")
     ax.set_ylabel("y (cm)")
-    ax.set_title("(a) structural model and boundary conditions")
-    ax = fig.add_subplot(grid[0, 1])
-    for v in X:
-        ax.axvline(v, color="0.4", lw=0.4)
-    for v in Y:
-        ax.axhline(v, color="0.4", lw=0.4)
-    ax.set_xlim(X[0], X[-1])
-    ax.set_ylim(Y[0], Y[-1])
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (cm)")
-    ax.set_ylabel("y (cm)")
-    ax.set_title(f"(b) BFS mesh, {X.size - 1} x {Y.size - 1} elements")
-    inset = ax.inset_axes([0.08, 0.12, 0.4, 0.76])
-    for v in X[X > -0.3]:
-        inset.axvline(v * 10, color="0.2", lw=0.6)
-    for v in Y:
-        inset.axhline(v * 10, color="0.2", lw=0.6)
-    inset.set_xlim(-3.0, 0.0)
-    inset.set_ylim(-1.5, 1.5)
-    inset.set_title("root, mm", fontsize=7)
-    inset.tick_params(labelsize=6)
+    ax.set_title("(a) plate and boundary conditions", fontsize=8)
+    for col, (xlim, scale, unit, title) in enumerate(
+        (
+            ((X[0], X[-1]), 1.0, "cm", f"(b) BFS mesh, {X.size - 1} x {Y.size - 1} elements"),
+            ((-3.0, 0.0), 10.0, "mm", "(c) at the root"),
+        ),
+        start=1,
+    ):
+        ax = fig.add_subplot(grid[0, col])
+        for v in X * scale:
+            ax.axvline(v, color="0.3", lw=0.4)
+        for v in Y * scale:
+            ax.axhline(v, color="0.3", lw=0.4)
+        ax.set_xlim(*xlim)
+        ax.set_ylim(Y[0] * scale, Y[-1] * scale if col == 1 else Y[0] * scale + 3.0)
+        ax.set_aspect("equal")
+        ax.set_xlabel(f"x ({unit})")
+        ax.set_ylabel(f"y ({unit})")
+        ax.set_title(title, fontsize=8)
     ax = fig.add_subplot(grid[1, :])
     _, _, V = grid_image(x, y, strain)
     lim = float(np.nanmax(np.abs(V)))
-    mesh = ax.pcolormesh(
-        X, Y, V, shading="nearest", cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -lim, lim)
-    )
-    fig.colorbar(mesh, ax=ax, label=r"$\varepsilon_{xx}$, top surface [-]")
+    norm = SymLogNorm(linthresh=lim * 1e-2, vmin=-lim, vmax=lim)
+    mesh = ax.pcolormesh(X, Y, V, shading="nearest", cmap="RdBu_r", norm=norm)
+    fig.colorbar(mesh, ax=ax, label=r"$\varepsilon_{xx}$, top surface [-] (symmetric log)")
     ax.set_aspect("equal")
     ax.set_xlabel("spanwise x (cm; root at 0)")
     ax.set_ylabel("chordwise y (cm)")
-    ax.set_title(f"(c) top-surface normal strain (membrane + bending) at t = {t * 1e3:.1f} ms")
+    ax.set_title(
+        f"(d) top-surface normal strain (membrane + bending) at t = {t * 1e3:.1f} ms", fontsize=8
+    )
     return fig
 
 

@@ -162,7 +162,7 @@ def mesh_report(variants: dict[str, xr.Dataset], *, default: str, refine: int) -
     claims on Fig. 4 on each mesh."""
     from .verify import claims
 
-    names = sorted({k.rsplit("_x", 1)[0] for k in variants})
+    names = sorted({k.rsplit("_x", 1)[0] for k in variants if "-" not in k})
     finest = variants[f"{default}_x{refine}"]
     out = {
         "meshes": {k: dict(v.attrs) for k, v in variants.items()},
@@ -177,4 +177,7 @@ def mesh_report(variants: dict[str, xr.Dataset], *, default: str, refine: int) -
         "claims": {k: claims(variant_maps(v)) for k, v in variants.items()},
     }
     out["default_vs_refined"] = out["vs_refined"][default]
+    bending = variants.get(f"{default}-bending_x1")
+    if bending is not None:  # the old output (bending strain only) against the new one
+        out["bending_vs_total_strain"] = compare_meshes(bending, variants[f"{default}_x1"])
     return out

@@ -22,7 +22,15 @@ import xarray as xr
 
 from .config import SimulationParams, WingSetup, peak_centrifugal
 from .model import WingModel
-from .simulate import STATES, NominalRun, ReducedWing, gramian_ensemble, nominal_run
+from .simulate import (
+    STATES,
+    NominalRun,
+    ReducedWing,
+    gramian_ensemble,
+    histories,
+    nominal_run,
+    stimulus,
+)
 
 __all__ = [
     "ensemble_dataset",
@@ -30,6 +38,7 @@ __all__ = [
     "nominal_from_dataset",
     "prepare",
     "required_substeps",
+    "truth_dataset",
 ]
 
 
@@ -164,3 +173,22 @@ def ensemble_dataset(
         }
     )
     return ds
+
+
+def truth_dataset(
+    model: WingModel, setup: WingSetup, nominal: NominalRun, *, delta, realisations: int, seed
+) -> xr.Dataset:
+    """Projected stimulus (realisation, time, node) of the truth: delta at t0, own noise."""
+    wing, sim = prepare(model, setup)
+    q = histories(
+        wing, sim, nominal, [delta], Q=setup.Q, builds=realisations, seed=seed, noise="common"
+    )
+    xi = stimulus(wing, sim, setup.encoder, nominal, q, setup.strain)[:, 0]
+    return xr.Dataset(
+        {
+            "xi": (("realisation", "time", "node"), xi.astype(np.float32)),
+            "x": (("node",), model.x, {"units": "m"}),
+            "y": (("node",), model.y, {"units": "m"}),
+        },
+        attrs={"delta": list(map(float, delta)), "C_xi": nominal.C_xi},
+    )
