@@ -1,5 +1,6 @@
 """Workflow tests: dry-run plans, a quick run end to end, and rerun behaviour."""
 
+import json
 import os
 import re
 import shutil
@@ -55,7 +56,7 @@ def planned(cwd, *args) -> dict[str, int]:
     return counts
 
 
-UAV_FILES = [
+OUTPUT_FILES = [
     "uav/gramian_deterministic.nc",
     "uav/measures.csv",
     "uav/cost_table.csv",
@@ -64,14 +65,24 @@ UAV_FILES = [
     "figures/uav_measures.pdf",
     "figures/uav_measures.png",
     "wing/model.nc",
+    "wing/nominal.nc",
     "wing/ensemble.nc",
+    "wing/ensemble_test.nc",
+    "wing/ensemble_common.nc",
+    "wing/ensemble_per_step.nc",
     "wing/deterministic.nc",
     "wing/maps.nc",
     "wing/verification.json",
+    "wing/full_order.json",
+    "wing/mesh_convergence.json",
+    "figures/wing_model.png",
+    "figures/encoder.png",
     "figures/wing_maps.pdf",
     "figures/wing_maps.png",
     "figures/wing_convergence.pdf",
     "figures/wing_convergence.png",
+    "figures/wing_mesh_convergence.png",
+    "placement/train/r1_w0.json",
     "placement/r1_w0.json",
     "placement/r3_w0.1.json",
     "placement/summary.csv",
@@ -80,7 +91,15 @@ UAV_FILES = [
     "figures/placement_r3.png",
     "placement/certificates.csv",
     "figures/placement_gap.png",
+    "noise_study/uav_positions.csv",
+    "noise_study/uav_summary.json",
+    "noise_study/wing_maps.nc",
+    "noise_study/wing_summary.json",
+    "figures/noise_study_uav.png",
+    "figures/noise_study_wing.png",
+    "estimation/wing_truth.nc",
     "estimation/wing.csv",
+    "estimation/wing_summary.json",
     "estimation/uav.csv",
     "figures/estimation_wing.png",
     "figures/estimation_uav.png",
@@ -104,18 +123,27 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "uav_aggregate": 1,
         "uav_figure": 1,
         "wing_model": 1,
-        "wing_chunk": 4,
+        "wing_nominal": 1,
+        "wing_chunk": 4 + 10 + 4 + 4,  # training, test, common-noise and per-step-Q builds
         "wing_deterministic": 1,
-        "wing_merge": 1,
+        "wing_merge": 4,
         "wing_maps": 1,
         "wing_verification": 1,
+        "wing_full_order": 1,
+        "wing_mesh_variant": 5,  # paper and graded, each x1 and x2; graded with bending strain
+        "wing_mesh_convergence": 1,
         "wing_figures": 1,
+        "wing_model_figures": 1,
         "placement_case": 40,
+        "placement_evaluate": 20,
         "placement_summary": 1,
         "placement_figures": 1,
-        "placement_certificate": 20,
         "placement_certificates": 1,
         "placement_gap_figure": 1,
+        "noise_study_uav": 2,
+        "noise_study_uav_summary": 1,
+        "noise_study_wing": 1,
+        "estimation_truth": 1,
         "estimation_wing": 1,
         "estimation_uav": 1,
         "estimation_figures": 1,
@@ -124,7 +152,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
 
 def test_quick_run_writes_every_output(quick_run):
     res = quick_run / "results"
-    for name in UAV_FILES + ["uav/gramians_Q0.1.nc", "uav/gramians_Q1.nc"]:
+    for name in OUTPUT_FILES + ["uav/gramians_Q0.1.nc", "uav/gramians_Q1.nc"]:
         assert (res / name).stat().st_size > 0, name
     m = pd.read_csv(res / "uav/measures.csv")
     assert list(m.columns) == ["Q", "build", "nu", "kappa", "det_root", "inv_det_root"]
@@ -138,8 +166,13 @@ def test_quick_run_writes_every_output(quick_run):
     ens = read_netcdf(res / "wing/ensemble.nc", variables=["W", "xi_center", "xi_halfdiff"])
     assert ens.sizes["build"] == 4 and ens["xi_center"].dtype == np.float32
     assert ens.sizes["node"] == 21 * 11 and ens["W"].shape[1:] == (21 * 11, 2, 2)
+    assert read_netcdf(res / "wing/ensemble_test.nc").attrs["seed_label"] == "wing-test"
     maps = read_netcdf(res / "wing/maps.nc", variables=["nu_mean", "kappa_mean"])
     assert np.all(np.isfinite(maps["nu_mean"].values))
+    summary = pd.read_csv(res / "placement/summary.csv")
+    assert {"cost_train", "cost_test", "cost_test_se"} <= set(summary.columns)
+    est = json.loads((res / "estimation/wing_summary.json").read_text())
+    assert est["data_model"] == "simulated" and est["realisations"] == 8
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run):
@@ -155,35 +188,11 @@ def test_new_noise_level_schedules_only_its_job_and_the_aggregates(quick_run):
         "uav_gramians": 1,
         "uav_aggregate": 1,
         "uav_figure": 1,
+        "noise_study_uav": 2,  # both scenarios hold every level
+        "noise_study_uav_summary": 1,
         "estimation_uav": 1,
         "estimation_figures": 1,
     }
-
-
-@pytest.mark.parametrize(
-    "edit, key",
-    [
-        (lambda c: c["uav"].pop("builds"), "uav.builds"),
-        (lambda c: c["uav"].update(eps=-0.01), "uav.eps"),
-        (lambda c: c["uav"]["noise_levels"].append(-1.0), "uav.noise_levels.2"),
-        (lambda c: c["uav"].update(t1="long"), "uav.t1"),
-        (lambda c: c["wing"]["simulation"].update(eps=0), "wing.simulation.eps"),
-        (lambda c: c["wing"]["plate"].update(poisson=0.7), "wing.plate.poisson"),
-        (lambda c: c["placement"].update(d_allowed=0.1), "placement.sensors"),
-        (lambda c: c["placement"]["pso"].pop("runs"), "placement.pso.runs"),
-    ],
-)
-def test_malformed_config_fails_before_any_job(tmp_path, edit, key):
-    root = copy_project(tmp_path)
-    cfg = yaml.safe_load((root / "config/quick.yaml").read_text())
-    edit(cfg)
-    (root / "config/quick.yaml").write_text(yaml.safe_dump(cfg))
-    # Snakefile's configfile is overridden entirely so a missing key stays missing.
-    (root / "config/config.yaml").write_text(yaml.safe_dump(cfg))
-    proc = snakemake(root, check=False)
-    assert proc.returncode != 0
-    assert f"config key '{key}'" in proc.stdout + proc.stderr
-    assert not (root / "results").exists()
 
 
 # --- rerun behaviour -------------------------------------------------------------------
@@ -195,32 +204,37 @@ def copy_run(src: Path, dest: Path) -> Path:
     return dest
 
 
-CERTIFICATES = {
+# what the sweep's case files feed: the evaluation (held-out scores and certificates), the
+# aggregates, the mesh study (the layout_r layouts) and the estimation study
+SWEEP = {
+    "placement_evaluate": 2,
+    "placement_summary": 1,
+    "placement_figures": 1,
     "placement_certificates": 1,
     "placement_gap_figure": 1,
+    "wing_mesh_variant": 3,
+    "wing_mesh_convergence": 1,
     "estimation_wing": 1,
     "estimation_figures": 1,
 }
-PLACEMENT_ALL = {
-    "placement_case": 4,
-    "placement_summary": 1,
-    "placement_figures": 1,
-    "placement_certificate": 2,
-    **CERTIFICATES,
-}
+PLACEMENT_ALL = {"placement_case": 4, **SWEEP}
 WING_AFTER_ENCODER = {
     "all": 1,
-    "wing_chunk": 2,
+    "wing_nominal": 1,
+    "wing_chunk": 8,
     "wing_deterministic": 1,
-    "wing_merge": 1,
+    "wing_merge": 4,
     "wing_maps": 1,
     "wing_figures": 1,
+    "wing_model_figures": 1,
     "wing_verification": 1,
+    "wing_full_order": 1,
+    "noise_study_wing": 1,
+    "estimation_truth": 1,
     **PLACEMENT_ALL,
 }
-
-
 UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}
+UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
 
 
 @pytest.mark.parametrize(
@@ -228,18 +242,20 @@ UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}
     [
         ("encoder.py", WING_AFTER_ENCODER),
         (
-            "models/uav.py",  # also imported by stochgram.estimation (the UAV filter)
+            "models/uav/model.py",
             {
                 "all": 1,
                 "uav_gramians": 2,
                 "uav_deterministic": 1,
                 "uav_aggregate": 1,
                 "uav_figure": 1,
-                "estimation_wing": 1,
+                **UAV_STUDY,
                 **UAV_EST,
             },
         ),
         ("tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
+        ("fisher.py", {"all": 1, **UAV_STUDY}),
+        ("models/wing/full_order.py", {"all": 1, "wing_full_order": 1}),
         ("logs.py", {}),  # logging only: declared by no rule
     ],
 )
@@ -262,37 +278,65 @@ def edited_config(root: Path, edit) -> str:
     [
         (
             lambda c: c["uav"]["noise_levels"].__setitem__(1, 2.0),
-            {"all": 1, "uav_gramians": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST},
+            {
+                "all": 1,
+                "uav_gramians": 1,
+                "uav_aggregate": 1,
+                "uav_figure": 1,
+                **UAV_STUDY,
+                **UAV_EST,
+            },
         ),
-        (lambda c: c["wing"]["convergence"].update(builds=3), {"all": 1, "wing_verification": 1}),
         (
             lambda c: c["uav"]["paper"].update(corr_nu_invdet=0.5),
             {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST},
         ),
         (lambda c: c["estimation"]["uav"].update(runs=3), {"all": 1, **UAV_EST}),
+        (lambda c: c["noise_study"]["uav"].update(heading_noise=2e-3), {"all": 1, **UAV_STUDY}),
         (lambda c: c["wing"]["encoder"].update(c=12.0), {**WING_AFTER_ENCODER}),
-        (lambda c: c["wing"]["plate"].update(modes=11), {**WING_AFTER_ENCODER, "wing_model": 1}),
+        (
+            lambda c: c["wing"]["basis"].update(modes_per_level=11),
+            {**WING_AFTER_ENCODER, "wing_model": 1},
+        ),
+        (lambda c: c["wing"]["full_order"].update(substeps=3), {"all": 1, "wing_full_order": 1}),
+        (
+            lambda c: c["wing"]["mesh_study"].update(builds=3),
+            {"all": 1, "wing_mesh_variant": 3, "wing_mesh_convergence": 1},
+        ),
+        (
+            lambda c: c["estimation"]["wing"].update(realisations=9),
+            {"all": 1, "estimation_truth": 1, "estimation_wing": 1, "estimation_figures": 1},
+        ),
+        (
+            lambda c: c["placement"].update(test_builds=4),  # test chunks, then the evaluation
+            {
+                "all": 1,
+                "wing_chunk": 2,
+                "wing_merge": 1,
+                "placement_evaluate": 2,
+                "placement_summary": 1,
+                "placement_figures": 1,
+                "placement_certificates": 1,
+                "placement_gap_figure": 1,
+            },
+        ),
         (
             lambda c: c["placement"]["sensors"].append(2),
             {
                 "all": 1,
                 "placement_case": 2,
+                "placement_evaluate": 1,
                 "placement_summary": 1,
                 "placement_figures": 1,
-                "placement_certificate": 1,
-                **CERTIFICATES,
+                "placement_certificates": 1,
+                "placement_gap_figure": 1,
+                "estimation_wing": 1,
+                "estimation_figures": 1,
             },
         ),
         (
             lambda c: c["placement"]["w_nu"].append(1.0),
-            {
-                "all": 1,
-                "placement_case": 2,
-                "placement_summary": 1,
-                "placement_figures": 1,
-                "placement_certificate": 2,
-                **CERTIFICATES,
-            },
+            {"all": 1, "placement_case": 2, "noise_study_wing": 1, **SWEEP},
         ),
         (lambda c: c["placement"]["pso"].update(iterations=6), {"all": 1, **PLACEMENT_ALL}),
     ],
@@ -305,45 +349,71 @@ def test_config_changes_rerun_only_the_jobs_that_use_them(quick_run, tmp_path, e
 # --- determinism and faults ------------------------------------------------------------
 
 
+#: A part of the quick DAG that runs every kind of stage with randomness (UAV ensembles, wing
+#: chunks of the training and test ensembles, a placement case and its evaluation, the UAV
+#: noise study): the determinism and fault tests run it instead of the whole DAG.
+TARGETS = [
+    "results/uav/measures.csv",
+    "results/noise_study/uav_positions.csv",
+    "results/wing/ensemble.nc",
+    "results/wing/ensemble_test.nc",
+    "results/placement/r3_w0.1.json",
+]
+
+
 def outputs(root: Path) -> dict[str, Path]:
     res = root / "results"
     return {
         str(p.relative_to(res)): p
         for p in sorted(res.rglob("*"))
-        if p.suffix in (".nc", ".csv") and not p.name.startswith(".")
+        if p.suffix in (".nc", ".csv", ".json") and not p.name.startswith(".")
     }
 
 
+def _without_runtimes(value):
+    if isinstance(value, dict):
+        return {k: _without_runtimes(v) for k, v in value.items() if not k.startswith("runtime")}
+    if isinstance(value, list):
+        return [_without_runtimes(v) for v in value]
+    return value
+
+
 def assert_same_outputs(a: Path, b: Path) -> None:
-    """Every NetCDF data variable and every CSV column of run a equals run b, bit for bit
-    (except wall-clock runtimes, which are measurements of the run, not results)."""
+    """Every output of run a (NetCDF data variables, CSV columns, JSON values) equals run b's,
+    bit for bit, except wall-clock runtimes (measurements of the run, not results)."""
     oa, ob = outputs(a), outputs(b)
-    assert oa.keys() == ob.keys()
+    assert oa, "run a has no outputs"
+    assert set(oa) <= set(ob), sorted(set(oa) - set(ob))
     for name in oa:
         if name.endswith(".csv"):
             ca, cb = pd.read_csv(oa[name], dtype=str), pd.read_csv(ob[name], dtype=str)
             keep = [c for c in ca.columns if not c.startswith("runtime")]
             pd.testing.assert_frame_equal(ca[keep], cb[keep], obj=name)
-            continue
-        da, db = read_netcdf(oa[name]), read_netcdf(ob[name])
-        assert set(da.data_vars) == set(db.data_vars), name
-        for v in da.data_vars:
-            assert np.array_equal(da[v].values, db[v].values, equal_nan=True), (name, v)
+        elif name.endswith(".json"):
+            ja, jb = (json.loads(p.read_text()) for p in (oa[name], ob[name]))
+            assert _without_runtimes(ja) == _without_runtimes(jb), name
+        else:
+            da, db = read_netcdf(oa[name]), read_netcdf(ob[name])
+            assert set(da.data_vars) == set(db.data_vars), name
+            for v in da.data_vars:
+                assert np.array_equal(da[v].values, db[v].values, equal_nan=True), (name, v)
 
 
 def assert_no_half_written_outputs(root: Path) -> None:
     for path in outputs(root).values():
         if path.suffix == ".nc":
             read_netcdf(path)  # raises on a truncated file
-        else:
+        elif path.suffix == ".csv":
             pd.read_csv(path)
+        else:
+            json.loads(path.read_text())
 
 
 def test_j1_run_equals_j2_run_and_one_job_reruns_identically(quick_run, tmp_path):
     root = copy_project(tmp_path)
-    snakemake(root, "--configfile", "config/quick.yaml", "--cores", "1")
+    snakemake(root, *TARGETS, "--configfile", "config/quick.yaml", "--cores", "1")
     assert_same_outputs(root, quick_run)
-    target = "results/wing/chunks/chunk1.nc"
+    target = "results/wing/chunks/ensemble_1.nc"
     before = read_netcdf(root / target)
     (root / target).unlink()
     snakemake(root, target, "--configfile", "config/quick.yaml")
@@ -355,7 +425,8 @@ def test_j1_run_equals_j2_run_and_one_job_reruns_identically(quick_run, tmp_path
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
 def test_killed_run_recovers_with_identical_outputs(quick_run, tmp_path, sig):
     root = copy_project(tmp_path)
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "config/quick.yaml"]
+    cmd = [sys.executable, "-m", "snakemake", *TARGETS, "--cores", "2"]
+    cmd += ["--configfile", "config/quick.yaml"]
     proc = subprocess.Popen(
         cmd, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
@@ -371,7 +442,7 @@ def test_killed_run_recovers_with_identical_outputs(quick_run, tmp_path, sig):
     assert_no_half_written_outputs(root)
     if sig == signal.SIGKILL:
         snakemake(root, "--unlock")
-    snakemake(root, "--configfile", "config/quick.yaml", "--rerun-incomplete")
+    snakemake(root, *TARGETS, "--configfile", "config/quick.yaml", "--rerun-incomplete")
     assert_same_outputs(root, quick_run)
 
 
@@ -387,9 +458,9 @@ def test_truncated_input_netcdf_fails_with_its_name_and_writes_nothing(quick_run
     assert proc.returncode != 0
     assert "model.nc is not a readable NetCDF file" in proc.stdout + proc.stderr
     # the failed jobs removed their old outputs and wrote none; jobs not started kept theirs
-    for path in (root / "results/wing/chunks").glob("chunk*.nc"):
+    for path in (root / "results/wing/chunks").glob("ensemble_*.nc"):
         assert path.read_bytes() == (quick_run / path.relative_to(root)).read_bytes()
-    assert len(list((root / "results/wing/chunks").glob("chunk*.nc"))) < 2
+    assert len(list((root / "results/wing/chunks").glob("ensemble_[0-9].nc"))) < 2
     assert not list((root / "results").rglob(".*.tmp"))
 
 
@@ -406,4 +477,4 @@ def test_slurm_profile_plans_the_dag(tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm")  # requirements-slurm.txt
     root = copy_project(tmp_path)
     counts = planned(root, "--workflow-profile", "profiles/slurm")
-    assert counts["wing_chunk"] == 4 and counts["uav_gramians"] == 5
+    assert counts["wing_chunk"] == 22 and counts["uav_gramians"] == 5

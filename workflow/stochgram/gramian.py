@@ -426,7 +426,7 @@ def empirical_gramian(
     W = 0.5 * (W + np.swapaxes(W, -1, -2))
     floor = None
     if plan.stochastic and noise == "independent" and K >= 2:
-        floor = noise_floor(W, W_mean)
+        floor = noise_floor(np.moveaxis(W, 0, -3), W_mean)  # builds on axis -3
     if K != plan.builds:
         W = np.repeat(W, plan.builds, axis=0)
     names = plan.names

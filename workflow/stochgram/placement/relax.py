@@ -86,45 +86,73 @@ def _scale(Wn: np.ndarray) -> float:
     return float(np.abs(Wn).max())
 
 
+def _design_matrices(Wn: np.ndarray, g) -> list:
+    """cvxpy expressions of every build's design Gramian sum_k g_k W_{k,i} (symmetric)."""
+    p, K, n = Wn.shape[:3]
+    out = []
+    for i in range(K):
+        M = Wn[:, i].reshape(p, n * n).T  # (n^2, p)
+        X = cp.reshape(M @ g, (n, n), order="C")
+        out.append(0.5 * (X + X.T))
+    return out
+
+
 def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
     """Solve the relaxation; return ``bound`` (in the objective's units), ``gamma``, ``status``.
 
-    The Gramians are scaled to unit maximum entry for the solver and the bound scaled back.
-    A bound counts only if a solver reports ``optimal``; otherwise ``bound`` and ``gamma``
-    are None and ``status`` says why.
+    Node Gramians ``Wn`` (p, K, n, n) of any n: 2 x 2 Gramians use second-order cones,
+    larger ones linear matrix inequalities (``lambda_min(W) >= t  <=>  W - t I psd``;
+    ``det(W)^(1/n) >= t`` through a lower-triangular Z with ``[[W, Z], [Z^T, diag Z]] psd``
+    and ``t <= geo_mean(diag Z)``; ``log_det``). The Gramians are scaled to unit maximum
+    entry for the solver and the bound scaled back. A bound counts only if a solver reports
+    ``optimal``; otherwise ``bound`` and ``gamma`` are None and ``status`` says why.
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
-    p, K = Wn.shape[:2]
+    p, K, n = Wn.shape[:3]
     if not 1 <= r <= p:
         raise ValueError(f"r must be in 1..{p}, got {r}")
     s = _scale(Wn)
-    A, B, C = (m / s for m in _entries(Wn))
     g = cp.Variable(p)
-    a, b, c = A @ g, B @ g, C @ g
     cons = [g >= 0, g <= 1, cp.sum(g) == r]
-    if objective == "nu":
-        # lambda_min(W) >= t  <=>  W - t I psd  <=>  ||(2b, a - c)|| <= a + c - 2t
-        t = cp.Variable(K)
-        cons.append(cp.norm(cp.vstack([2 * b, a - c]), 2, axis=0) <= a + c - 2 * t)
-        prob = cp.Problem(cp.Minimize(cp.sum(cp.inv_pos(t)) / K), cons)
-        unscale = 1.0 / s
+    t = cp.Variable(K)
+    if n == 2:
+        A, B, C = (m / s for m in _entries(Wn))
+        a, b, c = A @ g, B @ g, C @ g
+        if objective == "nu":
+            # lambda_min(W) >= t  <=>  W - t I psd  <=>  ||(2b, a - c)|| <= a + c - 2t
+            cons.append(cp.norm(cp.vstack([2 * b, a - c]), 2, axis=0) <= a + c - 2 * t)
+        else:  # det(W)^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c
+            cons.append(cp.norm(cp.vstack([2 * b, 2 * t, a - c]), 2, axis=0) <= a + c)
     else:
-        t = cp.Variable(K)
-        cons.append(cp.norm(cp.vstack([2 * b, 2 * t, a - c]), 2, axis=0) <= a + c)
-        if objective == "det_root":
-            prob = cp.Problem(cp.Minimize(-cp.sum(t) / K), cons)
-            unscale = s
-        else:
-            prob = cp.Problem(cp.Minimize(-2 * cp.sum(cp.log(t)) / K), cons)
-            unscale = None
+        for i, X in enumerate(_design_matrices(Wn / s, g)):
+            if objective == "nu":
+                cons.append(X - t[i] * np.eye(n) >> 0)
+            elif objective == "det_root":
+                Z = cp.Variable((n, n))
+                cons += [Z[j, k] == 0 for j in range(n) for k in range(j + 1, n)]
+                cons += [cp.bmat([[X, Z], [Z.T, cp.diag(cp.diag(Z))]]) >> 0]
+                cons.append(t[i] <= cp.geo_mean(cp.diag(Z)))
+            else:
+                cons.append(t[i] <= cp.log_det(X))
+    if objective == "nu":
+        prob = cp.Problem(cp.Minimize(cp.sum(cp.inv_pos(t)) / K), cons)
+    elif objective == "det_root":
+        prob = cp.Problem(cp.Minimize(-cp.sum(t) / K), cons)
+    elif n == 2:  # log det = 2 log det^(1/2)
+        prob = cp.Problem(cp.Minimize(-2 * cp.sum(cp.log(t)) / K), cons)
+    else:
+        prob = cp.Problem(cp.Minimize(-cp.sum(t) / K), cons)
     status = _solve(prob)
     if status != "optimal":
         return {"bound": None, "gamma": None, "status": status}
     value = float(prob.value)
     # the solver's optimum is accurate to its tolerance: lower it by that, so it stays a bound
     value -= 1e-7 * max(1.0, abs(value))
-    bound = value - 2 * np.log(s) if objective == "log_det" else value * unscale
+    if objective == "log_det":
+        bound = value - n * np.log(s)
+    else:
+        bound = value / s if objective == "nu" else value * s
     return {"bound": bound, "gamma": np.clip(g.value, 0, 1), "status": prob.status}
 
 
@@ -177,27 +205,33 @@ def round_design(
 
 
 def kappa_bound(Wn: np.ndarray, r: int, build: int) -> float:
-    """Smallest kappa of build ``build`` over relaxed designs.
+    """Smallest kappa of build ``build`` over relaxed designs (node Gramians (p, K, n, n)).
 
-    For a 2 x 2 Gramian ``W = [[a, b], [b, c]]``, ``kappa = (1 + rho) / (1 - rho)`` with
-    ``rho = ||(a - c, 2b)|| / (a + c)``, increasing in rho. kappa is scale-free, so the design
-    set is homogenised (its perspective: ``g = gamma tau``, ``gamma in [0, 1]^p``, ``sum gamma =
-    r``, ``tau = 1 / trace W(gamma)``) and the trace fixed to 1; the minimum of rho is then one
-    second-order-cone program. A solve that does not end ``optimal`` raises
-    ``RuntimeError`` (never taken as a bound).
+    kappa is scale-free, so the design set is homogenised (its perspective: ``g = gamma
+    tau``, ``gamma in [0, 1]^p``, ``sum gamma = r``) and normalised, which makes the minimum
+    one convex program: for 2 x 2 Gramians ``W = [[a, b], [b, c]]``, ``kappa = (1 + rho) /
+    (1 - rho)`` with ``rho = ||(a - c, 2b)|| / (a + c)`` minimised at ``a + c = 1`` (a
+    second-order cone); for larger ones ``min t`` subject to ``I <= W(g) <= t I`` (linear
+    matrix inequalities). A solve that does not end ``optimal`` raises ``RuntimeError``
+    (never taken as a bound).
     """
-    p = Wn.shape[0]
+    p, _, n = Wn.shape[:3]
     s = _scale(Wn)
-    A, B, C = (m[build] / s for m in _entries(Wn))
     g, tau = cp.Variable(p), cp.Variable(nonneg=True)
-    a, b, c = A @ g, B @ g, C @ g
-    prob = cp.Problem(
-        cp.Minimize(cp.norm(cp.hstack([a - c, 2 * b]), 2)),
-        [g >= 0, g <= tau, cp.sum(g) == r * tau, a + c == 1],
-    )
+    cons = [g >= 0, g <= tau, cp.sum(g) == r * tau]
+    if n == 2:
+        A, B, C = (m[build] / s for m in _entries(Wn))
+        a, b, c = A @ g, B @ g, C @ g
+        prob = cp.Problem(cp.Minimize(cp.norm(cp.hstack([a - c, 2 * b]), 2)), [*cons, a + c == 1])
+    else:
+        X = _design_matrices(Wn[:, build : build + 1] / s, g)[0]
+        t = cp.Variable()
+        cons += [X >> np.eye(n), t * np.eye(n) - X >> 0]
+        prob = cp.Problem(cp.Minimize(t), cons)
     status = _solve(prob)
     if status != "optimal":
         raise RuntimeError(f"the kappa bound of build {build} ended {status}")
-    # lower rho by the solver's tolerance, so that the bound stays a bound
+    if n > 2:  # lower by the solver's tolerance, so that the bound stays a bound
+        return max(1.0, float(prob.value) * (1 - 1e-7))
     rho = max(0.0, float(prob.value) - 1e-7)
     return (1.0 + rho) / (1.0 - rho) if rho < 1 else float("inf")

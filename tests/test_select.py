@@ -1,0 +1,87 @@
+"""Generic sensor selection on a random linear system: per-output Gramians, every method,
+certificates for n = 3."""
+
+import numpy as np
+import pytest
+from conftest import random_stable_system
+
+import stochgram.placement as placement
+from stochgram import empirical_gramian
+from stochgram.placement.select import REGISTRY
+
+
+@pytest.fixture(scope="module")
+def gramians():
+    rng = np.random.default_rng(7)
+    A, C = random_stable_system(rng, n=3, p=8)  # 8 candidate outputs
+    t = np.linspace(0.0, 3.0, 61)
+    return empirical_gramian(
+        lambda x, u, tt: x @ A.T,
+        lambda x: x @ C.T,
+        np.array([0.4, -0.2, 0.1]),
+        t,
+        1e-3,
+        per_output=True,
+        Q=0.05 * np.eye(3),
+        builds=12,
+        seed=2,
+    )
+
+
+def test_per_output_gramians_sum_to_the_gramian(gramians):
+    assert gramians.dims == ("build", "output", "row", "col")
+    rng = np.random.default_rng(7)
+    A, C = random_stable_system(rng, n=3, p=8)
+    t = np.linspace(0.0, 3.0, 61)
+    W = empirical_gramian(
+        lambda x, u, tt: x @ A.T,
+        lambda x: x @ C.T,
+        np.array([0.4, -0.2, 0.1]),
+        t,
+        1e-3,
+        Q=0.05 * np.eye(3),
+        builds=12,
+        seed=2,
+    )
+    np.testing.assert_allclose(gramians.sum("output").values, W.values, rtol=1e-12)
+    floor = np.asarray(gramians.attrs["noise_floor"])
+    assert floor.shape == (8, 3)
+    np.testing.assert_allclose(floor.sum(axis=0), W.attrs["noise_floor"], rtol=1e-9)
+
+
+@pytest.mark.parametrize("objective", ["nu", "det_root", "log_det"])
+def test_bound_below_optimum_below_relaxation_and_greedy(gramians, objective):
+    best = placement.select(gramians, r=3, objective=objective, method="exhaustive")
+    rel = placement.select(gramians, r=3, objective=objective, method="relaxation")
+    gr = placement.select(gramians, r=3, objective=objective, method="greedy", certify=False)
+    tol = 1e-9 * abs(best.cost)
+    assert rel.bound <= best.cost + tol <= rel.cost + 2 * tol
+    assert gr.cost >= best.cost - tol
+    assert best.gap >= -1e-9 and best.bound == pytest.approx(rel.bound)
+    assert len(set(rel.outputs)) == 3 and rel.build_costs.shape == (12,)
+
+
+def test_kappa_and_combined_bounds_lie_below_the_optimum(gramians):
+    for kw in ({"objective": "kappa"}, {"w_nu": 0.5}):
+        best = placement.select(gramians, r=2, method="exhaustive", **kw)
+        assert best.bound <= best.cost * (1 + 1e-9), kw
+        assert placement.select(gramians, r=2, method="grid", **kw).cost >= best.cost * (1 - 1e-12)
+
+
+def test_spacing_and_registry(gramians):
+    coords = np.column_stack([np.arange(8.0), np.zeros(8)])
+    res = placement.select(
+        gramians,
+        r=3,
+        objective="nu",
+        method="exhaustive",
+        coords=coords,
+        min_distance=2.0,
+        certify=False,
+    )
+    assert np.all(np.diff(np.sort(res.positions[:, 0])) >= 2.0)
+    assert {"greedy", "grid", "exhaustive", "relaxation", "pso_ipm"} <= set(REGISTRY)
+    with pytest.raises(ValueError, match="unknown method"):
+        placement.select(gramians, r=2, objective="nu", method="annealing")
+    with pytest.raises(ValueError, match="no convex relaxation"):
+        placement.select(gramians, r=2, objective="kappa", method="relaxation")

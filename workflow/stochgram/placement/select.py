@@ -1,0 +1,338 @@
+"""Sensor selection for any system: choose r of p candidate outputs by their Gramians.
+
+A problem is a set of candidate outputs (sensors), each with an ensemble of per-output
+Gramians, shape (p, K, n, n) (e.g. :func:`stochgram.empirical_gramian` with
+``per_output=True``); a layout's Gramian is the sum over its outputs, and its cost the
+ensemble mean of an :class:`~.objectives.Objective`. Optional coordinates (p, d) with a
+minimum distance restrict the layouts (the library's spacing rule,
+:func:`stochgram.geometry.far_enough`).
+
+Every method has one interface, ``fn(candidates, r, objective, **options) -> (indices,
+info)``, and one registry entry (name, label, plot style); :func:`select` runs any of them
+and returns a :class:`Selection` with the certificate (the relaxation bound and the gap).
+Continuous domains (sensors anywhere in a region, e.g. the wing) use the registry's
+``pso_ipm`` entry through their own sweep (:mod:`.study`).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..geometry import spacing_mask
+from .objectives import Objective, make_objective
+
+__all__ = [
+    "REGISTRY",
+    "Candidates",
+    "Method",
+    "Selection",
+    "certificate_bound",
+    "exhaustive",
+    "greedy",
+    "register",
+    "select",
+    "swap_search",
+]
+
+
+@dataclass
+class Candidates:
+    """Candidate outputs and their Gramians.
+
+    Attributes
+    ----------
+    gramians : (p, K, n, n) ndarray
+        Per-output Gramian ensembles.
+    coords : (p, d) ndarray, optional
+        Positions of the candidates.
+    min_distance : float
+        Smallest allowed distance between chosen candidates (needs ``coords``).
+    """
+
+    gramians: np.ndarray
+    coords: np.ndarray | None = None
+    min_distance: float = 0.0
+
+    def __post_init__(self):
+        self.gramians = np.asarray(self.gramians, dtype=float)
+        if self.gramians.ndim != 4 or self.gramians.shape[-1] != self.gramians.shape[-2]:
+            raise ValueError(f"gramians must have shape (p, K, n, n), got {self.gramians.shape}")
+        if self.coords is not None:
+            self.coords = np.asarray(self.coords, dtype=float).reshape(self.p, -1)
+        elif self.min_distance > 0:
+            raise ValueError("a minimum distance needs the candidates' coordinates")
+
+    @property
+    def p(self) -> int:
+        return self.gramians.shape[0]
+
+    def allowed(self, chosen) -> np.ndarray:
+        """Which candidates keep the minimum distance to every chosen one (chosen excluded)."""
+        ok = np.ones(self.p, dtype=bool)
+        if self.coords is not None and self.min_distance > 0:
+            ok = spacing_mask(self.coords, list(chosen), self.min_distance)
+        ok[list(chosen)] = False
+        return ok
+
+    def layout_gramians(self, indices) -> np.ndarray:
+        """Gramians (K, n, n) of the layout of the candidates ``indices``."""
+        return self.gramians[list(indices)].sum(axis=0)
+
+
+def greedy(c: Candidates, r: int, objective: Objective, **_) -> tuple[list[int], dict]:
+    """Add the candidate that lowers the cost most, keeping the spacing, r times."""
+    chosen: list[int] = []
+    W = np.zeros(c.gramians.shape[1:])
+    for _ in range(r):
+        cand = np.flatnonzero(c.allowed(chosen))
+        if cand.size == 0:
+            raise ValueError(f"no feasible candidate left for sensor {len(chosen) + 1} of {r}")
+        k = int(cand[np.argmin(objective(W[None] + c.gramians[cand]))])
+        chosen.append(k)
+        W = W + c.gramians[k]
+    return chosen, {}
+
+
+def swap_search(
+    c: Candidates, r: int, objective: Objective, start=None, max_passes: int = 20, **_
+) -> tuple[list[int], dict]:
+    """1-swap local search from ``start`` (greedy by default): replace a chosen candidate by
+    the best feasible one while that lowers the cost."""
+    chosen = list(greedy(c, r, objective)[0] if start is None else start)
+    cost = float(objective(c.layout_gramians(chosen)))
+    passes = 0
+    for _ in range(max_passes):
+        passes += 1
+        improved = False
+        for i in range(r):
+            rest = chosen[:i] + chosen[i + 1 :]
+            W_rest = c.layout_gramians(rest) if rest else np.zeros(c.gramians.shape[1:])
+            cand = np.flatnonzero(c.allowed(rest))
+            if cand.size == 0:
+                continue
+            vals = objective(W_rest[None] + c.gramians[cand])
+            j = int(np.argmin(vals))
+            if vals[j] < cost * (1 - 1e-12) - 1e-300 and cand[j] not in chosen:
+                chosen[i], cost, improved = int(cand[j]), float(vals[j]), True
+        if not improved:
+            break
+    return chosen, {"passes": passes}
+
+
+def exhaustive(
+    c: Candidates, r: int, objective: Objective, limit: int = 2_000_000, batch: int = 4096, **_
+) -> tuple[list[int], dict]:
+    """Every feasible r-subset (at most ``limit`` of them), in batches."""
+    from math import comb
+
+    total = comb(c.p, r)
+    if total > limit:
+        raise ValueError(f"exhaustive search of {total} subsets exceeds limit = {limit}")
+    best, best_cost, feasible = None, np.inf, 0
+    combos = itertools.combinations(range(c.p), r)
+    while True:
+        block = np.array(list(itertools.islice(combos, batch)), dtype=int)
+        if block.size == 0:
+            break
+        if c.coords is not None and c.min_distance > 0 and r > 1:
+            from ..geometry import far_enough, min_distance
+
+            block = block[far_enough(min_distance(c.coords[block]), c.min_distance)]
+        if block.size == 0:
+            continue
+        feasible += block.shape[0]
+        vals = objective(c.gramians[block].sum(axis=1))
+        j = int(np.argmin(vals))
+        if vals[j] < best_cost:
+            best, best_cost = block[j].tolist(), float(vals[j])
+    if best is None:
+        raise ValueError(f"no feasible layout of {r} candidates")
+    return best, {"subsets": int(feasible)}
+
+
+def relaxation(c: Candidates, r: int, objective: Objective, **_) -> tuple[list[int], dict]:
+    """Convex relaxation of a relaxable objective (nu, det_root, log_det), then rounding
+    (the r largest weights keeping the spacing) and 1-swaps."""
+    from .relax import relax
+
+    if objective.name not in ("nu", "det_root", "log_det"):
+        raise ValueError(f"no convex relaxation of {objective.name!r}; use nu, det_root, log_det")
+    rel = relax(c.gramians, r, objective.name)
+    if rel["gamma"] is None:
+        raise RuntimeError(f"the relaxation ended {rel['status']}")
+    chosen: list[int] = []
+    free = np.ones(c.p, dtype=bool)
+    for k in np.argsort(-rel["gamma"]):
+        if len(chosen) == r:
+            break
+        if free[k]:
+            chosen.append(int(k))
+            free &= c.allowed(chosen)
+    if len(chosen) < r:
+        raise ValueError(f"cannot round to {r} candidates that keep the spacing")
+    chosen, info = swap_search(c, r, objective, start=chosen)
+    return chosen, {**info, "bound": rel["bound"]}
+
+
+@dataclass(frozen=True)
+class Method:
+    """A registered selection method and its plot style."""
+
+    name: str
+    label: str
+    color: str
+    marker: str
+    fn: Callable | None = None
+    kind: str = "discrete"
+
+
+REGISTRY: dict[str, Method] = {}
+
+
+def register(name: str, label: str, color: str, marker: str, fn=None, kind: str = "discrete"):
+    """Add a method to the registry; ``fn`` None for entries that only name a method run
+    elsewhere (the continuous sweep and its baselines)."""
+    REGISTRY[name] = Method(name, label, color, marker, fn, kind)
+
+
+register("greedy", "greedy", "tab:orange", "^", greedy)
+register("grid", "greedy + 1-swaps", "tab:blue", "s", swap_search)
+register("exhaustive", "exhaustive", "black", "*", exhaustive)
+register("relaxation", "relaxation + rounding", "tab:purple", "D", relaxation)
+# continuous domains and the wing sweep's other entries (their functions live in the sweep)
+register("pso_ipm", "PSO + interior point", "black", "o", kind="continuous")
+register("pso", "PSO", "0.4", "o", kind="continuous")
+register("random", "best random", "tab:gray", "x", kind="continuous")
+register("pysensors_qr", "PySensors GQR", "tab:green", "v", kind="discrete")
+
+
+def certificate_bound(c: Candidates, r: int, objective: Objective) -> float | None:
+    """A lower bound on the cost of every r-candidate layout (None if no solver proved one).
+
+    nu, det_root, log_det: the convex relaxation; kappa: the mean over builds of each build's
+    relaxed minimum; combined (kappa + w_nu nu): the sum of both bounds (the minimum of a sum
+    is at least the sum of the minima).
+    """
+    from .relax import kappa_bound, relax
+
+    def kappa():
+        try:
+            return float(
+                np.mean([kappa_bound(c.gramians, r, b) for b in range(c.gramians.shape[1])])
+            )
+        except RuntimeError:
+            return None
+
+    if objective.name in ("nu", "det_root", "log_det"):
+        return relax(c.gramians, r, objective.name)["bound"]
+    if objective.name == "kappa":
+        return kappa()
+    k = kappa()
+    nu = relax(c.gramians, r, "nu")["bound"] if objective.w_nu else 0.0
+    return None if k is None or nu is None else k + objective.w_nu * nu
+
+
+@dataclass
+class Selection:
+    """The result of a selection method.
+
+    Attributes
+    ----------
+    method : str
+    outputs : list of int
+        Indices of the chosen candidates.
+    positions : ndarray or None
+        Their coordinates (when the candidates have some).
+    cost : float
+        Ensemble-mean cost of the layout.
+    build_costs : (K,) ndarray
+        Per-build costs.
+    bound : float or None
+        Certified lower bound on every r-candidate layout's cost (``certify``).
+    gap : float or None
+        ``(cost - bound) / |bound|``.
+    info : dict
+        Method details.
+    """
+
+    method: str
+    outputs: list
+    positions: np.ndarray | None
+    cost: float
+    build_costs: np.ndarray
+    bound: float | None = None
+    gap: float | None = None
+    info: dict = field(default_factory=dict)
+
+
+def _candidate_gramians(W) -> np.ndarray:
+    """(p, K, n, n) from an array or a DataArray with dims (build, output, row, col)."""
+    dims = getattr(W, "dims", None)
+    if dims is not None and "output" in dims and "build" in dims:
+        return np.asarray(W.transpose("output", "build", "row", "col").values, dtype=float)
+    return np.asarray(W, dtype=float)
+
+
+def select(
+    W,
+    r: int,
+    *,
+    objective: str | Objective | None = None,
+    w_nu: float | None = None,
+    method: str = "greedy",
+    coords=None,
+    min_distance: float = 0.0,
+    certify: bool = True,
+    **options,
+) -> Selection:
+    """Choose r candidate outputs by ``method`` (a key of :data:`REGISTRY`).
+
+    Parameters
+    ----------
+    W : array_like or xarray.DataArray
+        Per-output Gramians (p, K, n, n), or :func:`stochgram.empirical_gramian` with
+        ``per_output=True`` (dims build, output, row, col).
+    r : int
+        Number of outputs to choose.
+    objective, w_nu
+        :func:`~.objectives.make_objective`: ``"kappa"``, ``"nu"``, ``"det_root"``,
+        ``"log_det"``, or ``w_nu`` alone for the combined kappa + w_nu nu.
+    method : str
+        ``"greedy"``, ``"grid"`` (greedy + 1-swaps), ``"exhaustive"`` (small p) or
+        ``"relaxation"``.
+    coords, min_distance
+        Candidate positions (p, d) and the smallest allowed distance between chosen ones.
+    certify : bool
+        Compute the certified bound and the gap.
+    options
+        Passed to the method (e.g. ``limit`` of exhaustive).
+    """
+    obj = make_objective(objective, w_nu)
+    c = Candidates(_candidate_gramians(W), coords, float(min_distance))
+    if not 1 <= r <= c.p:
+        raise ValueError(f"r must be in 1..{c.p}, got {r}")
+    if method not in REGISTRY or REGISTRY[method].fn is None:
+        usable = [k for k, v in REGISTRY.items() if v.fn is not None]
+        raise ValueError(f"unknown method {method!r}; choose one of {usable}")
+    indices, info = REGISTRY[method].fn(c, r, obj, **options)
+    Wl = c.layout_gramians(indices)
+    build = obj.build_values(Wl)
+    cost = float(build.mean())
+    bound = info.pop("bound", None) if obj.name != "combined" else None
+    if certify and bound is None:
+        bound = certificate_bound(c, r, obj)
+    gap = None if bound is None else (cost - bound) / abs(bound)
+    return Selection(
+        method,
+        [int(k) for k in indices],
+        None if c.coords is None else c.coords[indices],
+        cost,
+        build,
+        bound,
+        gap,
+        info,
+    )
