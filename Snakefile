@@ -5,7 +5,18 @@
 # the project's machines have neither conda nor a container engine (see .ci/snakemake_lint.py).
 
 
-configfile: "config/config.yaml"
+import os
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+report: "workflow/report/workflow.rst"
+
+
+# the checkout's default config, found from any working directory (--directory)
+configfile: os.path.join(str(workflow.current_basedir), "config", "config.yaml")
 
 
 include: "workflow/rules/common.smk"

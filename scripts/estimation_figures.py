@@ -3,7 +3,7 @@
 import pandas as pd
 
 from stochgram import plots
-from stochgram.logs import job_logger
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 out = snakemake.output

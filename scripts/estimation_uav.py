@@ -3,9 +3,9 @@
 import pandas as pd
 
 from stochgram.io import atomic_path
-from stochgram.logs import job_logger
 from stochgram.models.uav.estimation import uav_table
 from stochgram.models.uav.model import initial_state
+from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

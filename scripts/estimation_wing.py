@@ -4,8 +4,8 @@ against the candidate measures of every Gramian variant."""
 import json
 
 from stochgram.io import atomic_path, read_netcdf, write_json
-from stochgram.logs import job_logger
 from stochgram.models.wing.estimation import LayoutEstimation, layout_table, spearman_summary
+from stochgram.pipeline.logs import job_logger
 from stochgram.placement.objective import PlacementProblem
 from stochgram.seeds import job_seed
 

@@ -3,8 +3,8 @@
 import pandas as pd
 
 from stochgram.io import atomic_path, read_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.uav.noise_study import level_measures
+from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

@@ -3,9 +3,9 @@
 import pandas as pd
 
 from stochgram.io import write_json
-from stochgram.logs import job_logger
 from stochgram.models.uav.figures import noise_study_figure
 from stochgram.models.uav.noise_study import variant_summary
+from stochgram.pipeline.logs import job_logger
 from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])

@@ -1,9 +1,9 @@
 """Rule noise_study_wing: maps and r-sensor layouts of every Gramian variant of the wing."""
 
 from stochgram.io import read_netcdf, write_json, write_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing.figures import noise_study_maps
 from stochgram.models.wing.noise_study import variant_report
+from stochgram.pipeline.logs import job_logger
 from stochgram.placement.objective import PlacementProblem
 from stochgram.plots import save
 

@@ -3,7 +3,7 @@
 import pandas as pd
 
 from stochgram.io import atomic_path
-from stochgram.logs import job_logger
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 table = pd.concat([pd.read_csv(p) for p in snakemake.input.parts], ignore_index=True)

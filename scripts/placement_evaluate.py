@@ -4,7 +4,7 @@ their certified gaps on both ensembles."""
 import json
 
 from stochgram.io import atomic_path, read_netcdf, write_json
-from stochgram.logs import job_logger
+from stochgram.pipeline.logs import job_logger
 from stochgram.placement.certify import certificates
 from stochgram.placement.objective import PlacementProblem
 from stochgram.placement.score import score_case

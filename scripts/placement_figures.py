@@ -6,7 +6,7 @@ import pandas as pd
 
 from stochgram import plots
 from stochgram.io import read_netcdf
-from stochgram.logs import job_logger
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 out = snakemake.output

@@ -3,7 +3,7 @@
 import json
 
 from stochgram.io import atomic_path, read_netcdf, write_json
-from stochgram.logs import job_logger
+from stochgram.pipeline.logs import job_logger
 from stochgram.placement.report import claims, summary_frame
 
 log = job_logger(snakemake.log[0])

@@ -4,7 +4,7 @@ import pandas as pd
 
 from stochgram.ensemble import cost_frame, measures_frame
 from stochgram.io import atomic_path, read_netcdf, write_json, write_text
-from stochgram.logs import job_logger
+from stochgram.pipeline.logs import job_logger
 from stochgram.summary import uav_summary
 from stochgram.tables import cost_table_tex
 

@@ -1,8 +1,8 @@
 """Rule uav_gramians: the K stochastic Gramians of the UAV model at one noise level."""
 
 from stochgram.io import write_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.uav.model import gramian_ensemble
+from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

@@ -1,10 +1,10 @@
 """Rule wing_deterministic: the noise-free (Q = 0) per-node Gramians of the wing."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.study import ensemble_dataset, nominal_from_dataset
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 setup = setup_from_config(snakemake.params.wing)

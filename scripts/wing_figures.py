@@ -1,8 +1,8 @@
 """Rule wing_figures: Fig. 4 (maps) and the convergence of the means with K."""
 
 from stochgram.io import read_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing import figures
+from stochgram.pipeline.logs import job_logger
 from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])

@@ -1,8 +1,8 @@
 """Rule wing_maps: per-node ensemble statistics of nu and kappa -> results/wing/maps.nc."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing.maps import maps_dataset
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 ens = read_netcdf(snakemake.input.ensemble, variables=["W"])

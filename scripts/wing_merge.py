@@ -1,8 +1,8 @@
 """Rule wing_merge: the chunks -> results/wing/ensemble.nc."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing.maps import merge_ensembles
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 ds = merge_ensembles(

@@ -1,9 +1,9 @@
 """Rule wing_mesh_convergence: every mesh against its refinement -> mesh_convergence.json."""
 
 from stochgram.io import read_netcdf, write_json
-from stochgram.logs import job_logger
 from stochgram.models.wing.figures import wing_mesh_convergence
 from stochgram.models.wing.mesh_study import mesh_report
+from stochgram.pipeline.logs import job_logger
 from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])

@@ -3,9 +3,9 @@
 import time
 
 from stochgram.io import write_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing.config import model_params
 from stochgram.models.wing.model import build_wing_model
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 plate, basis = model_params(snakemake.params.wing)

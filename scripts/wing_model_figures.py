@@ -3,10 +3,10 @@
 import numpy as np
 
 from stochgram.io import read_netcdf
-from stochgram.logs import job_logger
 from stochgram.models.wing import figures
 from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.simulate import output_matrix
+from stochgram.pipeline.logs import job_logger
 from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])

@@ -3,9 +3,9 @@
 import time
 
 from stochgram.io import read_netcdf, write_json
-from stochgram.logs import job_logger
 from stochgram.models.wing import verify
 from stochgram.models.wing.config import plate_from
+from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 plate = plate_from(snakemake.params.wing)

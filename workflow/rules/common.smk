@@ -1,15 +1,17 @@
 # Shared helpers: config validation, library-module inputs, wildcard labels.
+import os
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
-from stochgram.config import validate_config  # noqa: E402
-from stochgram.deps import library_modules  # noqa: E402
+# The checkout holding this workflow (this file is workflow/rules/common.smk), also when it
+# runs from another working directory (--directory) or as a module of another workflow.
+ROOT = Path(str(workflow.current_basedir)).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "workflow"))
 from stochgram.geometry import max_sensors  # noqa: E402
+from stochgram.pipeline.config import validate_config  # noqa: E402
+from stochgram.pipeline.deps import library_modules  # noqa: E402
 
-validate_config(
-    config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
-)
+validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 wildcard_constraints:
@@ -22,12 +24,13 @@ wildcard_constraints:
 def lib(script):
     """Library modules the rule's script imports (transitively), as inputs of the rule.
 
-    Editing one of them reruns exactly the rules whose scripts use it.
+    Editing one of them reruns exactly the rules whose scripts use it. The paths are
+    relative to the working directory (Snakemake's, i.e. ``--directory``), so that they
+    name the checkout's files from anywhere, and a checkout copied together with its
+    results does not look like changed inputs.
     """
-    base = Path(workflow.basedir)
-    found = library_modules(base / "scripts" / script, base / "workflow" / "stochgram")
-    # relative paths, so that a moved or copied checkout does not look like changed inputs
-    return [str(Path(f).relative_to(base)) for f in found]
+    found = library_modules(ROOT / "scripts" / script, ROOT / "workflow" / "stochgram")
+    return [os.path.relpath(f) for f in found]
 
 
 def canonical(value):

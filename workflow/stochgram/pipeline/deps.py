@@ -6,7 +6,7 @@ Snakemake rerun the rules that use a module when it is edited, and no others.
 
 Not followed: package ``__init__`` re-exports (importing ``stochgram.x`` runs
 ``stochgram/__init__.py``, which imports the core modules for convenience only) and
-:mod:`stochgram.logs` (logging does not change results).
+:mod:`stochgram.pipeline.logs` (logging does not change results).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 
 __all__ = ["library_modules"]
 
-IGNORED = {"logs"}
+IGNORED = {"pipeline.logs"}
 
 
 def _file(root: Path, name: str) -> Path | None:
@@ -76,7 +76,7 @@ def library_modules(script: str | Path, root: str | Path, package: str = "stochg
     todo, seen = [Path(script)], set()
     while todo:
         for name in _imported(todo.pop(), root, package):
-            if name.split(".")[0] in IGNORED:
+            if name in IGNORED:
                 continue
             f = _file(root, name)
             if f in seen or f.name == "__init__.py":
