@@ -28,19 +28,32 @@ def broken(edit):
 @pytest.mark.parametrize(
     "edit, key",
     [
-        (lambda c: c["uav"].pop("eps"), "uav.eps"),
         (lambda c: c["uav"].update(eps=0.0), "uav.eps"),
         (lambda c: c["uav"].update(eps=-1e-3), "uav.eps"),
         (lambda c: c["uav"]["noise_levels"].__setitem__(1, -0.1), "uav.noise_levels.1"),
         (lambda c: c["uav"].update(builds="many"), "uav.builds"),
         (lambda c: c["uav"].update(dt=0), "uav.dt"),
-        (lambda c: c["uav"]["x0"].pop("theta"), "uav.x0.theta"),
+        (lambda c: c["uav"]["x0"].update(theta="north"), "uav.x0.theta"),
         (lambda c: c["uav"].update(states_of_interest=["speed"]), "uav.states_of_interest.0"),
         (lambda c: c.update(seed=-3), "seed"),
         (lambda c: c.update(typo_key=1), "typo_key"),
-        (lambda c: c.pop("uav"), "uav"),
+        (lambda c: c.pop("seed"), "seed"),
+        (lambda c: c["wing"]["meshes"].update({"fine mesh": {}}), "wing.meshes"),
     ],
 )
 def test_bad_config_names_the_key(edit, key):
     with pytest.raises(ConfigError, match=f"config key '{key}'"):
         validate_config(broken(edit), SCHEMA)
+
+
+def test_a_partial_config_gets_every_default():
+    """Only the seed and one changed key: the validator fills in the rest from the schema,
+    whose defaults are the shipped config's values."""
+    partial = {"seed": 3, "uav": {"builds": 7, "x0": {"theta": 0.2}}}
+    validate_config(partial, SCHEMA)
+    assert partial["uav"]["x0"]["theta"] == 0.2 and partial["uav"]["x0"]["W_x"] == 0.35
+    partial["uav"]["x0"]["theta"] = load("config.yaml")["uav"]["x0"]["theta"]
+    full = load("config.yaml")
+    assert partial["uav"]["builds"] == 7 and partial["seed"] == 3
+    partial["uav"]["builds"], partial["seed"] = full["uav"]["builds"], full["seed"]
+    assert partial == full

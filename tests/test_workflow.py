@@ -162,7 +162,7 @@ def test_quick_run_writes_every_output(quick_run):
     assert not list(res.rglob(".*.tmp")), "temporary files left behind"
     for log in ("uav/gramians_Q0.1.log", "uav/aggregate.log"):
         assert (res / "logs" / log).exists()
-    assert (res / "benchmarks/uav/gramians_Q0.1.tsv").exists()
+    assert (res / "benchmarks/uav_gramians/gramians_Q0.1.tsv").exists()
     ens = read_netcdf(res / "wing/ensemble.nc", variables=["W", "xi_center", "xi_halfdiff"])
     assert ens.sizes["build"] == 4 and ens["xi_center"].dtype == np.float32
     assert ens.sizes["node"] == 21 * 11 and ens["W"].shape[1:] == (21 * 11, 2, 2)
@@ -478,3 +478,15 @@ def test_slurm_profile_plans_the_dag(tmp_path):
     root = copy_project(tmp_path)
     counts = planned(root, "--workflow-profile", "profiles/slurm")
     assert counts["wing_chunk"] == 22 and counts["uav_gramians"] == 5
+
+
+def test_every_rule_has_resources_in_the_slurm_profile():
+    """scripts/slurm_resources.py writes an entry for every rule that ran; the profile in
+    the repository must cover every rule of the workflow but the target rule."""
+    profile = yaml.safe_load((ROOT / "profiles/slurm/config.yaml").read_text())
+    rules = set()
+    for smk in (ROOT / "workflow/rules").glob("*.smk"):
+        rules |= set(re.findall(r"^rule (\w+):", smk.read_text(), flags=re.M))
+    assert rules - set(profile["set-resources"]) == set()
+    for name, res in profile["set-resources"].items():
+        assert res["mem_mb"] >= 500 and res["runtime"] >= 5, name

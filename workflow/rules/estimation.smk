@@ -11,7 +11,7 @@ rule estimation_truth:
     log:
         "results/logs/estimation/truth.log",
     benchmark:
-        "results/benchmarks/estimation/truth.tsv"
+        "results/benchmarks/estimation_truth/truth.tsv"
     params:
         est=canonical(
             {k: config["estimation"]["wing"][k] for k in ("delta", "realisations")}
@@ -37,7 +37,7 @@ rule estimation_wing:
     log:
         "results/logs/estimation/wing.log",
     benchmark:
-        "results/benchmarks/estimation/wing.tsv"
+        "results/benchmarks/estimation_wing/wing.tsv"
     params:
         est=canonical(config["estimation"]["wing"]),
         seed=config["seed"],
@@ -54,7 +54,7 @@ rule estimation_uav:
     log:
         "results/logs/estimation/uav.log",
     benchmark:
-        "results/benchmarks/estimation/uav.tsv"
+        "results/benchmarks/estimation_uav/uav.tsv"
     params:
         est=canonical(config["estimation"]["uav"]),
         uav=UAV_JOB,

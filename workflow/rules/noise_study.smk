@@ -18,7 +18,7 @@ rule noise_study_uav:
     log:
         "results/logs/noise_study/uav_{scenario}.log",
     benchmark:
-        "results/benchmarks/noise_study/uav_{scenario}.tsv"
+        "results/benchmarks/noise_study_uav/uav_{scenario}.tsv"
     wildcard_constraints:
         scenario="|".join(NOISE_SCENARIOS),
     params:
@@ -46,6 +46,8 @@ rule noise_study_uav_summary:
         ),
     log:
         "results/logs/noise_study/uav_summary.log",
+    benchmark:
+        "results/benchmarks/noise_study_uav_summary/uav_summary.tsv"
     params:
         w_nu=config["uav"]["w_nu"],
     script:
@@ -71,7 +73,7 @@ rule noise_study_wing:
     log:
         "results/logs/noise_study/wing.log",
     benchmark:
-        "results/benchmarks/noise_study/wing.tsv"
+        "results/benchmarks/noise_study_wing/wing.tsv"
     params:
         r=config["placement"]["layout_r"],
         w_nu=config["placement"]["w_nu"],

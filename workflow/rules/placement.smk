@@ -20,7 +20,7 @@ rule placement_case:
     log:
         "results/logs/placement/r{r}_w{w}.log",
     benchmark:
-        "results/benchmarks/placement/r{r}_w{w}.tsv"
+        "results/benchmarks/placement_case/r{r}_w{w}.tsv"
     params:
         placement=PLACEMENT_JOB,
         seed=config["seed"],
@@ -42,6 +42,8 @@ rule placement_summary:
         claims="results/placement/claims.json",
     log:
         "results/logs/placement/summary.log",
+    benchmark:
+        "results/benchmarks/placement_summary/summary.tsv"
     params:
         layout_r=config["placement"]["layout_r"],
     script:
@@ -68,7 +70,7 @@ rule placement_evaluate:
     log:
         "results/logs/placement/evaluate_r{r}.log",
     benchmark:
-        "results/benchmarks/placement/evaluate_r{r}.tsv"
+        "results/benchmarks/placement_evaluate/evaluate_r{r}.tsv"
     params:
         d_allowed=config["placement"]["d_allowed"],
     script:
@@ -88,5 +90,7 @@ rule placement_certificates:
         ),
     log:
         "results/logs/placement/certificates.log",
+    benchmark:
+        "results/benchmarks/placement_certificates/certificates.tsv"
     script:
         "../../scripts/placement_certificates.py"

@@ -14,6 +14,8 @@ rule uav_figure:
         ),
     log:
         "results/logs/figures/uav_measures.log",
+    benchmark:
+        "results/benchmarks/uav_figure/uav_measures.tsv"
     script:
         "../../scripts/uav_figure.py"
 
@@ -38,6 +40,8 @@ rule wing_figures:
         ),
     log:
         "results/logs/figures/wing.log",
+    benchmark:
+        "results/benchmarks/wing_figures/wing.tsv"
     script:
         "../../scripts/wing_figures.py"
 
@@ -62,6 +66,8 @@ rule wing_model_figures:
         ),
     log:
         "results/logs/figures/wing_model.log",
+    benchmark:
+        "results/benchmarks/wing_model_figures/wing_model.tsv"
     params:
         wing=canonical({k: config["wing"][k] for k in ("simulation", "encoder")}),
     script:
@@ -89,6 +95,8 @@ rule placement_figures:
         ),
     log:
         "results/logs/figures/placement.log",
+    benchmark:
+        "results/benchmarks/placement_figures/placement.tsv"
     script:
         "../../scripts/placement_figures.py"
 
@@ -106,6 +114,8 @@ rule placement_gap_figure:
         ),
     log:
         "results/logs/figures/placement_gap.log",
+    benchmark:
+        "results/benchmarks/placement_gap_figure/placement_gap.tsv"
     script:
         "../../scripts/placement_gap_figure.py"
 
@@ -130,5 +140,7 @@ rule estimation_figures:
         ),
     log:
         "results/logs/figures/estimation.log",
+    benchmark:
+        "results/benchmarks/estimation_figures/estimation.tsv"
     script:
         "../../scripts/estimation_figures.py"

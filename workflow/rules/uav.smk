@@ -28,7 +28,7 @@ rule uav_gramians:
     log:
         "results/logs/uav/gramians_Q{q}.log",
     benchmark:
-        "results/benchmarks/uav/gramians_Q{q}.tsv"
+        "results/benchmarks/uav_gramians/gramians_Q{q}.tsv"
     params:
         uav=UAV_JOB,
         seed=config["seed"],
@@ -44,7 +44,7 @@ rule uav_deterministic:
     log:
         "results/logs/uav/gramian_deterministic.log",
     benchmark:
-        "results/benchmarks/uav/gramian_deterministic.tsv"
+        "results/benchmarks/uav_deterministic/gramian_deterministic.tsv"
     params:
         uav=UAV_JOB,
     script:
@@ -67,6 +67,8 @@ rule uav_aggregate:
         summary="results/uav/summary.json",
     log:
         "results/logs/uav/aggregate.log",
+    benchmark:
+        "results/benchmarks/uav_aggregate/aggregate.tsv"
     params:
         w_nu=config["uav"]["w_nu"],
         paper=canonical(config["uav"].get("paper")),

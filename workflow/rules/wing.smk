@@ -56,7 +56,7 @@ rule wing_model:
     log:
         "results/logs/wing/model.log",
     benchmark:
-        "results/benchmarks/wing/model.tsv"
+        "results/benchmarks/wing_model/model.tsv"
     params:
         wing=WING_MODEL,
     script:
@@ -72,7 +72,7 @@ rule wing_nominal:
     log:
         "results/logs/wing/nominal.log",
     benchmark:
-        "results/benchmarks/wing/nominal.tsv"
+        "results/benchmarks/wing_nominal/nominal.tsv"
     params:
         wing=WING_RUN,
     script:
@@ -89,7 +89,7 @@ rule wing_chunk:
     log:
         "results/logs/wing/{ensemble}_{c}.log",
     benchmark:
-        "results/benchmarks/wing/{ensemble}_{c}.tsv"
+        "results/benchmarks/wing_chunk/{ensemble}_{c}.tsv"
     params:
         wing=WING_RUN,
         seed=config["seed"],
@@ -108,7 +108,7 @@ rule wing_deterministic:
     log:
         "results/logs/wing/deterministic.log",
     benchmark:
-        "results/benchmarks/wing/deterministic.tsv"
+        "results/benchmarks/wing_deterministic/deterministic.tsv"
     params:
         wing=WING_RUN,
     script:
@@ -128,7 +128,7 @@ rule wing_merge:
     log:
         "results/logs/wing/merge_{ensemble}.log",
     benchmark:
-        "results/benchmarks/wing/merge_{ensemble}.tsv"
+        "results/benchmarks/wing_merge/merge_{ensemble}.tsv"
     script:
         "../../scripts/wing_merge.py"
 
@@ -142,6 +142,8 @@ rule wing_maps:
         "results/wing/maps.nc",
     log:
         "results/logs/wing/maps.log",
+    benchmark:
+        "results/benchmarks/wing_maps/maps.tsv"
     script:
         "../../scripts/wing_maps.py"
 
@@ -159,7 +161,7 @@ rule wing_verification:
     log:
         "results/logs/wing/verification.log",
     benchmark:
-        "results/benchmarks/wing/verification.tsv"
+        "results/benchmarks/wing_verification/verification.tsv"
     params:
         wing=canonical({k: WING[k] for k in ("plate", "mesh", "meshes")}),
     script:
@@ -181,7 +183,7 @@ rule wing_full_order:
     log:
         "results/logs/wing/full_order.log",
     benchmark:
-        "results/benchmarks/wing/full_order.tsv"
+        "results/benchmarks/wing_full_order/full_order.tsv"
     params:
         wing=canonical({k: v for k, v in WING.items() if k != "mesh_study"}),
         seed=config["seed"],
@@ -227,7 +229,7 @@ rule wing_mesh_variant:
     log:
         "results/logs/wing/mesh_{mesh}{strain}_x{f}.log",
     benchmark:
-        "results/benchmarks/wing/mesh_{mesh}{strain}_x{f}.tsv"
+        "results/benchmarks/wing_mesh_variant/mesh_{mesh}{strain}_x{f}.tsv"
     wildcard_constraints:
         mesh="[a-zA-Z0-9]+",
         strain="|-bending",
@@ -262,6 +264,8 @@ rule wing_mesh_convergence:
         ),
     log:
         "results/logs/wing/mesh_convergence.log",
+    benchmark:
+        "results/benchmarks/wing_mesh_convergence/mesh_convergence.tsv"
     params:
         default=WING["mesh"],
         refine=WING["mesh_study"]["refine"],

@@ -6,6 +6,7 @@ fails before any job runs with a message a user can act on.
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import jsonschema
@@ -35,6 +36,22 @@ def _key_path(error: jsonschema.ValidationError) -> str:
     return path or "<top level>"
 
 
+def _fill_defaults(validator, properties, instance, schema):
+    """The draft's ``properties`` check, after inserting the defaults of missing keys."""
+    if isinstance(instance, dict):
+        for name, sub in properties.items():
+            if "default" in sub and name not in instance:
+                instance[name] = copy.deepcopy(sub["default"])
+    yield from _PROPERTIES(validator, properties, instance, schema)
+
+
+_PROPERTIES = jsonschema.Draft202012Validator.VALIDATORS["properties"]
+#: A draft 2020-12 validator that fills in ``default`` values while it validates.
+_WithDefaults = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator, {"properties": _fill_defaults}
+)
+
+
 def validate_config(config: dict, schema: dict | str | Path) -> dict:
     """Validate ``config`` and fill in schema defaults; raise :class:`ConfigError` if invalid.
 
@@ -48,11 +65,11 @@ def validate_config(config: dict, schema: dict | str | Path) -> dict:
     Returns
     -------
     dict
-        ``config`` itself.
+        ``config`` itself, with every missing key that has a schema default filled in.
     """
     if not isinstance(schema, dict):
         schema = load_schema(schema)
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = _WithDefaults(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         lines = [f"config key '{_key_path(e)}': {e.message}" for e in errors]
