@@ -112,7 +112,7 @@ noise_study:
   # Information, not noise: the Gramian variants side by side (results/noise_study/).
   uav:
     heading_noise: 1.0e-3   # heading noise rate of the 'heading' scenario, added to the position noise [rad²/s]
-    sigma: 0.5              # position measurement noise of the Fisher information [m]
+    sigma_position: 0.5     # position measurement noise of the Fisher information [m]
 
 estimation:
   # Does a better Gramian measure give a better estimator? (issue 5, part 2)
@@ -121,7 +121,7 @@ estimation:
     delta: [0.01, 0.01]     # true perturbation of (φ̇, ω) [rad/s]
     realisations: 200       # simulated measurements (true δ at t0, own process noise) [-]
   uav:
-    sigma: 0.5              # position measurement noise [m]
+    sigma_position: 0.5     # position measurement noise [m]
     dt: 0.1                 # measurement and filter step [s]
     t1: 150.0               # horizon [s]
     runs: 20                # Monte Carlo runs per noise level [-]

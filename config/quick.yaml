@@ -99,7 +99,7 @@ placement:
 noise_study:
   uav:
     heading_noise: 1.0e-3
-    sigma: 0.5
+    sigma_position: 0.5
 
 estimation:
   wing:
@@ -107,7 +107,7 @@ estimation:
     delta: [0.01, 0.01]
     realisations: 8
   uav:
-    sigma: 0.5
+    sigma_position: 0.5
     dt: 0.5
     t1: 20.0
     runs: 2

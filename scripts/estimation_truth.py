@@ -1,8 +1,8 @@
 """Rule estimation_truth: simulated measurements of the wing (true delta, own noise)."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.setup import setup_from_config
 from stochgram.models.wing.study import nominal_from_dataset, truth_dataset
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed

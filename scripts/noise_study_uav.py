@@ -21,7 +21,7 @@ for q in snakemake.params.levels:
         q,
         snakemake.params.uav,
         heading_noise=heading,
-        sigma=ns["sigma"],
+        sigma_position=ns["sigma_position"],
         seed=job_seed(snakemake.params.seed, "uav", label),
         independent=independent,
     )

@@ -1,8 +1,8 @@
 """Rule wing_chunk: stochastic Gramian builds [first, first + count) of a wing ensemble."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.models.wing.config import chunk_range, setup_from_config
 from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.setup import chunk_range, setup_from_config
 from stochgram.models.wing.study import ensemble_dataset, nominal_from_dataset
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed

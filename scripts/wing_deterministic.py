@@ -1,8 +1,8 @@
 """Rule wing_deterministic: the noise-free (Q = 0) per-node Gramians of the wing."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.setup import setup_from_config
 from stochgram.models.wing.study import ensemble_dataset, nominal_from_dataset
 from stochgram.pipeline.logs import job_logger
 

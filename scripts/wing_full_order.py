@@ -3,8 +3,8 @@
 import numpy as np
 
 from stochgram.io import read_netcdf, write_json
-from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.full_order import compare_full_order, full_order_ensemble
+from stochgram.models.wing.setup import setup_from_config
 from stochgram.models.wing.study import nominal_from_dataset
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed

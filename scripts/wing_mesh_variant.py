@@ -3,9 +3,9 @@
 import json
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.mesh_study import mesh_variant, refined
 from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.setup import setup_from_config
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
 

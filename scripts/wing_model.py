@@ -3,8 +3,8 @@
 import time
 
 from stochgram.io import write_netcdf
-from stochgram.models.wing.config import model_params
 from stochgram.models.wing.model import build_wing_model
+from stochgram.models.wing.setup import model_params
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])

@@ -1,8 +1,8 @@
 """Rule wing_nominal: the shared nominal run (state at t0, C_xi) -> results/wing/nominal.nc."""
 
 from stochgram.io import read_netcdf, write_netcdf
-from stochgram.models.wing.config import setup_from_config
 from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.setup import setup_from_config
 from stochgram.models.wing.study import nominal_dataset
 from stochgram.pipeline.logs import job_logger
 

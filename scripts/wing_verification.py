@@ -4,7 +4,7 @@ import time
 
 from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing import verify
-from stochgram.models.wing.config import plate_from
+from stochgram.models.wing.setup import plate_from
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])

@@ -2,9 +2,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from stochgram.ensemble import cost_frame, mean_cost, measures_frame, pearson
-from stochgram.summary import uav_summary
-from stochgram.tables import cost_table_tex
+from stochgram.ensemble import mean_cost, measures_frame, pearson
+from stochgram.models.uav.summary import cost_frame, uav_summary
+from stochgram.models.uav.tables import cost_table_tex
 
 
 def ensemble(scale):
@@ -17,8 +17,8 @@ def test_measures_frame_and_mean_cost():
     np.testing.assert_allclose(df["kappa"], [4.0, 8.0])
     assert mean_cost(ensemble(1.0), 2.0) == pytest.approx((4 + 2 + 8 + 2) / 2)
     costs = cost_frame({0.1: ensemble(1.0), 1.0: ensemble(2.0)}, [0.0, 2.0])
-    assert list(costs.columns) == ["Q", "w_nu", "cost"] and len(costs) == 4
-    row = costs[(costs.Q == 1.0) & (costs.w_nu == 2.0)]["cost"].iloc[0]
+    assert list(costs.columns) == ["q", "w_nu", "cost"] and len(costs) == 4
+    row = costs[(costs.q == 1.0) & (costs.w_nu == 2.0)]["cost"].iloc[0]
     assert row == pytest.approx(6.0 + 2.0 * 0.5)
 
 
@@ -31,7 +31,7 @@ def test_pearson():
 
 def test_summary_and_table_layout():
     ens = {0.1: ensemble(1.0), 1.0: ensemble(3.0)}
-    table = pd.concat([measures_frame(W).assign(Q=q) for q, W in ens.items()])
+    table = pd.concat([measures_frame(W).assign(q=q) for q, W in ens.items()])
     costs = cost_frame(ens, [0.0, 5.0])
     paper = {
         "noise_levels": [0.1, 1.0],

@@ -62,7 +62,7 @@ def test_uav_filter_is_consistent_and_cannot_learn_the_unobservable_direction():
     at the order of the prior (0.5 m/s) instead of shrinking with the 1500 measurements."""
     kw = dict(
         airspeed=10.0,
-        sigma=0.5,
+        sigma_position=0.5,
         dt=0.1,
         t1=150.0,
         x0=np.array([0, 0, np.pi / 6, 0.35, -0.15]),

@@ -152,8 +152,8 @@ def test_pso_is_deterministic_and_solves_a_quadratic():
 def test_node_gramians_reproduce_the_wing_ensemble():
     from test_wing import small_cfg
 
-    from stochgram.models.wing.config import setup_from_config
     from stochgram.models.wing.model import build_wing_model
+    from stochgram.models.wing.setup import setup_from_config
     from stochgram.models.wing.study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
     s = setup_from_config(small_cfg())

@@ -9,11 +9,11 @@ import pytest
 from stochgram.encoder import p_fire
 from stochgram.geometry import mirror_nodes
 from stochgram.models.wing import verify
-from stochgram.models.wing.config import chunk_range, model_params, setup_from_config
 from stochgram.models.wing.fe import PlateParams, build_plate, membrane_fields, span_coordinates
 from stochgram.models.wing.full_order import compare_full_order, full_order_ensemble
 from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
 from stochgram.models.wing.model import WingModel, build_wing_model
+from stochgram.models.wing.setup import chunk_range, model_params, setup_from_config
 from stochgram.models.wing.simulate import node_gramians, output_matrix
 from stochgram.models.wing.study import (
     ensemble_dataset,

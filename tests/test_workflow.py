@@ -155,10 +155,10 @@ def test_quick_run_writes_every_output(quick_run):
     for name in OUTPUT_FILES + ["uav/gramians_Q0.1.nc", "uav/gramians_Q1.nc"]:
         assert (res / name).stat().st_size > 0, name
     m = pd.read_csv(res / "uav/measures.csv")
-    assert list(m.columns) == ["Q", "build", "nu", "kappa", "det_root", "inv_det_root"]
+    assert list(m.columns) == ["q", "build", "nu", "kappa", "det_root", "inv_det_root"]
     assert len(m) == 2 * 8
     c = pd.read_csv(res / "uav/cost_table.csv")
-    assert list(c.columns) == ["Q", "w_nu", "cost"] and len(c) == 4
+    assert list(c.columns) == ["q", "w_nu", "cost"] and len(c) == 4
     assert not list(res.rglob(".*.tmp")), "temporary files left behind"
     for log in ("uav/gramians_Q0.1.log", "uav/aggregate.log"):
         assert (res / "logs" / log).exists()

@@ -18,12 +18,12 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from stochgram.models.wing.config import setup_from_config  # noqa: E402
 from stochgram.models.wing.full_order import (  # noqa: E402
     compare_full_order,
     full_order_ensemble,
 )
 from stochgram.models.wing.model import build_wing_model  # noqa: E402
+from stochgram.models.wing.setup import setup_from_config  # noqa: E402
 from stochgram.models.wing.study import (  # noqa: E402
     ensemble_dataset,
     nominal_dataset,

@@ -582,7 +582,7 @@ properties:
             exclusiveMinimum: 0
             description: '[rad^2/s]'
             default: 0.001
-          sigma:
+          sigma_position:
             type: number
             exclusiveMinimum: 0
             description: '[m]'
@@ -619,7 +619,7 @@ properties:
         type: object
         additionalProperties: false
         properties:
-          sigma:
+          sigma_position:
             type: number
             exclusiveMinimum: 0
             description: '[m]'

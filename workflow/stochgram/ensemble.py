@@ -1,4 +1,4 @@
-"""Summaries of Monte Carlo ensembles of Gramians: tidy measure tables and mean costs."""
+"""Summaries of Monte Carlo ensembles of Gramians: tidy measure tables, mean costs, correlation."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pandas as pd
 
 from . import measures
 
-__all__ = ["cost_frame", "mean_cost", "measures_frame", "pearson"]
+__all__ = ["mean_cost", "measures_frame", "pearson"]
 
 
 def measures_frame(W, builds=None) -> pd.DataFrame:
@@ -34,16 +34,6 @@ def measures_frame(W, builds=None) -> pd.DataFrame:
 def mean_cost(W, w_nu: float) -> float:
     """Ensemble-mean cost ``J = (1/K) sum_i kappa(W_i) + w_nu nu(W_i)``."""
     return float(np.mean(measures.combined_cost(W, w_nu)))
-
-
-def cost_frame(ensembles: dict[float, np.ndarray], weights) -> pd.DataFrame:
-    """Tidy table ``Q, w_nu, cost`` of :func:`mean_cost` for each ensemble and weight."""
-    rows = [
-        {"Q": q, "w_nu": float(w), "cost": mean_cost(W, float(w))}
-        for q, W in ensembles.items()
-        for w in weights
-    ]
-    return pd.DataFrame(rows, columns=["Q", "w_nu", "cost"])
 
 
 def pearson(a, b) -> float:

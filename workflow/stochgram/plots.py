@@ -69,16 +69,16 @@ def uav_measures(measures: pd.DataFrame):
     Parameters
     ----------
     measures : DataFrame
-        Tidy ``Q, build, nu, inv_det_root`` (``results/uav/measures.csv``).
+        Tidy ``q, build, nu, inv_det_root`` (``results/uav/measures.csv``).
     """
-    levels = sorted(measures["Q"].unique())
+    levels = sorted(measures["q"].unique())
     labels = [f"{q:g}$I_2$" for q in levels]
     fig, axes = plt.subplots(1, 2, figsize=(7.0, 2.8), constrained_layout=True)
     for ax, col, color, ylabel in (
         (axes[0], "nu", "tab:blue", r"$\nu(W) = 1/\lambda_{\min}(W)$"),
         (axes[1], "inv_det_root", "tab:orange", r"$1/\det(W)^{1/n}$"),
     ):
-        groups = [measures.loc[measures["Q"] == q, col].to_numpy() for q in levels]
+        groups = [measures.loc[measures["q"] == q, col].to_numpy() for q in levels]
         _boxes(ax, groups, labels, color)
         ax.set_xlabel(r"process noise covariance $Q$ (m$^2$/s)")
         ax.set_ylabel(ylabel + r"  (1/[W])")
@@ -87,7 +87,7 @@ def uav_measures(measures: pd.DataFrame):
         plt.Line2D([], [], color="0.3", linewidth=1.6, label="median"),
     ]
     axes[1].legend(handles=handles, loc="upper right", frameon=False)
-    k = int(measures.groupby("Q").size().iloc[0])
+    k = int(measures.groupby("q").size().iloc[0])
     fig.suptitle(f"Unobservability measures of the UAV Gramian ensembles (K = {k} builds)")
     fig.text(
         0.5,
@@ -288,7 +288,7 @@ def estimation_wing(table: pd.DataFrame):
 def estimation_uav(table: pd.DataFrame):
     """UAV: EKF wind RMSE and filter covariance vs noise level, with the mean nu."""
     fig, ax = plt.subplots(figsize=(3.6, 2.8), constrained_layout=True)
-    q = table["Q"].to_numpy()
+    q = table["q"].to_numpy()
     ax.plot(q, table["rmse_Wx"], "o-", label=r"RMSE $W_x$")
     ax.plot(q, table["rmse_Wy"], "s-", label=r"RMSE $W_y$")
     ax.plot(q, np.sqrt(table["cov_trace"]), "k--", label=r"$\sqrt{\mathrm{tr}\,P_W}$ (filter)")

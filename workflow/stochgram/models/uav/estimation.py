@@ -15,7 +15,7 @@ def uav_wind_filter(
     *,
     airspeed: float,
     q: float,
-    sigma: float,
+    sigma_position: float,
     dt: float,
     t1: float,
     x0: np.ndarray,
@@ -29,7 +29,7 @@ def uav_wind_filter(
 
     The truth is the UAV model with u = 0 and process noise of covariance rate q I_2 on
     the positions (Euler-Maruyama, step dt); positions are measured every dt with
-    standard deviation sigma (m). The filter starts from the true position, the true
+    standard deviation sigma_position (m). The filter starts from the true position, the true
     heading with standard deviation ``heading_std`` (rad) and the wind guess with standard
     deviation ``wind_std`` (m/s); the truth's initial heading and wind are drawn from these.
 
@@ -55,7 +55,7 @@ def uav_wind_filter(
     Hm[0, 0] = Hm[1, 1] = 1.0
     Qd = np.zeros((5, 5))
     Qd[0, 0] = Qd[1, 1] = q * dt
-    R = sigma**2 * np.eye(2)
+    R = sigma_position**2 * np.eye(2)
     finals, traces = [], []
     drift = uav.dynamics(V)
     for _ in range(runs):
@@ -67,7 +67,7 @@ def uav_wind_filter(
         for _ in range(n_steps):
             x = x + dt * drift(x[None])[0]
             x[:2] += np.sqrt(q * dt) * rng.standard_normal(2)
-            ys.append(x[:2] + sigma * rng.standard_normal(2))
+            ys.append(x[:2] + sigma_position * rng.standard_normal(2))
         guess = np.concatenate([start[:3], wind_guess])
         P0 = np.diag([1e-6, 1e-6, heading_std**2, wind_std**2, wind_std**2])
         xs, Ps = ekf(guess, P0, ys, f, F, lambda s: Hm @ s, lambda s: Hm, Qd, R)
@@ -84,7 +84,7 @@ def uav_table(
     airspeed: float,
     x0,
     seed: np.random.SeedSequence,
-    sigma: float,
+    sigma_position: float,
     dt: float,
     t1: float,
     runs: int,
@@ -99,7 +99,7 @@ def uav_table(
         out = uav_wind_filter(
             airspeed=airspeed,
             q=q,
-            sigma=sigma,
+            sigma_position=sigma_position,
             dt=dt,
             t1=t1,
             x0=np.asarray(x0, float),
@@ -109,10 +109,10 @@ def uav_table(
             runs=runs,
             rng=np.random.default_rng(ss),
         )
-        m = measures_table[np.isclose(measures_table["Q"], q)]
+        m = measures_table[np.isclose(measures_table["q"], q)]
         rows.append(
             {
-                "Q": q,
+                "q": q,
                 "rmse_Wx": float(out["rmse"][0]),
                 "rmse_Wy": float(out["rmse"][1]),
                 "cov_trace": out["cov_trace"],

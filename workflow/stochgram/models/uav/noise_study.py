@@ -70,7 +70,7 @@ def level_measures(
     uav: dict,
     *,
     heading_noise: float,
-    sigma: float,
+    sigma_position: float,
     seed,
     independent=None,
 ) -> pd.DataFrame:
@@ -85,7 +85,7 @@ def level_measures(
         builds, x0, states_of_interest).
     heading_noise : float
         Heading noise rate (rad^2/s); 0 for the paper's scenario.
-    sigma : float
+    sigma_position : float
         Standard deviation of the position measurements for the Fisher information (m).
     seed : SeedSequence
         The level's seed (the same noise for the independent builds as the main study).
@@ -105,7 +105,7 @@ def level_measures(
             initial_state(p["x0"]),
             output_grid(p["dt"], p["t1"]),
             p["eps"],
-            R=sigma**2 * np.eye(2),
+            R=sigma_position**2 * np.eye(2),
             states=list(p["states_of_interest"]),
             state_names=STATE_NAMES,
             G=Gm,

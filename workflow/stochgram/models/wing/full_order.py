@@ -35,7 +35,6 @@ import scipy.sparse as sp
 
 from ... import encoder
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
-from .config import WingSetup
 from .fe import (
     bending_strain_operator,
     build_plate,
@@ -44,6 +43,7 @@ from .fe import (
     transverse_loads,
 )
 from .kinematics import Kinematics, trajectory_scalars
+from .setup import WingSetup
 from .simulate import NominalRun, node_gramians
 
 __all__ = ["FullOrderWing", "full_order_ensemble"]

@@ -18,8 +18,8 @@ import xarray as xr
 from ... import measures
 from ...geometry import interpolate_nodes
 from ...placement.objective import PlacementProblem
-from .config import WingSetup
 from .model import WingModel, build_wing_model
+from .setup import WingSetup
 from .study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
 __all__ = ["common_points", "compare_meshes", "mesh_variant", "refined"]

@@ -37,9 +37,9 @@ from ... import encoder
 from ...geometry import tensor_grid
 from ...gramian import gramian_from_differences
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
-from .config import EncoderParams, SimulationParams
 from .kinematics import Kinematics, trajectory_scalars
 from .model import WingModel
+from .setup import EncoderParams, SimulationParams
 
 __all__ = [
     "STATES",
@@ -47,7 +47,7 @@ __all__ = [
     "NominalRun",
     "chord_mean",
     "ReducedWing",
-    "gramian_ensemble",
+    "node_gramian_ensemble",
     "node_gramians",
     "nominal_run",
     "histories",
@@ -299,7 +299,7 @@ def node_gramians(P: np.ndarray, eps: float, dt: float) -> np.ndarray:
     return gramian_from_differences(D, np.full(D.shape[2], dt), eps, per_output=True)
 
 
-def gramian_ensemble(
+def node_gramian_ensemble(
     wing: ReducedWing,
     sim: SimulationParams,
     enc: EncoderParams,

@@ -20,14 +20,14 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
-from .config import SimulationParams, WingSetup, peak_centrifugal
 from .model import WingModel
+from .setup import SimulationParams, WingSetup, peak_centrifugal
 from .simulate import (
     STATES,
     NominalRun,
     ReducedWing,
-    gramian_ensemble,
     histories,
+    node_gramian_ensemble,
     nominal_run,
     stimulus,
 )
@@ -106,7 +106,7 @@ def ensemble_dataset(
     caused by eps would lose if each xi were rounded to float32.
     """
     wing, sim = prepare(model, setup)
-    out = gramian_ensemble(
+    out = node_gramian_ensemble(
         wing,
         sim,
         setup.encoder,

@@ -20,9 +20,9 @@ def cost_table_tex(costs: pd.DataFrame, caption: str = "Observability Cost of UA
     Parameters
     ----------
     costs : DataFrame
-        Tidy ``Q, w_nu, cost`` (as written to ``cost_table.csv``).
+        Tidy ``q, w_nu, cost`` (as written to ``cost_table.csv``).
     """
-    wide = costs.pivot(index="w_nu", columns="Q", values="cost").sort_index()
+    wide = costs.pivot(index="w_nu", columns="q", values="cost").sort_index()
     levels = list(wide.columns)
     head = " & ".join(f"${q:g}I_2$" for q in levels)
     lines = [

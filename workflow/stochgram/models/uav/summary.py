@@ -1,14 +1,24 @@
-"""Headline numbers of an experiment, side by side with the paper's."""
+"""The UAV study's tables and headline numbers, side by side with the paper's."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-from . import measures
-from .ensemble import pearson
+from ... import measures
+from ...ensemble import mean_cost, pearson
 
-__all__ = ["uav_summary"]
+__all__ = ["cost_frame", "uav_summary"]
+
+
+def cost_frame(ensembles: dict[float, np.ndarray], weights) -> pd.DataFrame:
+    """Tidy table ``q, w_nu, cost`` of :func:`mean_cost` for each ensemble and weight."""
+    rows = [
+        {"q": q, "w_nu": float(w), "cost": mean_cost(W, float(w))}
+        for q, W in ensembles.items()
+        for w in weights
+    ]
+    return pd.DataFrame(rows, columns=["q", "w_nu", "cost"])
 
 
 def _strictly_decreasing(values) -> bool:
@@ -27,9 +37,9 @@ def uav_summary(
     Parameters
     ----------
     table : DataFrame
-        Tidy per-build measures ``Q, build, nu, kappa, det_root, inv_det_root``.
+        Tidy per-build measures ``q, build, nu, kappa, det_root, inv_det_root``.
     costs : DataFrame
-        Tidy ``Q, w_nu, cost``.
+        Tidy ``q, w_nu, cost``.
     W_deterministic : (n, n) ndarray
         The noise-free Gramian.
     paper : dict, optional
@@ -42,8 +52,8 @@ def uav_summary(
         JSON-serialisable summary (see the keys' names; ratios are ours / paper's).
     """
     lam = measures.eigenvalues(W_deterministic)
-    levels = sorted(table["Q"].unique())
-    by = table.groupby("Q")
+    levels = sorted(table["q"].unique())
+    by = table.groupby("q")
     finite = np.isfinite(table["nu"]) & np.isfinite(table["inv_det_root"])
     per_level_corr = {
         f"{q:g}": pearson(g["nu"], g["inv_det_root"]) if np.isfinite(g["nu"]).all() else None
@@ -69,7 +79,7 @@ def uav_summary(
         ),
         "per_level_corr_nu_invdet": per_level_corr,
         "cost": {
-            f"{w:g}": costs[costs["w_nu"] == w].set_index("Q")["cost"].reindex(levels).tolist()
+            f"{w:g}": costs[costs["w_nu"] == w].set_index("q")["cost"].reindex(levels).tolist()
             for w in sorted(costs["w_nu"].unique())
         },
     }
@@ -82,12 +92,12 @@ def uav_summary(
             if q not in ref:
                 continue
             i = ref[q]
-            ours_lo = float(costs[(costs.Q == q) & (costs.w_nu == w_lo)]["cost"].iloc[0])
-            ours_hi = float(costs[(costs.Q == q) & (costs.w_nu == w_hi)]["cost"].iloc[0])
+            ours_lo = float(costs[(costs.q == q) & (costs.w_nu == w_lo)]["cost"].iloc[0])
+            ours_hi = float(costs[(costs.q == q) & (costs.w_nu == w_hi)]["cost"].iloc[0])
             p_lo, p_hi = paper["kappa_mean"][i], paper["cost_weighted"][i]
             comp.append(
                 {
-                    "Q": float(q),
+                    "q": float(q),
                     "cost_w0": ours_lo,
                     "paper_cost_w0": p_lo,
                     "ratio_w0": ours_lo / p_lo,
