@@ -82,8 +82,20 @@ def _solve(prob: cp.Problem) -> str:
     return status
 
 
-def _scale(Wn: np.ndarray) -> float:
-    return float(np.abs(Wn).max())
+def _scale(Wn: np.ndarray, r: int | None = None, objective: str = "det_root") -> float:
+    """A scale of the design Gramians that makes the solver's variables O(1).
+
+    The average r-candidate design ``(r / p) sum_k W_k`` per build: the median of its
+    smallest eigenvalue (``nu``) or of its geometric-mean eigenvalue (the others); the
+    largest entry when that is not positive (or without r)."""
+    big = float(np.abs(Wn).max())
+    if r is None:
+        return big
+    lam = np.linalg.eigvalsh(Wn.sum(axis=0) * (r / Wn.shape[0]))  # (K, n)
+    if np.any(lam[:, 0] <= 0):
+        return big
+    v = lam[:, 0] if objective == "nu" else np.exp(np.log(lam).mean(axis=1))
+    return float(np.median(v))
 
 
 def _design_matrices(Wn: np.ndarray, g) -> list:
@@ -103,8 +115,8 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
     Node Gramians ``Wn`` (p, K, n, n) of any n: 2 x 2 Gramians use second-order cones,
     larger ones linear matrix inequalities (``lambda_min(W) >= t  <=>  W - t I psd``;
     ``det(W)^(1/n) >= t`` through a lower-triangular Z with ``[[W, Z], [Z^T, diag Z]] psd``
-    and ``t <= geo_mean(diag Z)``; ``log_det``). The Gramians are scaled to unit maximum
-    entry for the solver and the bound scaled back. A bound counts only if a solver reports
+    and ``t <= geo_mean(diag Z)``; ``log_det``). The Gramians are scaled for the solver (see
+    :func:`_scale`) and the bound scaled back. A bound counts only if a solver reports
     ``optimal``; otherwise ``bound`` and ``gamma`` are None and ``status`` says why.
     """
     if objective not in OBJECTIVES:
@@ -112,7 +124,7 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
     p, K, n = Wn.shape[:3]
     if not 1 <= r <= p:
         raise ValueError(f"r must be in 1..{p}, got {r}")
-    s = _scale(Wn)
+    s = _scale(Wn, r, objective)
     g = cp.Variable(p)
     cons = [g >= 0, g <= 1, cp.sum(g) == r]
     t = cp.Variable(K)
