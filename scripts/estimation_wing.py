@@ -5,8 +5,8 @@ import json
 
 from stochgram.io import atomic_path, read_netcdf, write_json
 from stochgram.models.wing.estimation import LayoutEstimation, layout_table, spearman_summary
+from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.pipeline.logs import job_logger
-from stochgram.placement.objective import PlacementProblem
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

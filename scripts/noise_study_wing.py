@@ -3,8 +3,8 @@
 from stochgram.io import read_netcdf, write_json, write_netcdf
 from stochgram.models.wing.figures import noise_study_maps
 from stochgram.models.wing.noise_study import variant_report
+from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.pipeline.logs import job_logger
-from stochgram.placement.objective import PlacementProblem
 from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])

@@ -1,9 +1,9 @@
 """Rule placement_case: optimise one (r, w_nu) case and score the baselines."""
 
 from stochgram.io import read_netcdf, write_json
+from stochgram.models.wing.placement.domain import PlacementProblem
+from stochgram.models.wing.placement.sweep import run_case
 from stochgram.pipeline.logs import job_logger
-from stochgram.placement.objective import PlacementProblem
-from stochgram.placement.study import run_case
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])

@@ -4,10 +4,10 @@ their certified gaps on both ensembles."""
 import json
 
 from stochgram.io import atomic_path, read_netcdf, write_json
+from stochgram.models.wing.placement.certify import certificates
+from stochgram.models.wing.placement.domain import PlacementProblem
+from stochgram.models.wing.placement.score import score_case
 from stochgram.pipeline.logs import job_logger
-from stochgram.placement.certify import certificates
-from stochgram.placement.objective import PlacementProblem
-from stochgram.placement.score import score_case
 
 log = job_logger(snakemake.log[0])
 r = int(snakemake.wildcards.r)

@@ -3,8 +3,8 @@
 import json
 
 from stochgram.io import atomic_path, read_netcdf, write_json
+from stochgram.models.wing.placement.report import claims, summary_frame
 from stochgram.pipeline.logs import job_logger
-from stochgram.placement.report import claims, summary_frame
 
 log = job_logger(snakemake.log[0])
 cases = [json.loads(open(p).read()) for p in snakemake.input.cases]

@@ -86,7 +86,7 @@ def test_simulated_measurement_estimator_is_unbiased_at_its_bound_when_linear(rn
     import xarray as xr
 
     from stochgram.models.wing.estimation import LayoutEstimation
-    from stochgram.placement.objective import PlacementProblem
+    from stochgram.models.wing.placement.domain import PlacementProblem
 
     xs, ys, T, eps = np.arange(5.0), np.arange(3.0), 30, 1e-3
     nominal = 0.5 + 0.1 * rng.standard_normal((T, 3, 5))  # (T, ny, nx)

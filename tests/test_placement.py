@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 
 from stochgram.geometry import min_distance
-from stochgram.placement.baselines import greedy, grid, random_layouts
-from stochgram.placement.objective import PlacementProblem
+from stochgram.models.wing.placement.baselines import greedy, grid, random_layouts
+from stochgram.models.wing.placement.domain import PlacementProblem
+from stochgram.models.wing.placement.sweep import check_feasible, run_case
 from stochgram.placement.pso import pso
 from stochgram.placement.refine import refine
-from stochgram.placement.study import check_feasible, run_case
 
 T = 40
 

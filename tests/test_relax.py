@@ -5,7 +5,13 @@ import itertools
 import numpy as np
 import pytest
 
-from stochgram.placement.relax import design_cost, kappa_bound, relax, round_design
+from stochgram.placement.objectives import Objective
+from stochgram.placement.relax import kappa_bound, relax
+from stochgram.placement.select import Candidates, round_relaxed
+
+
+def design_cost(Wn, nodes, objective):
+    return float(Objective(objective)(Wn[list(nodes)].sum(axis=0)))
 
 
 def tiny(rng, p=9, K=3):
@@ -21,11 +27,10 @@ def test_bound_below_optimum_below_rounding(rng, objective, r):
     costs = [design_cost(Wn, c, objective) for c in itertools.combinations(range(9), r)]
     best = min(costs)
     rel = relax(Wn, r, objective)
-    rd = round_design(Wn, rel["gamma"], r, objective)
+    nodes, _ = round_relaxed(Candidates(Wn), rel["gamma"], r, Objective(objective))
     assert rel["bound"] <= best + 1e-9 * abs(best)
-    assert rd["cost"] >= best - 1e-9 * abs(best)
-    assert rd["cost"] == pytest.approx(design_cost(Wn, rd["nodes"], objective), rel=1e-12)
-    assert len(set(rd["nodes"])) == r
+    assert design_cost(Wn, nodes, objective) >= best - 1e-9 * abs(best)
+    assert len(set(nodes)) == r
 
 
 def test_kappa_bound_is_below_every_design_of_that_build(rng):
@@ -47,7 +52,7 @@ def test_spacing_is_kept_when_rounding(rng):
     Wn = tiny(rng)
     coords = np.column_stack([np.arange(9.0), np.zeros(9)])
     rel = relax(Wn, 3, "nu")
-    rd = round_design(Wn, rel["gamma"], 3, "nu", coords, d_allowed=2.0)
-    x = np.sort(coords[rd["nodes"], 0])
+    nodes, _ = round_relaxed(Candidates(Wn, coords, 2.0), rel["gamma"], 3, Objective("nu"))
+    x = np.sort(coords[nodes, 0])
     assert np.all(np.diff(x) >= 2.0)
-    assert rd["cost"] >= rel["bound"]
+    assert design_cost(Wn, nodes, "nu") >= rel["bound"]

@@ -16,7 +16,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 from stochgram.io import read_netcdf  # noqa: E402
-from stochgram.placement.objective import PlacementProblem  # noqa: E402
+from stochgram.models.wing.placement.domain import PlacementProblem  # noqa: E402
 from stochgram.placement.pso import pso  # noqa: E402
 
 R, PARTICLES, ITERATIONS, SEEDS = 12, 40, 100, (1, 2, 3)

@@ -27,8 +27,8 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from stochgram.io import read_netcdf  # noqa: E402
-from stochgram.placement.baselines import grid  # noqa: E402
-from stochgram.placement.objective import PlacementProblem  # noqa: E402
+from stochgram.models.wing.placement.baselines import grid  # noqa: E402
+from stochgram.models.wing.placement.domain import PlacementProblem  # noqa: E402
 from stochgram.placement.pso import pso  # noqa: E402
 from stochgram.placement.refine import refine  # noqa: E402
 

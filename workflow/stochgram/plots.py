@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .io import atomic_path
+from .placement.select import REGISTRY
 
 __all__ = [
     "estimation_uav",
@@ -123,18 +124,12 @@ def placement_cost(
     fig, axes = plt.subplots(
         1, len(weights), figsize=(7.0, 3.0), constrained_layout=True, squeeze=False
     )
-    styles = {
-        "pso_ipm": ("k", "o", "PSO + interior point"),
-        "grid": ("tab:blue", "s", "grid"),
-        "greedy": ("tab:orange", "^", "greedy"),
-        "pysensors_qr": ("tab:green", "v", "PySensors GQR"),
-        "random": ("tab:gray", "x", "best random"),
-    }
     for ax, w in zip(axes[0], weights, strict=True):
         g = summary[summary.w_nu == w]
         for k, m in enumerate(methods):
             s = g[g.method == m].sort_values("r")
-            color, marker, label = styles[m]
+            style = REGISTRY[m]
+            color, marker, label = style.color, style.marker, style.label
             shift = (k - len(methods) / 2) * 0.08
             ax.errorbar(
                 s.r + shift,

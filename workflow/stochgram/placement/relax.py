@@ -26,10 +26,7 @@ from __future__ import annotations
 import cvxpy as cp
 import numpy as np
 
-from .. import measures
-from ..geometry import spacing_mask
-
-__all__ = ["design_cost", "kappa_bound", "relax", "round_design"]
+__all__ = ["kappa_bound", "relax"]
 
 OBJECTIVES = ("nu", "det_root", "log_det")
 
@@ -37,26 +34,6 @@ OBJECTIVES = ("nu", "det_root", "log_det")
 def _entries(Wn: np.ndarray):
     """Affine maps gamma -> (a, b, c) of every build: arrays (K, p)."""
     return Wn[:, :, 0, 0].T, Wn[:, :, 0, 1].T, Wn[:, :, 1, 1].T
-
-
-def _values(W: np.ndarray, objective: str) -> np.ndarray:
-    """Objective of design Gramians W (..., K, 2, 2), averaged over builds."""
-    if objective == "nu":
-        v = measures.unobservability_index(W)
-    elif objective == "det_root":
-        v = -measures.det_root(W)
-    elif objective == "log_det":
-        v = -measures.log_det(W)
-    elif objective == "kappa":
-        v = measures.condition_number(W)
-    else:
-        raise ValueError(f"unknown objective {objective!r}")
-    return v.mean(axis=-1)
-
-
-def design_cost(Wn: np.ndarray, nodes, objective: str) -> float:
-    """Objective of the node design ``nodes`` (indices) on node Gramians Wn (p, K, 2, 2)."""
-    return float(_values(Wn[list(nodes)].sum(axis=0), objective))
 
 
 SOLVERS = ("CLARABEL", "SCS")
@@ -166,54 +143,6 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
     else:
         bound = value / s if objective == "nu" else value * s
     return {"bound": bound, "gamma": np.clip(g.value, 0, 1), "status": prob.status}
-
-
-def round_design(
-    Wn: np.ndarray,
-    gamma: np.ndarray,
-    r: int,
-    objective: str,
-    coords: np.ndarray | None = None,
-    d_allowed: float = 0.0,
-    max_passes: int = 20,
-) -> dict:
-    """Round a relaxed design: the r largest ``gamma`` (keeping the spacing), then 1-swaps."""
-    order = np.argsort(-gamma)
-    p = Wn.shape[0]
-
-    def allowed(chosen):
-        if coords is None or d_allowed <= 0:
-            return np.ones(p, dtype=bool)
-        return spacing_mask(coords, chosen, d_allowed)
-
-    chosen: list[int] = []
-    free = allowed([])
-    for k in order:
-        if len(chosen) == r:
-            break
-        if free[k]:
-            chosen.append(int(k))
-            free &= allowed([k])
-    if len(chosen) < r:
-        raise ValueError(f"cannot round to {r} nodes that keep the spacing")
-    cost = design_cost(Wn, chosen, objective)
-    for _ in range(max_passes):
-        improved = False
-        for i in range(r):
-            rest = chosen[:i] + chosen[i + 1 :]
-            W_rest = Wn[rest].sum(axis=0) if rest else np.zeros(Wn.shape[1:])
-            mask = allowed(rest)
-            mask[chosen] = False
-            cand = np.flatnonzero(mask)
-            if cand.size == 0:
-                continue
-            vals = _values(W_rest[None] + Wn[cand], objective)
-            j = int(np.argmin(vals))
-            if vals[j] < cost - 1e-12 * abs(cost):
-                chosen, cost, improved = [*rest, int(cand[j])], float(vals[j]), True
-        if not improved:
-            break
-    return {"nodes": chosen, "cost": cost}
 
 
 def kappa_bound(Wn: np.ndarray, r: int, build: int) -> float:

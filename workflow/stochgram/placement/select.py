@@ -11,7 +11,7 @@ Every method has one interface, ``fn(candidates, r, objective, **options) -> (in
 info)``, and one registry entry (name, label, plot style); :func:`select` runs any of them
 and returns a :class:`Selection` with the certificate (the relaxation bound and the gap).
 Continuous domains (sensors anywhere in a region, e.g. the wing) use the registry's
-``pso_ipm`` entry through their own sweep (:mod:`.study`).
+``pso_ipm`` entry through their own sweep (e.g. :mod:`stochgram.models.wing.placement`).
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ __all__ = [
     "exhaustive",
     "greedy",
     "register",
+    "round_relaxed",
     "select",
     "swap_search",
 ]
@@ -154,9 +155,27 @@ def exhaustive(
     return best, {"subsets": int(feasible)}
 
 
+def round_relaxed(
+    c: Candidates, gamma: np.ndarray, r: int, objective: Objective
+) -> tuple[list[int], dict]:
+    """Round a relaxed design: the r largest weights ``gamma`` that keep the spacing, then
+    1-swaps (:func:`swap_search`)."""
+    chosen: list[int] = []
+    free = c.allowed([])
+    for k in np.argsort(-np.asarray(gamma)):
+        if len(chosen) == r:
+            break
+        if free[k]:
+            chosen.append(int(k))
+            free &= c.allowed([int(k)])
+    if len(chosen) < r:
+        raise ValueError(f"cannot round to {r} candidates that keep the spacing")
+    return swap_search(c, r, objective, start=chosen)
+
+
 def relaxation(c: Candidates, r: int, objective: Objective, **_) -> tuple[list[int], dict]:
-    """Convex relaxation of a relaxable objective (nu, det_root, log_det), then rounding
-    (the r largest weights keeping the spacing) and 1-swaps."""
+    """Convex relaxation of a relaxable objective (nu, det_root, log_det), then
+    :func:`round_relaxed`."""
     from .relax import relax
 
     if objective.name not in ("nu", "det_root", "log_det"):
@@ -164,17 +183,7 @@ def relaxation(c: Candidates, r: int, objective: Objective, **_) -> tuple[list[i
     rel = relax(c.gramians, r, objective.name)
     if rel["gamma"] is None:
         raise RuntimeError(f"the relaxation ended {rel['status']}")
-    chosen: list[int] = []
-    free = np.ones(c.p, dtype=bool)
-    for k in np.argsort(-rel["gamma"]):
-        if len(chosen) == r:
-            break
-        if free[k]:
-            chosen.append(int(k))
-            free &= c.allowed(chosen)
-    if len(chosen) < r:
-        raise ValueError(f"cannot round to {r} candidates that keep the spacing")
-    chosen, info = swap_search(c, r, objective, start=chosen)
+    chosen, info = round_relaxed(c, rel["gamma"], r, objective)
     return chosen, {**info, "bound": rel["bound"]}
 
 
@@ -200,7 +209,7 @@ def register(name: str, label: str, color: str, marker: str, fn=None, kind: str 
 
 
 register("greedy", "greedy", "tab:orange", "^", greedy)
-register("grid", "greedy + 1-swaps", "tab:blue", "s", swap_search)
+register("grid", "grid (greedy + 1-swaps)", "tab:blue", "s", swap_search)
 register("exhaustive", "exhaustive", "black", "*", exhaustive)
 register("relaxation", "relaxation + rounding", "tab:purple", "D", relaxation)
 # continuous domains and the wing sweep's other entries (their functions live in the sweep)

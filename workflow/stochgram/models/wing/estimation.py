@@ -26,7 +26,7 @@ from scipy.stats import spearmanr
 
 from ... import encoder, measures
 from ...geometry import interpolate_nodes
-from ...placement.objective import PlacementProblem
+from .placement.domain import PlacementProblem
 
 __all__ = ["LayoutEstimation", "layout_measures", "layout_table", "spearman_summary"]
 
@@ -140,7 +140,7 @@ def layout_table(
     seed: np.random.SeedSequence,
 ) -> pd.DataFrame:
     """One row per layout of the sweep: its estimation errors and every candidate measure."""
-    from ...placement.score import case_layouts
+    from .placement.score import case_layouts
 
     rows = []
     for c in sorted(cases, key=lambda c: (c["w_nu"], c["r"])):

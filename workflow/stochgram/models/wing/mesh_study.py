@@ -17,8 +17,8 @@ import xarray as xr
 
 from ... import measures
 from ...geometry import interpolate_nodes
-from ...placement.objective import PlacementProblem
 from .model import WingModel, build_wing_model
+from .placement.domain import PlacementProblem
 from .setup import WingSetup
 from .study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 

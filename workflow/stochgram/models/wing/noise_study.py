@@ -17,8 +17,8 @@ import numpy as np
 import xarray as xr
 
 from ... import measures
-from ...placement.baselines import grid
-from ...placement.objective import PlacementProblem
+from .placement.baselines import grid
+from .placement.domain import PlacementProblem
 
 __all__ = ["VARIANTS", "variant_node_gramians", "variant_report"]
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .objective import PlacementProblem
+from .domain import PlacementProblem
 
 __all__ = ["case_layouts", "paired_difference", "score_case"]
 

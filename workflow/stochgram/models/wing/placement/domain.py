@@ -16,12 +16,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
-from .. import measures
-from ..geometry import bilinear_weights, far_enough, min_distance, tensor_grid
-from ..gramian import gramian_from_differences
-from ..noise import noise_floor
+from ....geometry import bilinear_weights, far_enough, min_distance, tensor_grid
+from ....gramian import gramian_from_differences
+from ....noise import noise_floor
+from ....placement.objectives import Objective
+from ....placement.select import Candidates
 
-__all__ = ["PlacementProblem", "layout_cost", "sigmoid_difference"]
+__all__ = ["PlacementProblem", "sigmoid_difference"]
 
 
 def sigmoid_difference(center, half, c, d):
@@ -32,11 +33,6 @@ def sigmoid_difference(center, half, c, d):
     """
     ch = c * half
     return np.sinh(ch) / (np.cosh(c * (center - d)) + np.cosh(ch))
-
-
-def layout_cost(W: np.ndarray, w_nu: float) -> np.ndarray:
-    """Ensemble-mean ``mean_i kappa(W_i) + w_nu nu(W_i)`` of layout Gramians (..., K, 2, 2)."""
-    return measures.combined_cost(W, w_nu).mean(axis=-1)
 
 
 @dataclass
@@ -99,6 +95,17 @@ class PlacementProblem:
             float(a["dt"]),
             **kw,
         )
+
+    @property
+    def objective(self) -> Objective:
+        """The cost ``kappa + w_nu nu`` (:class:`stochgram.placement.Objective`)."""
+        return Objective("combined", self.w_nu)
+
+    def candidates(self, Wn: np.ndarray | None = None) -> Candidates:
+        """The discrete form: the nodes as candidates of :mod:`stochgram.placement.select`,
+        with their Gramians ``Wn`` (p, K, 2, 2) (computed if None) and the spacing."""
+        Wn = self.node_gramians() if Wn is None else Wn
+        return Candidates(Wn, self.nodes(), self.d_allowed)
 
     def with_weight(self, w_nu: float) -> PlacementProblem:
         """The same problem (sharing its arrays) with another weight of nu."""
@@ -187,7 +194,7 @@ class PlacementProblem:
     def cost(self, layouts: np.ndarray, penalised: bool = True) -> np.ndarray:
         """Mean cost (P,) of layouts (P, r, 2); ``penalty`` where sensors are too close."""
         layouts = np.asarray(layouts, dtype=float)
-        J = layout_cost(self.layout_gramians(layouts), self.w_nu)
+        J = self.objective(self.layout_gramians(layouts))
         if penalised:
             J = np.where(far_enough(min_distance(layouts), self.d_allowed), J, self.penalty)
         return J
@@ -195,7 +202,7 @@ class PlacementProblem:
     def build_costs(self, layout: np.ndarray) -> np.ndarray:
         """Per-build costs (K,) of one layout (r, 2)."""
         W = self.layout_gramians(np.asarray(layout)[None])[0]
-        return measures.combined_cost(W, self.w_nu)
+        return self.objective.build_values(W)
 
     def node_gramians(self) -> np.ndarray:
         """Gramians (p, K, 2, 2) of sensors at the nodes (the discrete form's candidates)."""

@@ -8,11 +8,11 @@ import time
 
 import numpy as np
 
-from ..geometry import max_sensors
+from ....geometry import max_sensors
+from ....placement.pso import pso
+from ....placement.refine import refine
 from .baselines import greedy, grid, qr_ranking, random_layouts
-from .objective import PlacementProblem
-from .pso import pso
-from .refine import refine
+from .domain import PlacementProblem
 
 __all__ = ["check_feasible", "run_case"]
 

@@ -8,8 +8,10 @@ import logging
 import numpy as np
 import pandas as pd
 
-from .objective import PlacementProblem
-from .relax import _values, kappa_bound, relax, round_design
+from ....placement.objectives import Objective
+from ....placement.relax import kappa_bound, relax
+from ....placement.select import round_relaxed
+from .domain import PlacementProblem
 from .score import case_layouts
 
 __all__ = ["certificates"]
@@ -64,20 +66,20 @@ def certificates(problems: dict[str, PlacementProblem], r: int, cases: list[dict
                 designs[f"{name}_w{w}"] = pos
     rows = []
     for ensemble, problem in problems.items():
-        Wn = problem.node_gramians()
-        nodes = problem.nodes()
+        cand = problem.candidates()
+        nodes = cand.coords
         for obj in OBJECTIVES:
-            bound, extra = _bound(Wn, r, obj)
+            bound, extra = _bound(cand.gramians, r, obj)
             if bound is None:
                 log.warning("r=%d %s %s: no certified bound (%s)", r, ensemble, obj, extra)
                 continue
             entries = dict(designs)
             if extra is not None:
-                own = round_design(Wn, extra, r, obj, nodes, problem.d_allowed)
-                entries["relax_round"] = nodes[own["nodes"]]
+                own, _ = round_relaxed(cand, extra, r, Objective(obj))
+                entries["relax_round"] = nodes[own]
             for name, pos in entries.items():
                 W = problem.layout_gramians(pos[None])[0]
-                cost = float(_values(W, obj))
+                cost = float(Objective(obj)(W))
                 dist = np.min(np.linalg.norm(pos[:, None] - nodes[None], axis=-1), axis=1)
                 rows.append(
                     {

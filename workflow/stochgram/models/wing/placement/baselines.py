@@ -1,9 +1,11 @@
 """Baseline layouts for the placement problem, scored by the same objective.
 
 - ``random_layouts``: the best of many feasible random layouts.
-- ``greedy``: add the node that lowers the cost most while keeping the spacing.
+- ``greedy``: add the node that lowers the cost most while keeping the spacing
+  (:func:`stochgram.placement.select.greedy` on the nodes).
 - ``grid``: the discrete form on the node grid (``W(gamma) = sum gamma_k W_k``) solved by
-  greedy construction followed by 1-swap local search to a local optimum.
+  greedy construction followed by 1-swap local search to a local optimum
+  (:func:`stochgram.placement.select.swap_search`).
 - ``qr_ranking``: PySensors' general QR (GQR) with its distance constraint, on the snapshot
   matrix of the perturbation signals (SVD basis).
 """
@@ -12,8 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..geometry import far_enough, min_distance, spacing_mask
-from .objective import PlacementProblem, layout_cost
+from ....geometry import SPACING_RTOL, far_enough, min_distance
+from ....placement.select import greedy as greedy_candidates
+from ....placement.select import swap_search
+from .domain import PlacementProblem
 
 __all__ = ["greedy", "grid", "qr_ranking", "random_layouts"]
 
@@ -41,45 +45,23 @@ def random_layouts(
     return {"layout": best, "cost": best_cost, "evaluated": drawn}
 
 
+def _node_result(problem: PlacementProblem, nodes: list[int]) -> dict:
+    W = problem.layout_gramians(problem.nodes()[nodes][None])[0]
+    return {"nodes": nodes, "layout": problem.nodes()[nodes], "cost": float(problem.objective(W))}
+
+
 def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> dict:
     """Greedy node selection; ``Wn`` are the node Gramians (p, K, 2, 2) if precomputed."""
-    nodes = problem.nodes()
-    Wn = problem.node_gramians() if Wn is None else Wn
-    chosen: list[int] = []
-    W = np.zeros(Wn.shape[1:])
-    for _ in range(r):
-        ok = spacing_mask(nodes, chosen, problem.d_allowed)
-        if not ok.any():
-            raise ValueError(f"no feasible node left for sensor {len(chosen) + 1} of {r}")
-        cand = np.flatnonzero(ok)
-        c = layout_cost(W[None] + Wn[cand], problem.w_nu)
-        k = int(cand[np.argmin(c)])
-        chosen.append(k)
-        W = W + Wn[k]
-    return {"nodes": chosen, "layout": nodes[chosen], "cost": float(layout_cost(W, problem.w_nu))}
+    chosen, _ = greedy_candidates(problem.candidates(Wn), r, problem.objective)
+    return _node_result(problem, chosen)
 
 
 def grid(
     problem: PlacementProblem, r: int, Wn: np.ndarray | None = None, max_passes: int = 20
 ) -> dict:
     """Discrete form: greedy start, then swap a sensor for a better node until none helps."""
-    nodes = problem.nodes()
-    Wn = problem.node_gramians() if Wn is None else Wn
-    start = greedy(problem, r, Wn)
-    chosen, cost = list(start["nodes"]), start["cost"]
-    for _ in range(max_passes):
-        improved = False
-        for i in range(r):
-            rest = chosen[:i] + chosen[i + 1 :]
-            W_rest = Wn[rest].sum(axis=0) if rest else np.zeros(Wn.shape[1:])
-            cand = np.flatnonzero(spacing_mask(nodes, rest, problem.d_allowed))
-            c = layout_cost(W_rest[None] + Wn[cand], problem.w_nu)
-            j = int(np.argmin(c))
-            if c[j] < cost * (1 - 1e-12) and cand[j] not in chosen:
-                chosen[i], cost, improved = int(cand[j]), float(c[j]), True
-        if not improved:
-            break
-    return {"nodes": chosen, "layout": nodes[chosen], "cost": cost}
+    chosen, _ = swap_search(problem.candidates(Wn), r, problem.objective, max_passes=max_passes)
+    return _node_result(problem, chosen)
 
 
 def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
@@ -93,8 +75,6 @@ def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
     """
     import pandas as pd
     import pysensors as ps
-
-    from ..geometry import SPACING_RTOL
 
     nodes = problem.nodes()
     D = problem.differences(nodes)  # (p, K, 2, T)
@@ -117,5 +97,4 @@ def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
     chosen = [int(k) for k in gqr.get_sensors()[:r]]
     if len(chosen) < r or not far_enough(min_distance(nodes[chosen][None])[0], problem.d_allowed):
         raise ValueError(f"PySensors' GQR found no {r} nodes that keep the spacing")
-    W = problem.layout_gramians(nodes[chosen][None])[0]
-    return {"nodes": chosen, "layout": nodes[chosen], "cost": float(layout_cost(W, problem.w_nu))}
+    return _node_result(problem, chosen)

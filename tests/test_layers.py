@@ -1,0 +1,29 @@
+"""The library's layers: the core imports no placement, experiment or workflow glue."""
+
+from pathlib import Path
+
+import pytest
+
+from stochgram.pipeline.deps import library_modules
+
+ROOT = Path(__file__).resolve().parents[1]
+LIB = ROOT / "workflow" / "stochgram"
+CORE = ("simulate", "gramian", "measures", "io", "seeds", "noise", "fisher", "geometry")
+
+
+@pytest.mark.parametrize("module", CORE)
+def test_core_modules_import_only_the_core(module):
+    used = {Path(p).relative_to(LIB).parts[0] for p in library_modules(LIB / f"{module}.py", LIB)}
+    assert not used & {"placement", "models", "pipeline"}, used
+
+
+def test_generic_placement_imports_no_experiment():
+    for module in ("select", "objectives", "relax", "pso"):
+        used = library_modules(LIB / "placement" / f"{module}.py", LIB)
+        assert not any("models" in Path(p).parts for p in used), (module, used)
+
+
+def test_the_wing_model_does_not_depend_on_the_measures():
+    """So that editing measures.py does not rebuild the wing model (reruns follow imports)."""
+    used = library_modules(ROOT / "scripts" / "wing_model.py", LIB)
+    assert not any(Path(p).name == "measures.py" for p in used), used
