@@ -85,3 +85,26 @@ def test_spacing_and_registry(gramians):
         placement.select(gramians, r=2, objective="nu", method="annealing")
     with pytest.raises(ValueError, match="no convex relaxation"):
         placement.select(gramians, r=2, objective="kappa", method="relaxation")
+
+
+def test_continuous_domain_reaches_the_grid_optimum():
+    """A sensor at x in [0, 1] reads x1 + x x2 with a noise-dependent gain, so W(x) is rank
+    one per build; PSO + interior point on two sensors at least 0.2 apart must reach the
+    best pair of a 201-point grid (step 0.005, so within 1e-3 relative of it or below)."""
+    gains = np.array([1.0, 0.8, 1.3])[None, :, None, None]  # three builds
+
+    def point_gramians(pts):
+        v = np.stack([np.ones(len(pts)), pts[:, 0]], axis=-1)  # (N, 2)
+        return gains * (v[:, None, :, None] * v[:, None, None, :])
+
+    domain = placement.Domain(point_gramians, [0.0], [1.0], placement.Objective("nu"), 0.2)
+    xs = np.linspace(0.0, 1.0, 201)
+    pairs = np.array([(a, b) for a in xs for b in xs if b - a >= 0.2 - 1e-12])[..., None]
+    best = float(domain.cost(pairs).min())
+    rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(3).spawn(2)]
+    res = placement.pso_ipm(domain, 2, rngs, particles=20, iterations=40)
+    assert res.cost <= best * (1 + 1e-3)
+    assert np.ptp(res.positions[:, 0]) >= 0.2 * (1 - 1e-9)
+    assert res.build_costs.mean() == pytest.approx(res.cost, rel=1e-12)
+    with pytest.raises(ValueError, match="continuous domain"):
+        placement.select(point_gramians(xs[:, None]), 2, objective="nu", method="pso_ipm")

@@ -2,11 +2,13 @@
 
 :func:`select` chooses r of p candidate outputs from their per-output Gramian ensembles
 (:func:`stochgram.empirical_gramian` with ``per_output=True``) by any registered method,
-with a certified bound; :mod:`.objectives` holds the costs, :mod:`.relax` the convex
-relaxations, :mod:`.pso` and :mod:`.refine` the continuous search.
+with a certified bound; :func:`pso_ipm` places sensors anywhere in a continuous
+:class:`Domain`. :mod:`.objectives` holds the costs, :mod:`.relax` the convex relaxations,
+:mod:`.pso` and :mod:`.refine` the continuous search.
 """
 
+from .continuous import Domain, pso_ipm
 from .objectives import Objective, make_objective
 from .select import REGISTRY, Selection, select
 
-__all__ = ["REGISTRY", "Objective", "Selection", "make_objective", "select"]
+__all__ = ["REGISTRY", "Domain", "Objective", "Selection", "make_objective", "pso_ipm", "select"]

@@ -10,8 +10,9 @@ minimum distance restrict the layouts (the library's spacing rule,
 Every method has one interface, ``fn(candidates, r, objective, **options) -> (indices,
 info)``, and one registry entry (name, label, plot style); :func:`select` runs any of them
 and returns a :class:`Selection` with the certificate (the relaxation bound and the gap).
-Continuous domains (sensors anywhere in a region, e.g. the wing) use the registry's
-``pso_ipm`` entry through their own sweep (e.g. :mod:`stochgram.models.wing.placement`).
+Continuous domains (sensors anywhere in a box, e.g. the wing) have their own method, the
+registry's ``pso_ipm`` (:func:`stochgram.placement.continuous.pso_ipm` on a
+:class:`~stochgram.placement.continuous.Domain`).
 """
 
 from __future__ import annotations
@@ -212,7 +213,7 @@ register("greedy", "greedy", "tab:orange", "^", greedy)
 register("grid", "grid (greedy + 1-swaps)", "tab:blue", "s", swap_search)
 register("exhaustive", "exhaustive", "black", "*", exhaustive)
 register("relaxation", "relaxation + rounding", "tab:purple", "D", relaxation)
-# continuous domains and the wing sweep's other entries (their functions live in the sweep)
+# continuous domains (stochgram.placement.continuous) and the wing sweep's other entries
 register("pso_ipm", "PSO + interior point", "black", "o", kind="continuous")
 register("pso", "PSO", "0.4", "o", kind="continuous")
 register("random", "best random", "tab:gray", "x", kind="continuous")
@@ -324,6 +325,11 @@ def select(
     c = Candidates(_candidate_gramians(W), coords, float(min_distance))
     if not 1 <= r <= c.p:
         raise ValueError(f"r must be in 1..{c.p}, got {r}")
+    if method in REGISTRY and REGISTRY[method].kind == "continuous":
+        raise ValueError(
+            f"{method!r} places sensors in a continuous domain; use "
+            "stochgram.placement.continuous.pso_ipm on a Domain"
+        )
     if method not in REGISTRY or REGISTRY[method].fn is None:
         usable = [k for k, v in REGISTRY.items() if v.fn is not None]
         raise ValueError(f"unknown method {method!r}; choose one of {usable}")

@@ -16,9 +16,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
-from ....geometry import bilinear_weights, far_enough, min_distance, tensor_grid
+from ....geometry import bilinear_weights, tensor_grid
 from ....gramian import gramian_from_differences
 from ....noise import noise_floor
+from ....placement.continuous import Domain
 from ....placement.objectives import Objective
 from ....placement.select import Candidates
 
@@ -185,24 +186,24 @@ class PlacementProblem:
             center.astype(np.float64), half.astype(np.float64), self.c, self.d
         )
 
+    def domain(self) -> Domain:
+        """The wing as a continuous domain of :mod:`stochgram.placement.continuous`: the
+        interpolating callback :meth:`point_gramians`, the wing's box and the spacing."""
+        return Domain(
+            self.point_gramians, *self.bounds, self.objective, self.d_allowed, self.penalty
+        )
+
     def layout_gramians(self, layouts: np.ndarray) -> np.ndarray:
         """Layout Gramians (P, K, 2, 2) of layouts (P, r, 2): the sum over sensors."""
-        layouts = np.asarray(layouts, dtype=float)
-        P, r = layouts.shape[:2]
-        return self.point_gramians(layouts.reshape(-1, 2)).reshape(P, r, -1, 2, 2).sum(axis=1)
+        return self.domain().layout_gramians(layouts)
 
     def cost(self, layouts: np.ndarray, penalised: bool = True) -> np.ndarray:
         """Mean cost (P,) of layouts (P, r, 2); ``penalty`` where sensors are too close."""
-        layouts = np.asarray(layouts, dtype=float)
-        J = self.objective(self.layout_gramians(layouts))
-        if penalised:
-            J = np.where(far_enough(min_distance(layouts), self.d_allowed), J, self.penalty)
-        return J
+        return self.domain().cost(layouts, penalised)
 
     def build_costs(self, layout: np.ndarray) -> np.ndarray:
         """Per-build costs (K,) of one layout (r, 2)."""
-        W = self.layout_gramians(np.asarray(layout)[None])[0]
-        return self.objective.build_values(W)
+        return self.domain().build_costs(layout)
 
     def node_gramians(self) -> np.ndarray:
         """Gramians (p, K, 2, 2) of sensors at the nodes (the discrete form's candidates)."""

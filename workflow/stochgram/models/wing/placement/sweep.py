@@ -9,8 +9,7 @@ import time
 import numpy as np
 
 from ....geometry import max_sensors
-from ....placement.pso import pso
-from ....placement.refine import refine
+from ....placement.continuous import pso_ipm
 from .baselines import greedy, grid, qr_ranking, random_layouts
 from .domain import PlacementProblem
 
@@ -57,7 +56,6 @@ def run_case(
     """Optimise one case; return a JSON-ready dict (positions in m)."""
     check_feasible(problem, r)
     start = time.perf_counter()
-    lb, ub = problem.bounds
     Wn = problem.node_gramians()
     base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
     base["pysensors_qr"] = qr_ranking(problem, r, qr_modes)
@@ -70,53 +68,33 @@ def run_case(
         {k: round(v["cost"], 4) for k, v in base.items()},
     )
 
-    def f(X):
-        return problem.cost(X.reshape(X.shape[0], r, 2))
-
-    results = []
-    for k in range(runs):
-        init = base["grid"]["layout"].ravel()[None] if (seed_with_grid and k == 0) else None
-        res = pso(
-            f,
-            np.tile(lb, r),
-            np.tile(ub, r),
-            particles=particles,
-            iterations=iterations,
-            rng=rngs[k],
-            inertia=inertia,
-            c1=c1,
-            c2=c2,
-            vmax=vmax,
-            init=init,
-            callback=lambda it, c, k=k: (
-                it % 25 == 0 and log.info("r=%d run %d iteration %d best %.6g", r, k, it, c)
-            ),
-        )
-        results.append(res)
-        log.info("r=%d PSO run %d: %.6g (%d evaluations)", r, k, res.cost, res.evaluations)
-    best = min(results, key=lambda res: res.cost)
-    ref = refine(problem, best.x.reshape(r, 2), maxiter=refine_maxiter)
-    log.info(
-        "r=%d refinement: %.6g -> %.6g (%s)", r, ref["start_cost"], ref["cost"], ref["message"]
+    init = base["grid"]["layout"] if seed_with_grid else None
+    sel = pso_ipm(
+        problem.domain(),
+        r,
+        rngs[:runs],
+        particles=particles,
+        iterations=iterations,
+        init=init,
+        refine_maxiter=refine_maxiter,
+        log=log.info,
+        inertia=inertia,
+        c1=c1,
+        c2=c2,
+        vmax=vmax,
     )
-    layout = ref["layout"]
+    info = sel.info
     return {
         "r": r,
         "w_nu": problem.w_nu,
         "d_allowed": problem.d_allowed,
-        "positions": layout.tolist(),
-        "cost": ref["cost"],
-        "build_costs": problem.build_costs(layout).tolist(),
-        "pso_cost": best.cost,
-        "pso_positions": best.x.reshape(r, 2).tolist(),
-        "pso_run_costs": [res.cost for res in results],
-        "pso_history": best.history,
-        "pso_evaluations": sum(res.evaluations for res in results),
+        "positions": sel.positions.tolist(),
+        "cost": sel.cost,
+        "build_costs": sel.build_costs.tolist(),
+        **{k: info[k] for k in ("pso_cost", "pso_run_costs", "pso_history", "pso_evaluations")},
+        "pso_positions": info["pso_positions"].tolist(),
         "pso_seeded_with_grid": bool(seed_with_grid),
-        "refinement": {
-            k: ref[k]
-            for k in ("status", "message", "iterations", "evaluations", "improved", "start_cost")
-        },
+        "refinement": info["refinement"],
         "baselines": {
             k: {"cost": v["cost"], "positions": np.asarray(v["layout"]).tolist()}
             for k, v in base.items()
