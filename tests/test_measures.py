@@ -58,3 +58,18 @@ def test_bad_input_is_rejected():
         M.condition_number(np.ones((2, 3)))
     with pytest.raises(ValueError, match="w_nu"):
         M.combined_cost(np.eye(2), -1.0)
+
+
+def test_closed_form_2x2_eigenvalues_match_lapack():
+    """Both are backward stable: they agree to a few eps of the largest eigenvalue (4 eps
+    allowed), for full-rank, rank-one and round-off-indefinite matrices."""
+    rng = np.random.default_rng(11)
+    v = rng.standard_normal((3000, 2, 3))
+    W = v @ np.swapaxes(v, -1, -2)
+    W[:1000] = np.einsum("ki,kj->kij", v[:1000, :, 0], v[:1000, :, 0])  # rank one
+    W[1000:1100] *= 10.0 ** rng.uniform(-12, 12, (100, 1, 1))
+    lam = M.eigenvalues(W)
+    ref = np.linalg.eigvalsh(W)
+    err = np.abs(lam - ref).max(axis=-1) / np.abs(ref).max(axis=-1)
+    assert err.max() <= 4 * np.finfo(float).eps
+    assert np.all(lam[:, 0] <= lam[:, 1])

@@ -5,8 +5,9 @@ import itertools
 import numpy as np
 import pytest
 
+from stochgram.placement.kappa import kappa_bounds
 from stochgram.placement.objectives import Objective
-from stochgram.placement.relax import kappa_bound, relax
+from stochgram.placement.relax import linearised_bound, relax
 from stochgram.placement.select import Candidates, round_relaxed
 
 
@@ -34,18 +35,21 @@ def test_bound_below_optimum_below_rounding(rng, objective, r):
 
 
 def test_kappa_bound_is_below_every_design_of_that_build(rng):
-    """The SOCP bound lies below the kappa of every node design (solver tolerance 1e-7 in
-    rho, so 1e-6 relative in kappa) and is exact when the only design is all nodes."""
+    """The bound lies below the kappa of every node design (it is verified in floating point,
+    so only the round-off of np.linalg.cond, 1e-12, is allowed) and is exact (1e-6, the
+    golden-section resolution) when the only design is all nodes."""
     Wn = tiny(rng)
+    bounds, everything = kappa_bounds(Wn, 2), kappa_bounds(Wn, 9)
     for build in range(Wn.shape[1]):
-        kb = kappa_bound(Wn, 2, build)
+        kb = bounds[build]
         kappas = [
             np.linalg.cond(Wn[list(c), build].sum(axis=0))
             for c in itertools.combinations(range(9), 2)
         ]
-        assert 1.0 <= kb <= min(kappas) * (1 + 1e-6)
-        everything = np.linalg.cond(Wn[:, build].sum(axis=0))
-        assert kappa_bound(Wn, 9, build) == pytest.approx(everything, rel=1e-5)
+        assert 1.0 <= kb <= min(kappas) * (1 + 1e-12)
+        assert everything[build] == pytest.approx(
+            np.linalg.cond(Wn[:, build].sum(axis=0)), rel=1e-6
+        )
 
 
 def test_spacing_is_kept_when_rounding(rng):
@@ -56,3 +60,46 @@ def test_spacing_is_kept_when_rounding(rng):
     x = np.sort(coords[nodes, 0])
     assert np.all(np.diff(x) >= 2.0)
     assert design_cost(Wn, nodes, "nu") >= rel["bound"]
+
+
+def test_kappa_bound_equals_the_homogenised_cone_program(rng):
+    """Against an independent formulation: min ||(a - c, 2b)|| at a + c = 1 over the
+    homogenised designs, solved by Clarabel (tolerance 1e-8; 1e-6 relative in kappa)."""
+    import cvxpy as cp
+
+    Wn = tiny(rng, p=30, K=4)
+    r = 4
+    for build, kb in enumerate(kappa_bounds(Wn, r)):
+        a, b, c = Wn[:, build, 0, 0], Wn[:, build, 0, 1], Wn[:, build, 1, 1]
+        g, tau = cp.Variable(30), cp.Variable(nonneg=True)
+        cons = [g >= 0, g <= tau, cp.sum(g) == r * tau, (a + c) @ g == 1]
+        prob = cp.Problem(cp.Minimize(cp.norm(cp.hstack([(a - c) @ g, 2 * b @ g]))), cons)
+        prob.solve(solver="CLARABEL")
+        rho = prob.value
+        assert kb == pytest.approx((1 + rho) / (1 - rho), rel=1e-6)
+
+
+@pytest.mark.parametrize("objective", ["nu", "det_root", "log_det"])
+def test_linearised_bound_at_any_design_is_below_every_design(rng, objective):
+    """Convexity: the Frank-Wolfe bound at a random design lies below every vertex."""
+    Wn = tiny(rng)
+    gamma = rng.random(9)
+    lb = linearised_bound(Wn, gamma, 3, objective)
+    best = min(design_cost(Wn, c, objective) for c in itertools.combinations(range(9), 3))
+    assert lb["bound"] <= best
+    assert lb["value"] == pytest.approx(
+        float(Objective(objective)(np.einsum("p,pkij->kij", gamma, Wn)))
+    )
+
+
+@pytest.mark.parametrize("objective", ["nu", "det_root", "log_det"])
+def test_working_set_reaches_the_full_relaxation(rng, objective):
+    """A working set of 8 of 120 candidates grows until its bound is within tol = 1e-5 of
+    its value, and then agrees with the full relaxation (solved on all candidates at once)
+    to that tolerance; the full solve's own bound is as tight."""
+    Wn = tiny(rng, p=120, K=5)
+    full = relax(Wn, 3, objective, start_size=120)
+    ws = relax(Wn, 3, objective, start_size=8)
+    assert full["working_set"] == 120 and ws["working_set"] < 120
+    assert ws["bound"] == pytest.approx(full["bound"], rel=1e-5)
+    assert full["value"] - full["bound"] <= 1e-5 * abs(full["value"])

@@ -11,14 +11,19 @@ on every feasible node design (also those obeying a minimum spacing, a further r
 
 For the 2 x 2 Gramians of the wing these are second-order-cone (and exponential-cone)
 programs: with ``W = [[a, b], [b, c]]``, ``lambda_min(W) >= t  <=>  ||(2b, a - c)|| <= a + c
-- 2t`` and ``det^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c``. They are solved with cvxpy
-(Clarabel; SCS only where Clarabel fails).
+- 2t`` and ``det^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c``; larger Gramians use linear
+matrix inequalities. They are solved with cvxpy (Clarabel; SCS only where Clarabel fails).
 
-The condition number is quasi-convex for one matrix (``{kappa <= t}`` is convex), not for the
-mean over builds. For each build the bound ``min_gamma kappa(W_i(gamma))`` is computed (for
-2 x 2 Gramians one second-order-cone program, see :func:`kappa_bound`); their mean is a lower
-bound on the mean-kappa objective of every node design, because the minimum of a sum is at
-least the sum of the minima.
+The bound does not rest on the solver's tolerance. For a convex differentiable f and any
+gamma, ``f(gamma) + min_s grad f(gamma) . (s - gamma)`` over the capped simplex (the r
+smallest gradient entries) lies below f on the whole set (the Frank-Wolfe bound); it is
+computed in NumPy at the solver's design, and it equals the optimum at an optimum. Mean nu
+is not differentiable where lambda_min is double, as it is at the optimum of many builds;
+its bound is the Lagrangian dual function at the solver's multipliers (any psd multipliers
+give a bound; :func:`dual_bound_nu`). This also makes a working set sound: the relaxation is solved on the candidates with the most negative
+gradient, and the set grows until the bound is within ``tol`` of the design's value.
+
+The condition number has its own bounds (:mod:`.kappa`).
 """
 
 from __future__ import annotations
@@ -26,7 +31,7 @@ from __future__ import annotations
 import cvxpy as cp
 import numpy as np
 
-__all__ = ["kappa_bound", "relax"]
+__all__ = ["dual_bound_nu", "linearised_bound", "relax"]
 
 OBJECTIVES = ("nu", "det_root", "log_det")
 
@@ -86,15 +91,16 @@ def _design_matrices(Wn: np.ndarray, g) -> list:
     return out
 
 
-def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
-    """Solve the relaxation; return ``bound`` (in the objective's units), ``gamma``, ``status``.
+def _solve_relaxation(Wn: np.ndarray, r: int, objective: str):
+    """Solve the relaxation on the candidates of ``Wn`` (p, K, n, n).
 
-    Node Gramians ``Wn`` (p, K, n, n) of any n: 2 x 2 Gramians use second-order cones,
-    larger ones linear matrix inequalities (``lambda_min(W) >= t  <=>  W - t I psd``;
-    ``det(W)^(1/n) >= t`` through a lower-triangular Z with ``[[W, Z], [Z^T, diag Z]] psd``
-    and ``t <= geo_mean(diag Z)``; ``log_det``). The Gramians are scaled for the solver (see
-    :func:`_scale`) and the bound scaled back. A bound counts only if a solver reports
-    ``optimal``; otherwise ``bound`` and ``gamma`` are None and ``status`` says why.
+    Returns (status, gamma, Z): for ``nu`` Z (K, n, n) are the multipliers of the
+    constraints ``W_i - t_i I psd`` (from the cone's dual for 2 x 2 Gramians), else None.
+
+    2 x 2 Gramians use second-order cones, larger ones linear matrix inequalities
+    (``lambda_min(W) >= t  <=>  W - t I psd``; ``det(W)^(1/n) >= t`` through a
+    lower-triangular Z with ``[[W, Z], [Z^T, diag Z]] psd`` and ``t <= geo_mean(diag Z)``;
+    ``log_det``). The Gramians are scaled for the solver (see :func:`_scale`).
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
@@ -110,7 +116,7 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
         a, b, c = A @ g, B @ g, C @ g
         if objective == "nu":
             # lambda_min(W) >= t  <=>  W - t I psd  <=>  ||(2b, a - c)|| <= a + c - 2t
-            cons.append(cp.norm(cp.vstack([2 * b, a - c]), 2, axis=0) <= a + c - 2 * t)
+            cons.append(cp.SOC(a + c - 2 * t, cp.vstack([2 * b, a - c]), axis=0))
         else:  # det(W)^(1/2) >= t  <=>  ||(2b, 2t, a - c)|| <= a + c
             cons.append(cp.norm(cp.vstack([2 * b, 2 * t, a - c]), 2, axis=0) <= a + c)
     else:
@@ -134,45 +140,150 @@ def relax(Wn: np.ndarray, r: int, objective: str) -> dict:
         prob = cp.Problem(cp.Minimize(-cp.sum(t) / K), cons)
     status = _solve(prob)
     if status != "optimal":
-        return {"bound": None, "gamma": None, "status": status}
-    value = float(prob.value)
-    # the solver's optimum is accurate to its tolerance: lower it by that, so it stays a bound
-    value -= 1e-7 * max(1.0, abs(value))
-    if objective == "log_det":
-        bound = value - n * np.log(s)
+        return status, None, None
+    Z = None
+    if objective == "nu" and n == 2:
+        # the cone's dual (y0, y) pairs as y0 (a + c - 2t) + y . (2b, a - c) = tr(Z (W - t I))
+        y0, y = cons[-1].dual_value
+        Z = np.stack([np.stack([y0 + y[1], y[0]], -1), np.stack([y[0], y0 - y[1]], -1)], -2)
+    elif objective == "nu":
+        Z = np.stack([np.asarray(cons[3 + i].dual_value) for i in range(K)])
+    return status, np.clip(g.value, 0, 1), Z
+
+
+def _value_gradient(Wn: np.ndarray, gamma: np.ndarray, objective: str):
+    """Objective (mean over builds) and its gradient (p,) at the design gamma (p,)."""
+    W = np.einsum("p,pkij->kij", gamma, Wn)
+    K, n = W.shape[0], W.shape[-1]
+    lam, V = np.linalg.eigh(W)
+    if np.any(lam[:, 0] <= 0):
+        return np.inf, None
+    if objective == "nu":
+        f = float(np.mean(1.0 / lam[:, 0]))
+        v = V[:, :, 0]
+        G = -np.einsum("ki,kj->kij", v, v) / lam[:, :1, None] ** 2 / K
     else:
-        bound = value / s if objective == "nu" else value * s
-    return {"bound": bound, "gamma": np.clip(g.value, 0, 1), "status": prob.status}
+        inv = np.einsum("kin,kn,kjn->kij", V, 1.0 / lam, V)
+        if objective == "det_root":
+            d = np.exp(np.log(lam).mean(axis=1))
+            f = float(-d.mean())
+            G = -inv * (d / n)[:, None, None] / K
+        else:
+            f = float(-np.log(lam).sum(axis=1).mean())
+            G = -inv / K
+    return f, np.einsum("pkij,kij->p", Wn, G)
 
 
-def kappa_bound(Wn: np.ndarray, r: int, build: int) -> float:
-    """Smallest kappa of build ``build`` over relaxed designs (node Gramians (p, K, n, n)).
+def linearised_bound(Wn: np.ndarray, gamma: np.ndarray, r: int, objective: str) -> dict:
+    """The Frank-Wolfe lower bound of a relaxable objective at the design ``gamma``.
 
-    kappa is scale-free, so the design set is homogenised (its perspective: ``g = gamma
-    tau``, ``gamma in [0, 1]^p``, ``sum gamma = r``) and normalised, which makes the minimum
-    one convex program: for 2 x 2 Gramians ``W = [[a, b], [b, c]]``, ``kappa = (1 + rho) /
-    (1 - rho)`` with ``rho = ||(a - c, 2b)|| / (a + c)`` minimised at ``a + c = 1`` (a
-    second-order cone); for larger ones ``min t`` subject to ``I <= W(g) <= t I`` (linear
-    matrix inequalities). A solve that does not end ``optimal`` raises ``RuntimeError``
-    (never taken as a bound).
+    ``f(gamma) + sum of the r smallest gradient entries - grad . gamma`` lies below the
+    objective of every design of the capped simplex (f is convex); it is lowered by 1e-9 of
+    the magnitudes involved for floating-point rounding.
+
+    Returns
+    -------
+    dict
+        ``bound`` (None where a build's design Gramian is singular), ``value`` f(gamma).
     """
-    p, _, n = Wn.shape[:3]
-    s = _scale(Wn)
-    g, tau = cp.Variable(p), cp.Variable(nonneg=True)
-    cons = [g >= 0, g <= tau, cp.sum(g) == r * tau]
-    if n == 2:
-        A, B, C = (m[build] / s for m in _entries(Wn))
-        a, b, c = A @ g, B @ g, C @ g
-        prob = cp.Problem(cp.Minimize(cp.norm(cp.hstack([a - c, 2 * b]), 2)), [*cons, a + c == 1])
-    else:
-        X = _design_matrices(Wn[:, build : build + 1] / s, g)[0]
-        t = cp.Variable()
-        cons += [X >> np.eye(n), t * np.eye(n) - X >> 0]
-        prob = cp.Problem(cp.Minimize(t), cons)
-    status = _solve(prob)
-    if status != "optimal":
-        raise RuntimeError(f"the kappa bound of build {build} ended {status}")
-    if n > 2:  # lower by the solver's tolerance, so that the bound stays a bound
-        return max(1.0, float(prob.value) * (1 - 1e-7))
-    rho = max(0.0, float(prob.value) - 1e-7)
-    return (1.0 + rho) / (1.0 - rho) if rho < 1 else float("inf")
+    f, grad = _value_gradient(Wn, np.asarray(gamma, dtype=float), objective)
+    if grad is None:
+        return {"bound": None, "value": f}
+    lmo = float(np.partition(grad, r - 1)[:r].sum())
+    lin = float(grad @ gamma)
+    bound = f + lmo - lin
+    bound -= 1e-9 * (abs(f) + abs(lmo) + abs(lin))
+    return {"bound": bound, "value": f}
+
+
+def dual_bound_nu(Wn: np.ndarray, Z: np.ndarray, r: int) -> dict:
+    """Lagrangian lower bound on the mean-nu relaxation from multipliers Z (K, n, n).
+
+    For any ``Z_i psd`` the dual function of ``min (1/K) sum_i 1/t_i`` subject to ``W_i(gamma)
+    - t_i I psd`` is ``sum_i 2 sqrt(tr Z_i / K) - (sum of the r largest c_k)`` with ``c_k =
+    sum_i tr(Z_i W_{k,i})``; maximised over a common scale of Z it is ``(sum_i sqrt(tr Z_i /
+    K))^2 / (sum of the r largest c_k)``. Z is projected onto the psd cone first (a solver's
+    duals are psd to its tolerance), so the bound holds for whatever Z is given; it is
+    lowered by 1e-9 for floating-point rounding.
+
+    Returns
+    -------
+    dict
+        ``bound`` and ``scores`` c (p,) (larger: the candidate helps more).
+    """
+    lam, V = np.linalg.eigh(0.5 * (Z + np.swapaxes(Z, -1, -2)))
+    Z = np.einsum("kin,kn,kjn->kij", V, np.clip(lam, 0, None), V)
+    K = Z.shape[0]
+    c = np.einsum("pkij,kij->p", Wn, Z)
+    top = float(-np.partition(-c, r - 1)[:r].sum())
+    A = float(np.sqrt(np.trace(Z, axis1=1, axis2=2) / K).sum())
+    if top <= 0 or A <= 0:
+        return {"bound": None, "scores": c}
+    return {"bound": A * A / top * (1 - 1e-9), "scores": c}
+
+
+def relax(
+    Wn: np.ndarray, r: int, objective: str, *, tol: float = 1e-5, start_size: int | None = None
+) -> dict:
+    """Solve the relaxation on a growing working set; return the certified bound.
+
+    Parameters
+    ----------
+    Wn : (p, K, n, n) ndarray
+        Per-candidate Gramians.
+    r : int
+        Number of candidates in a design.
+    objective : str
+        ``nu``, ``det_root`` or ``log_det``.
+    tol : float
+        Relative distance between the design's value and the bound at which the working set
+        stops growing.
+    start_size : int, optional
+        First working set (default ``max(4 r, 64)``): the candidates with the most negative
+        gradient at the uniform design ``r / p``; it doubles with the candidates of the most
+        negative gradient at the last design until the bound is within ``tol``.
+
+    Returns
+    -------
+    dict
+        ``bound`` (in the objective's units: :func:`dual_bound_nu` from the solver's
+        multipliers for ``nu``, whose lambda_min is double at the optimum of many builds;
+        :func:`linearised_bound` at the design for the others),
+        ``gamma`` (p,), ``value`` (the objective at gamma), ``status``, ``working_set``
+        (its final size). ``bound`` and ``gamma`` are None when no solve ended optimal.
+    """
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
+    p = Wn.shape[0]
+    if not 1 <= r <= p:
+        raise ValueError(f"r must be in 1..{p}, got {r}")
+    _, grad = _value_gradient(Wn, np.full(p, r / p), objective)
+    size = min(p, start_size or max(4 * r, 64))
+    S = np.arange(p) if grad is None else np.sort(np.argsort(grad)[:size])
+    best = {"bound": None, "gamma": None, "value": None, "status": "not solved"}
+    while True:
+        status, gS, Z = _solve_relaxation(Wn[S], r, objective)
+        if status == "optimal":
+            gamma = np.zeros(p)
+            gamma[S] = gS
+            lb = linearised_bound(Wn, gamma, r, objective)
+            if Z is not None:  # nu is not differentiable where lambda_min is double
+                dual = dual_bound_nu(Wn, Z, r)
+                lb["bound"] = dual["bound"]
+                grad = -dual["scores"]
+            else:
+                _, grad = _value_gradient(Wn, gamma, objective)
+            if lb["bound"] is not None and (best["bound"] is None or lb["bound"] > best["bound"]):
+                best = {**lb, "gamma": gamma, "status": status}
+            if best["bound"] is not None and best["value"] - best["bound"] <= tol * abs(
+                best["value"]
+            ):
+                break
+        else:
+            best["status"] = best["status"] if best["bound"] is not None else status
+        if S.size == p:
+            break
+        outside = np.setdiff1d(np.arange(p), S)
+        order = outside if grad is None else outside[np.argsort(grad[outside])]
+        S = np.union1d(S, order[: S.size])
+    return {**best, "working_set": int(S.size)}

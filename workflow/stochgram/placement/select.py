@@ -227,13 +227,12 @@ def certificate_bound(c: Candidates, r: int, objective: Objective) -> float | No
     relaxed minimum; combined (kappa + w_nu nu): the sum of both bounds (the minimum of a sum
     is at least the sum of the minima).
     """
-    from .relax import kappa_bound, relax
+    from .kappa import kappa_bounds
+    from .relax import relax
 
     def kappa():
         try:
-            return float(
-                np.mean([kappa_bound(c.gramians, r, b) for b in range(c.gramians.shape[1])])
-            )
+            return float(np.mean(kappa_bounds(c.gramians, r)))
         except RuntimeError:
             return None
 

@@ -8,8 +8,9 @@ import logging
 import numpy as np
 import pandas as pd
 
+from ....placement.kappa import kappa_bounds
 from ....placement.objectives import Objective
-from ....placement.relax import kappa_bound, relax
+from ....placement.relax import relax
 from ....placement.select import round_relaxed
 from .domain import PlacementProblem
 from .score import case_layouts
@@ -24,7 +25,7 @@ def _bound(Wn: np.ndarray, r: int, objective: str):
     """(bound, relaxed design or None), or (None, reason) when no solver proved a bound."""
     if objective == "kappa":
         try:
-            return float(np.mean([kappa_bound(Wn, r, b) for b in range(Wn.shape[1])])), None
+            return float(np.mean(kappa_bounds(Wn, r))), None
         except RuntimeError as exc:
             return None, str(exc)
     rel = relax(Wn, r, objective)
