@@ -20,8 +20,9 @@ smallest gradient entries) lies below f on the whole set (the Frank-Wolfe bound)
 computed in NumPy at the solver's design, and it equals the optimum at an optimum. Mean nu
 is not differentiable where lambda_min is double, as it is at the optimum of many builds;
 its bound is the Lagrangian dual function at the solver's multipliers (any psd multipliers
-give a bound; :func:`dual_bound_nu`). This also makes a working set sound: the relaxation is solved on the candidates with the most negative
-gradient, and the set grows until the bound is within ``tol`` of the design's value.
+give a bound; :func:`dual_bound_nu`). This also makes a working set sound: the relaxation
+is solved on the candidates with the most negative gradient (or largest dual score), and
+the set grows until the bound is within ``tol`` of the design's value.
 
 The condition number has its own bounds (:mod:`.kappa`).
 """
