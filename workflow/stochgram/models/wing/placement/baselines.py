@@ -45,23 +45,32 @@ def random_layouts(
     return {"layout": best, "cost": best_cost, "evaluated": drawn}
 
 
-def _node_result(problem: PlacementProblem, nodes: list[int]) -> dict:
-    W = problem.layout_gramians(problem.nodes()[nodes][None])[0]
+def _node_result(
+    problem: PlacementProblem, nodes: list[int], Wn: np.ndarray | None = None
+) -> dict:
+    """Layout and cost of a node design, on the node Gramians ``Wn`` if given (else the
+    problem's own)."""
+    if Wn is None:
+        W = problem.layout_gramians(problem.nodes()[nodes][None])[0]
+    else:
+        W = Wn[nodes].sum(axis=0)
     return {"nodes": nodes, "layout": problem.nodes()[nodes], "cost": float(problem.objective(W))}
 
 
 def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> dict:
-    """Greedy node selection; ``Wn`` are the node Gramians (p, K, 2, 2) if precomputed."""
+    """Greedy node selection; ``Wn`` are the node Gramians (p, K, 2, 2) if precomputed (or
+    another ensemble's, which then also gives the cost)."""
     chosen, _ = greedy_candidates(problem.candidates(Wn), r, problem.objective)
-    return _node_result(problem, chosen)
+    return _node_result(problem, chosen, Wn)
 
 
 def grid(
     problem: PlacementProblem, r: int, Wn: np.ndarray | None = None, max_passes: int = 20
 ) -> dict:
-    """Discrete form: greedy start, then swap a sensor for a better node until none helps."""
+    """Discrete form: greedy start, then swap a sensor for a better node until none helps
+    (node Gramians ``Wn`` as in :func:`greedy`)."""
     chosen, _ = swap_search(problem.candidates(Wn), r, problem.objective, max_passes=max_passes)
-    return _node_result(problem, chosen)
+    return _node_result(problem, chosen, Wn)
 
 
 def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
