@@ -203,7 +203,8 @@ def test_reduced_model_matches_the_full_order_model_on_a_short_window():
     # the full order differs from a poor reduced basis: the check can fail
     s_poor = replace(s, basis=replace(s.basis, modes_per_level=10, krylov_order=0))
     poor = build_wing_model(s_poor.plate, s_poor.basis)
-    det_poor = ensemble_dataset(poor, s_poor, nom, builds=1, stochastic=False)["W"].values
+    nom_poor = nominal_from_dataset(nominal_dataset(poor, s_poor))
+    det_poor = ensemble_dataset(poor, s_poor, nom_poor, builds=1, stochastic=False)["W"].values
     assert (
         compare_full_order(full, np.concatenate([det_poor, W[1:]]), nom.xi, model.x)[
             "deterministic"

@@ -49,6 +49,8 @@ from .simulate import NominalRun, node_gramians
 __all__ = ["FullOrderWing", "full_order_ensemble"]
 log = logging.getLogger(__name__)
 
+REFACTOR_AFTER = 6  # CG iterations of a solve above which the preconditioner is refactored
+
 
 def _band(A: sp.spmatrix, u: int) -> np.ndarray:
     """Upper banded storage ``ab[u + i - j, j] = A[i, j]`` (i <= j) of a symmetric matrix."""
@@ -107,7 +109,9 @@ class FullOrderWing:
         self._bands = [_band(A, self.u) for A in (self.M, self.K, *self.KG)]
         self._mass = sl.cholesky_banded(self._bands[0], lower=False, check_finite=False)
         self.n = K.shape[0]
+        self._stack = sp.vstack([self.M, self.K, *self.KG]).tocsr()  # (6 n, n)
         self.iterations = []  # per step: the largest CG iteration count of the batch
+        self._factor, self.factorisations = None, 0
 
     def _coefficients(self, s: np.ndarray, h: float) -> np.ndarray:
         """Weights (B, 6) of (M, K, KG1..KG4) in the BDF2 K_eff for load scalars s (B, 7)."""
@@ -118,17 +122,23 @@ class FullOrderWing:
 
     def _apply(self, c: np.ndarray, X: np.ndarray) -> np.ndarray:
         """``K_eff,b x_b`` for every column b of X (n, B), weights c (B, 6)."""
-        out = (self.M @ X) * c[:, 0]
-        out += (self.K @ X) * c[:, 1]
-        for i, A in enumerate(self.KG):
-            out += (A @ X) * c[:, 2 + i]
-        return out
+        AX = (self._stack @ X).reshape(len(self.KG) + 2, self.n, -1)  # one sparse product
+        return np.einsum("anb,ba->nb", AX, c)
+
+    def _preconditioner(self, c: np.ndarray):
+        """Banded Cholesky factor of the batch-mean K_eff, refactored only when the last
+        solve needed more than ``REFACTOR_AFTER`` CG iterations (K_eff changes slowly: the
+        tension follows the flapping, and the mass term dominates at small steps)."""
+        if self._factor is None or (self.iterations and self.iterations[-1] > REFACTOR_AFTER):
+            cm = c.mean(axis=0)
+            ab = sum(w * band for w, band in zip(cm, self._bands, strict=True))
+            self._factor = sl.cholesky_banded(ab, lower=False, check_finite=False)
+            self.factorisations += 1
+        return self._factor
 
     def _solve(self, c: np.ndarray, B: np.ndarray, X0: np.ndarray) -> np.ndarray:
-        """Solve every trajectory's K_eff x = b by CG, preconditioned by the mean K_eff."""
-        cm = c.mean(axis=0)
-        ab = sum(w * band for w, band in zip(cm, self._bands, strict=True))
-        factor = sl.cholesky_banded(ab, lower=False, check_finite=False)
+        """Solve every trajectory's K_eff x = b by CG, preconditioned by a mean K_eff."""
+        factor = self._preconditioner(c)
 
         def prec(R):
             return sl.cho_solve_banded((factor, False), R, check_finite=False)
