@@ -98,9 +98,9 @@ def placement_cases(r=None, stage=None):
     scored ones, or with ``stage="train"`` the optimiser's (which never saw the test builds).
     """
     p = config["placement"]
-    folder = "results/placement/" + ("" if stage is None else f"{stage}/")
+    folder = "results/placement" if stage is None else f"results/placement/{stage}"
     return expand(
-        folder + "r{r}_w{w}.json",
+        f"{folder}/r{{r}}_w{{w}}.json",
         r=p["sensors"] if r is None else r,
         w=[qlabel(w) for w in p["w_nu"]],
     )
@@ -150,3 +150,17 @@ def figure_outputs():
         ],
         ext=["pdf", "png"],
     )
+
+
+def mesh_variant_inputs(wc):
+    """The layouts of the sweep; for the workflow's own mesh its model and builds too."""
+    inputs = {
+        "cases": placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
+        "lib": lib("wing_mesh_variant.py"),
+    }
+    if wc.mesh == config["wing"]["mesh"] and int(wc.f) == 1:
+        inputs["model"] = "results/wing/model.nc"
+        if not wc.strain:
+            inputs["nominal"] = "results/wing/nominal.nc"
+            inputs["ensemble"] = "results/wing/ensemble.nc"
+    return inputs

@@ -207,20 +207,6 @@ MESH_VARIANTS = [
 ]  # the workflow's mesh with the old output (bending strain)
 
 
-def mesh_variant_inputs(wc):
-    """The layouts of the sweep; for the workflow's own mesh its model and builds too."""
-    inputs = {
-        "cases": placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
-        "lib": lib("wing_mesh_variant.py"),
-    }
-    if wc.mesh == WING["mesh"] and int(wc.f) == 1:
-        inputs["model"] = "results/wing/model.nc"
-        if not wc.strain:
-            inputs["nominal"] = "results/wing/nominal.nc"
-            inputs["ensemble"] = "results/wing/ensemble.nc"
-    return inputs
-
-
 rule wing_mesh_variant:
     input:
         unpack(mesh_variant_inputs),
