@@ -23,14 +23,41 @@ X0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
 PARAMS = dict(airspeed=10.0, eps=1e-3, dt=0.01, x0=X0, states_of_interest=["theta", "W_x", "W_y"])
 
 
-def gramian_rate(builds: int, t1: float, repeat: int = 3) -> float:
-    """Trajectory-steps per second of one noise level's Gramian ensemble (best of repeat)."""
+def gramian_rate(builds: int, t1: float, repeat: int = 3, compiled: bool = False) -> float:
+    """Trajectory-steps per second of one noise level's Gramian ensemble (best of repeat;
+    with ``compiled`` after a warm-up call that compiles the model)."""
+    if compiled:
+        uav.gramian_ensemble(0.1, builds=2, t1=1.0, seed=1, compiled=True, **PARAMS)
     best = np.inf
     for _ in range(repeat):
         t0 = time.perf_counter()
-        uav.gramian_ensemble(0.1, builds=builds, t1=t1, seed=1, **PARAMS)
+        uav.gramian_ensemble(0.1, builds=builds, t1=t1, seed=1, compiled=compiled, **PARAMS)
         best = min(best, time.perf_counter() - t0)
     return builds * 6 * (round(t1 / 0.01) + 1) / best
+
+
+def compile_seconds() -> float:
+    """Wall time of the first compiled call in a fresh process (numba compilation)."""
+    code = (
+        "import time; t0 = time.perf_counter(); import numpy as np; "
+        "from stochgram.models.uav import model as uav; "
+        f"uav.gramian_ensemble(0.1, builds=2, t1=0.1, seed=1, compiled=True, **{PARAMS!r}); "
+        "print(time.perf_counter() - t0)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code.replace("np.pi / 6", repr(np.pi / 6))],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return float(out.stdout.strip())
+
+
+def identical(builds: int = 20, t1: float = 30.0) -> bool:
+    """Whether the compiled ensemble equals the plain one bit for bit."""
+    a = uav.gramian_ensemble(0.1, builds=builds, t1=t1, seed=1, **PARAMS)
+    b = uav.gramian_ensemble(0.1, builds=builds, t1=t1, seed=1, compiled=True, **PARAMS)
+    return bool(np.array_equal(a.values, b.values))
 
 
 def simulate_rate(batch_builds: int, steps: int, trajectories_total: int) -> float:
@@ -85,6 +112,13 @@ def main() -> None:
     res = {}
     res["gramian_traj_steps_per_s_batch600"] = gramian_rate(100, 150.0)
     res["gramian_traj_steps_per_s_batch3000"] = gramian_rate(500, 150.0, repeat=1)
+    res["compiled_traj_steps_per_s_batch600"] = gramian_rate(100, 150.0, compiled=True)
+    res["compiled_traj_steps_per_s_batch3000"] = gramian_rate(500, 150.0, 1, compiled=True)
+    res["compiled_over_plain_ratio_batch600"] = (
+        res["compiled_traj_steps_per_s_batch600"] / res["gramian_traj_steps_per_s_batch600"]
+    )
+    res["compiled_first_call_seconds"] = compile_seconds()
+    res["compiled_equals_plain_bitwise"] = float(identical())
     res["simulate_traj_steps_per_s_batch600"] = simulate_rate(100, 15000, 600)
     single = single_rate(3000, 10)
     batched = simulate_rate(100, 3000, 600)
@@ -93,6 +127,9 @@ def main() -> None:
     total = 5 * 100 * 6 * 15001
     res["full_uav_stage_traj_steps"] = total
     res["full_uav_stage_seconds_one_core"] = total / res["gramian_traj_steps_per_s_batch600"]
+    res["full_uav_stage_seconds_one_core_compiled"] = (
+        total / res["compiled_traj_steps_per_s_batch600"]
+    )
     for t1 in (150.0, 1500.0):
         res[f"peak_rss_MiB_t1_{int(t1)}s"] = peak_memory_mib(t1)
     for k, v in res.items():

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
+from . import compiled
 from .noise import noise_floor
 from .simulate import Dynamics, diffusion_factor, iterate, noise_streams
 
@@ -256,14 +257,13 @@ def output_differences(
                 f"{xbuf[:count].shape}; expected {(count, *y0.shape)}"
             )
         D = (y[:, :, 0::2] - y[:, :, 1::2]).transpose(1, 2, 0, 3)  # (K, m, count, p)
-        if not np.all(np.isfinite(D)):
-            b, j = np.argwhere(~np.all(np.isfinite(D), axis=(1, 3)))[0]
-            raise FloatingPointError(
-                f"state or output is non-finite in build {first_build + int(b)} at output "
-                f"step {int(ks[j])} (t = {t[ks[j]]:.6g})"
-            )
-        return ks, D
+        return ks, _finite(D, ks, t, first_build)
 
+    if compiled.fused(f, h, method, u):
+        args = (f, h, plan, X0, u, G, Q, rngs, substeps, block, noise)
+        for ks, D in compiled.gramian_differences(*args):
+            yield ks, _finite(D, ks, t, first_build)
+        return
     fill = 0
     for k, _, x in iterate(
         f,
@@ -285,6 +285,16 @@ def output_differences(
             fill = 0
     if fill:
         yield differences(fill, t.size - 1)
+
+
+def _finite(D: np.ndarray, ks: np.ndarray, t: np.ndarray, first_build: int) -> np.ndarray:
+    if not np.all(np.isfinite(D)):
+        b, j = np.argwhere(~np.all(np.isfinite(D), axis=(1, 3)))[0]
+        raise FloatingPointError(
+            f"state or output is non-finite in build {first_build + int(b)} at output "
+            f"step {int(ks[j])} (t = {t[ks[j]]:.6g})"
+        )
+    return D
 
 
 def empirical_gramian(

@@ -189,6 +189,28 @@ class NoiseSource:
         self._pos += 1
         return out if h == self._h else out * np.sqrt(h / self._h)
 
+    def take(self, hs: np.ndarray) -> np.ndarray:
+        """The increments of ``len(hs)`` consecutive steps of lengths ``hs`` at once.
+
+        Returns shape ``(streams, len(hs), *inner, n_active)``: exactly what that many
+        calls of the instance would return, in the same order (so a compiled stepper
+        sees the same noise as the plain one).
+        """
+        hs = np.asarray(hs, dtype=float)
+        out = np.empty((self._buf.shape[0], hs.size, *self._buf.shape[2:]))
+        i = 0
+        while i < hs.size:
+            if self._pos == self.block:
+                self._refill(float(hs[i]))
+            n = min(self.block - self._pos, hs.size - i)
+            seg = self._buf[:, self._pos : self._pos + n]
+            ratio = hs[i : i + n] / self._h
+            scale = np.where(ratio == 1.0, 1.0, np.sqrt(ratio))  # x * 1.0 is exact
+            out[:, i : i + n] = seg * scale.reshape(1, n, *(1,) * (seg.ndim - 2))
+            self._pos += n
+            i += n
+        return out
+
 
 def _input_at(u, k: int, tk: float):
     if u is None:

@@ -14,6 +14,8 @@ the wind are not separately observable (the deterministic Gramian is singular).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 STATE_NAMES = ("x_E", "y_N", "theta", "W_x", "W_y")
@@ -28,6 +30,7 @@ __all__ = [
     "G",
     "G_HEADING",
     "OUTPUT_NAMES",
+    "compiled_model",
     "STATE_NAMES",
     "STATE_UNITS",
     "dynamics",
@@ -39,15 +42,20 @@ __all__ = [
 ]
 
 
+def _airspeed(V) -> float:
+    V = float(V)
+    if not np.isfinite(V) or V < 0:
+        raise ValueError(f"the airspeed V must be a finite number >= 0, got {V}")
+    return V
+
+
 def dynamics(V: float):
     """Return the drift ``f(x, u, t)`` for airspeed ``V`` (m/s), vectorised over x[..., :].
 
     ``u`` is the turn rate (rad/s): None (zero), a scalar, or an array broadcastable to
     ``x.shape[:-1]``.
     """
-    V = float(V)
-    if not np.isfinite(V) or V < 0:
-        raise ValueError(f"the airspeed V must be a finite number >= 0, got {V}")
+    V = _airspeed(V)
 
     def f(x: np.ndarray, u=None, t: float = 0.0) -> np.ndarray:
         dx = np.zeros_like(x)
@@ -63,6 +71,37 @@ def dynamics(V: float):
         return dx
 
     return f
+
+
+@functools.lru_cache(maxsize=8)
+def compiled_model(V: float):
+    """``(f, h)`` of the model compiled with numba (opt-in, :mod:`stochgram.compiled`).
+
+    The same arithmetic as :func:`dynamics` and :func:`output`, for one trajectory; with
+    them :func:`stochgram.empirical_gramian` steps whole blocks in compiled code.
+    Memoised per airspeed: the first call compiles (a few seconds).
+    """
+    import math
+
+    from ... import compiled
+
+    numba = compiled._numba()
+    V = _airspeed(V)
+
+    @numba.njit
+    def f1(x, u, t, dx):
+        dx[0] = math.cos(x[2]) * V + x[3]
+        dx[1] = math.sin(x[2]) * V + x[4]
+        dx[2] = u[0] if u.size else 0.0
+        dx[3] = 0.0
+        dx[4] = 0.0
+
+    @numba.njit
+    def h1(x, y):
+        y[0] = x[0]
+        y[1] = x[1]
+
+    return compiled.dynamics(f1), compiled.output(h1, 2)
 
 
 def output(x: np.ndarray) -> np.ndarray:
@@ -117,6 +156,7 @@ def gramian_ensemble(
     seed=0,
     noise: str = "independent",
     heading_noise: float = 0.0,
+    compiled: bool = False,
 ):
     """Stochastic empirical Gramians of the UAV model with ``Q = q I_2`` (m^2/s).
 
@@ -124,6 +164,7 @@ def gramian_ensemble(
     ``heading_noise`` (rad^2/s) adds noise on the heading, so that the noise changes the
     trajectory. The output grid is ``t = 0, dt, ..., t1`` (s); see
     :func:`stochgram.empirical_gramian` for the rest (``noise``: independent or common).
+    ``compiled`` uses :func:`compiled_model` (numba): the same builds, several times faster.
 
     Returns
     -------
@@ -134,9 +175,10 @@ def gramian_ensemble(
 
     Gm, Qm = noise_model(q, heading_noise)
     noisy = Qm is not None
+    f, h = compiled_model(airspeed) if compiled else (dynamics(airspeed), output)
     W = empirical_gramian(
-        dynamics(airspeed),
-        output,
+        f,
+        h,
         initial_state(x0),
         output_grid(dt, t1),
         eps,
