@@ -73,3 +73,14 @@ def test_closed_form_2x2_eigenvalues_match_lapack():
     err = np.abs(lam - ref).max(axis=-1) / np.abs(ref).max(axis=-1)
     assert err.max() <= 4 * np.finfo(float).eps
     assert np.all(lam[:, 0] <= lam[:, 1])
+
+
+def test_cost_from_measures_is_kappa_alone_for_zero_weight_even_when_singular():
+    kappa = np.array([2.0, np.inf])
+    nu = np.array([0.5, np.inf])
+    np.testing.assert_array_equal(M.cost_from_measures(kappa, nu, 0.0), [2.0, np.inf])
+    np.testing.assert_array_equal(M.cost_from_measures(kappa, nu, 2.0), [3.0, np.inf])
+    W = np.array([[[2.0, 0.0], [0.0, 1.0]]])
+    direct = M.combined_cost(W, 0.3)
+    via = M.cost_from_measures(M.condition_number(W), M.unobservability_index(W), 0.3)
+    np.testing.assert_allclose(via, direct, rtol=1e-15)

@@ -20,6 +20,7 @@ import numpy as np
 
 __all__ = [
     "combined_cost",
+    "cost_from_measures",
     "condition_number",
     "default_rtol",
     "det_root",
@@ -124,6 +125,13 @@ def numerical_rank(W, rtol: float | None = None) -> np.ndarray:
     lam = eigenvalues(W)
     rtol = default_rtol(lam.shape[-1]) if rtol is None else rtol
     return (lam > rtol * np.abs(lam).max(axis=-1, keepdims=True)).sum(axis=-1)
+
+
+def cost_from_measures(kappa, nu, w_nu: float = 0.0) -> np.ndarray:
+    """``j = kappa + w_nu * nu`` from measures already computed (``w_nu = 0`` gives kappa,
+    also where nu is infinite: a singular Gramian costs inf, never NaN)."""
+    kappa = np.asarray(kappa, dtype=float)
+    return kappa if w_nu == 0 else kappa + w_nu * np.asarray(nu, dtype=float)
 
 
 def combined_cost(W, w_nu: float = 0.0, rtol: float | None = None) -> np.ndarray:

@@ -147,6 +147,9 @@ def variant_summary(table: pd.DataFrame, w_nu) -> dict:
             "det_root_mean": float(g["det_root"].mean()),
             "inv_det_root_mean": float(g["inv_det_root"].mean()),
         }
-        row["cost"] = {f"{w:g}": float((g["kappa"] + w * g["nu"]).mean()) for w in w_nu}
+        row["cost"] = {
+            f"{w:g}": float(measures.cost_from_measures(g["kappa"], g["nu"], w).mean())
+            for w in w_nu
+        }
         out.setdefault(variant, {})[f"{q:g}"] = row
     return out
