@@ -27,6 +27,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+from workflow_cost import rule_costs  # noqa: E402
 
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.uav import model as uav  # noqa: E402
@@ -34,8 +35,6 @@ from stochgram.models.wing.model import WingModel  # noqa: E402
 from stochgram.models.wing.placement.domain import PlacementProblem  # noqa: E402
 from stochgram.models.wing.setup import setup_from_config  # noqa: E402
 from stochgram.models.wing.study import ensemble_dataset, nominal_from_dataset  # noqa: E402
-
-from workflow_cost import rule_costs  # noqa: E402
 
 #: How each rule's cost grows with the training builds K ("K"), the UAV levels ("levels").
 DEPENDS = {
@@ -85,9 +84,7 @@ def wing_scaling(cfg: dict, results: Path) -> dict:
     nominal = nominal_from_dataset(read_netcdf(results / "wing/nominal.nc"))
     Ks = [2, 5, 10]
     secs = [
-        best_time(
-            lambda K=K: ensemble_dataset(model, setup, nominal, builds=K, seed=1), repeat=1
-        )
+        best_time(lambda K=K: ensemble_dataset(model, setup, nominal, builds=K, seed=1), repeat=1)
         for K in Ks
     ]
     return {"K": Ks, "seconds": secs}
@@ -137,11 +134,11 @@ def main() -> None:
         "objective_exponent_r": b_or,
     }
     print("stage                          K or r      seconds")
-    for K, s in zip(res["uav"]["K"], res["uav"]["seconds"]):
+    for K, s in zip(res["uav"]["K"], res["uav"]["seconds"], strict=True):
         print(f"UAV level (builds)             K={K:<8d} {s:8.3f}")
-    for K, s in zip(res["wing_chunk"]["K"], res["wing_chunk"]["seconds"]):
+    for K, s in zip(res["wing_chunk"]["K"], res["wing_chunk"]["seconds"], strict=True):
         print(f"wing chunk (builds)            K={K:<8d} {s:8.3f}")
-    for K, r, s in zip(o["K"], o["r"], o["seconds_per_swarm"]):
+    for K, r, s in zip(o["K"], o["r"], o["seconds_per_swarm"], strict=True):
         print(f"objective, 40 layouts          K={K:<3d} r={r:<3d} {s:8.4f}")
     for k, v in res["fits"].items():
         print(f"{k:40s} {v:.4g}")
