@@ -8,7 +8,17 @@ from stochgram.pipeline.deps import library_modules
 
 ROOT = Path(__file__).resolve().parents[1]
 LIB = ROOT / "workflow" / "stochgram"
-CORE = ("simulate", "gramian", "measures", "io", "seeds", "noise", "fisher", "geometry")
+CORE = (
+    "simulate",
+    "gramian",
+    "measures",
+    "io",
+    "seeds",
+    "noise",
+    "fisher",
+    "geometry",
+    "compiled",
+)
 
 
 @pytest.mark.parametrize("module", CORE)
