@@ -36,6 +36,17 @@ def gramian_rate(builds: int, t1: float, repeat: int = 3, compiled: bool = False
     return builds * 6 * (round(t1 / 0.01) + 1) / best
 
 
+def fresh_process(code: str) -> str:
+    """Run ``code`` in a fresh Python process and return what it printed."""
+    out = subprocess.run(
+        [sys.executable, "-c", code.replace("np.pi / 6", repr(np.pi / 6))],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return out.stdout.strip()
+
+
 def compile_seconds() -> float:
     """Wall time of the first compiled call in a fresh process (numba compilation)."""
     code = (
@@ -44,13 +55,7 @@ def compile_seconds() -> float:
         f"uav.gramian_ensemble(0.1, builds=2, t1=0.1, seed=1, compiled=True, **{PARAMS!r}); "
         "print(time.perf_counter() - t0)"
     )
-    out = subprocess.run(
-        [sys.executable, "-c", code.replace("np.pi / 6", repr(np.pi / 6))],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return float(out.stdout.strip())
+    return float(fresh_process(code))
 
 
 def identical(builds: int = 20, t1: float = 30.0) -> bool:
@@ -99,13 +104,7 @@ def peak_memory_mib(t1: float) -> float:
         f"uav.gramian_ensemble(0.1, builds=100, t1={t1}, seed=1, **{PARAMS!r}); "
         "print([l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM')][0])"
     )
-    out = subprocess.run(
-        [sys.executable, "-c", code.replace("np.pi / 6", repr(np.pi / 6))],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return int(out.stdout.strip()) / 1024
+    return int(fresh_process(code)) / 1024
 
 
 def main() -> None:
