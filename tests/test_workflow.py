@@ -253,10 +253,10 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
                 **UAV_EST,
             },
         ),
-        ("tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
+        ("models/uav/tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
         ("fisher.py", {"all": 1, **UAV_STUDY}),
         ("models/wing/full_order.py", {"all": 1, "wing_full_order": 1}),
-        ("logs.py", {}),  # logging only: declared by no rule
+        ("pipeline/logs.py", {}),  # logging only: declared by no rule
     ],
 )
 def test_editing_a_library_module_reruns_exactly_its_users(quick_run, tmp_path, module, expected):
@@ -458,9 +458,16 @@ def test_truncated_input_netcdf_fails_with_its_name_and_writes_nothing(quick_run
     assert proc.returncode != 0
     assert "model.nc is not a readable NetCDF file" in proc.stdout + proc.stderr
     # the failed jobs removed their old outputs and wrote none; jobs not started kept theirs
-    for path in (root / "results/wing/chunks").glob("ensemble_*.nc"):
-        assert path.read_bytes() == (quick_run / path.relative_to(root)).read_bytes()
-    assert len(list((root / "results/wing/chunks").glob("ensemble_[0-9].nc"))) < 2
+    before = [
+        p.relative_to(quick_run)
+        for p in (quick_run / "results").rglob("*")
+        if p.is_file() and not {"logs", "benchmarks"} & set(p.relative_to(quick_run).parts)
+    ]
+    missing = [rel for rel in before if not (root / rel).exists()]
+    assert missing, "no job that reads model.nc started"
+    for rel in before:
+        if (root / rel).exists() and rel != model.relative_to(root):
+            assert (root / rel).read_bytes() == (quick_run / rel).read_bytes(), rel
     assert not list((root / "results").rglob(".*.tmp"))
 
 

@@ -16,7 +16,9 @@ default-resources:
   runtime: 5
   cpus_per_task: 1
 # Short jobs share a submission: `groups` names each rule's group, `group-components` how
-# many of its jobs go into one cluster job.
+# many of its jobs go into one cluster job. A group must not be left and re-entered along a
+# path of the DAG, so "figures" holds only the terminal figure rules (nothing reads their
+# outputs); the few aggregating jobs between stages are submitted alone.
 groups:
   uav_gramians: uav
   uav_deterministic: uav
@@ -24,23 +26,18 @@ groups:
   wing_chunk: chunks
   placement_case: cases
   placement_evaluate: evaluate
-  uav_aggregate: aggregates
-  uav_figure: aggregates
-  wing_maps: aggregates
-  wing_figures: aggregates
-  wing_model_figures: aggregates
-  placement_summary: aggregates
-  placement_figures: aggregates
-  placement_certificates: aggregates
-  placement_gap_figure: aggregates
-  noise_study_uav_summary: aggregates
-  estimation_figures: aggregates
+  uav_figure: figures
+  wing_figures: figures
+  wing_model_figures: figures
+  placement_figures: figures
+  placement_gap_figure: figures
+  estimation_figures: figures
 group-components:
   uav: 8
   chunks: 6
   cases: 4
   evaluate: 4
-  aggregates: 12
+  figures: 6
 # Per-rule resources from the measured results/benchmarks/ of the default config on one
 # core, with margins (memory x2, runtime x3, at least 500 MB and 5 min); regenerate with
 # `python scripts/slurm_resources.py` after a run. They are per job, so they hold for a
