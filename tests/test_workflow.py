@@ -446,6 +446,28 @@ def test_killed_run_recovers_with_identical_outputs(quick_run, tmp_path, sig):
     assert_same_outputs(root, quick_run)
 
 
+def test_runs_from_another_working_directory_with_exact_library_inputs(tmp_path):
+    """snakemake -s <checkout>/Snakefile --directory <elsewhere>: the DAG plans, a real run
+    writes only into the working directory, and an edit of a library module in the checkout
+    still reruns exactly its users."""
+    (tmp_path / "checkout").mkdir()
+    checkout = copy_project(tmp_path / "checkout")
+    work = tmp_path / "elsewhere"
+    work.mkdir()
+    args = ["-s", str(checkout / "Snakefile"), "--directory", str(work)]
+    args += ["--configfile", str(checkout / "config/quick.yaml")]
+    plan = planned(work, *args)
+    assert plan["all"] == 1 and plan["placement_case"] > 0, plan
+    target = "results/uav/summary.json"
+    snakemake(work, target, *args)  # targets first: --configfile takes several values
+    assert (work / target).exists()
+    assert not (checkout / "results").exists()
+    assert planned(work, target, *args) == {}
+    tables = checkout / "workflow/stochgram/models/uav/tables.py"
+    tables.write_text(tables.read_text() + "\n# an edit\n")
+    assert planned(work, target, *args) == {"uav_aggregate": 1}
+
+
 # --- bad input, report, profiles -------------------------------------------------------
 
 
