@@ -18,6 +18,7 @@ CORE = (
     "fisher",
     "geometry",
     "compiled",
+    "perturbations",
 )
 
 

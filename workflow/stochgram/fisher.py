@@ -29,7 +29,8 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
-from .gramian import output_differences, perturbations
+from .gramian import output_differences
+from .perturbations import perturbations
 from .simulate import Dynamics, NoiseSource, _input_at, diffusion_factor, noise_streams
 
 __all__ = ["fisher_information"]
