@@ -1,0 +1,68 @@
+"""Benchmark: the cost of the placement certificates per sensor count, on one core.
+
+For r = 5, 12, 20 and both ensembles (training ``ensemble.nc``, held-out
+``ensemble_test.nc``) it times each relaxation bound (``stochgram.placement.relax``:
+working set, NumPy certificates) and the per-build kappa bounds
+(``stochgram.placement.kappa``), on the node Gramians of the wing, and prints the bounds
+with the working-set sizes. Building the node Gramians is timed separately.
+
+Run:  python scripts/bench/certificates.py [results] [--json out.json]
+"""
+
+import os
+
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(var, "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from stochgram.io import read_netcdf  # noqa: E402
+from stochgram.models.wing.placement.domain import PlacementProblem  # noqa: E402
+from stochgram.placement.kappa import kappa_bounds  # noqa: E402
+from stochgram.placement.relax import relax  # noqa: E402
+
+OBJECTIVES = ("nu", "det_root", "log_det")
+SENSORS = (5, 12, 20)
+
+
+def timed(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", nargs="?", default="results", type=Path)
+    ap.add_argument("--json", type=Path, help="also write the figures as JSON")
+    args = ap.parse_args()
+    rows = []
+    for name, file in (("train", "ensemble.nc"), ("test", "ensemble_test.nc")):
+        ens = read_netcdf(args.results / "wing" / file, variables=["xi_center", "xi_halfdiff"])
+        Wn, t_nodes = timed(lambda ens=ens: PlacementProblem.from_ensemble(ens).node_gramians())
+        print(f"{name}: node Gramians {Wn.shape} in {t_nodes:.2f} s")
+        rows.append({"ensemble": name, "stage": "node_gramians", "seconds": t_nodes})
+        for r in SENSORS:
+            for obj in OBJECTIVES:
+                res, sec = timed(lambda W=Wn, r=r, obj=obj: relax(W, r, obj))
+                size = res["working_set"]
+                rows.append(
+                    {"ensemble": name, "stage": obj, "r": r, "seconds": sec, "bound": res["bound"]}
+                )
+                print(f"  r={r:2d} {obj:9s} {sec:7.3f} s  bound {res['bound']:.6g}  set {size}")
+            kb, sec = timed(lambda W=Wn, r=r: kappa_bounds(W, r))
+            rows.append(
+                {"ensemble": name, "stage": "kappa", "r": r, "seconds": sec, "bound": kb.mean()}
+            )
+            print(f"  r={r:2d} {'kappa':9s} {sec:7.3f} s  mean bound {kb.mean():.6g}")
+    total = sum(x["seconds"] for x in rows)
+    print(f"total {total:.1f} s for {len(SENSORS)} sensor counts and both ensembles")
+    if args.json:
+        args.json.write_text(json.dumps(rows, indent=2))
+
+
+if __name__ == "__main__":
+    main()
