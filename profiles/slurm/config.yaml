@@ -45,91 +45,91 @@ group-components:
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 6 s, 186 MB (largest of 1)
+  estimation_figures:  # measured 7 s, 185 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 21 s, 562 MB (largest of 1)
-    mem_mb: 1200
-    runtime: 5
-  estimation_uav:  # measured 15 s, 87 MB (largest of 1)
+  estimation_truth:  # measured 29 s, 232 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 118 s, 1468 MB (largest of 1)
+  estimation_uav:  # measured 22 s, 87 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  estimation_wing:  # measured 208 s, 1468 MB (largest of 1)
     mem_mb: 3000
+    runtime: 11
+  noise_study_uav:  # measured 114 s, 111 MB (largest of 2)
+    mem_mb: 500
     runtime: 6
-  noise_study_uav:  # measured 138 s, 111 MB (largest of 2)
-    mem_mb: 500
-    runtime: 7
-  noise_study_uav_summary:  # measured 6 s, 186 MB (largest of 1)
+  noise_study_uav_summary:  # measured 8 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 41 s, 1710 MB (largest of 1)
-    mem_mb: 3500
+  noise_study_wing:  # measured 44 s, 1661 MB (largest of 1)
+    mem_mb: 3400
     runtime: 5
-  placement_case:  # measured 90 s, 1568 MB (largest of 40)
+  placement_case:  # measured 87 s, 1568 MB (largest of 40)
     mem_mb: 3200
     runtime: 5
-  placement_certificates:  # measured 1 s, 67 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 74 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 32 s, 1757 MB (largest of 20)
-    mem_mb: 3600
+  placement_evaluate:  # measured 33 s, 1729 MB (largest of 20)
+    mem_mb: 3500
     runtime: 5
-  placement_figures:  # measured 6 s, 197 MB (largest of 1)
+  placement_figures:  # measured 6 s, 193 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 5 s, 180 MB (largest of 1)
+  placement_gap_figure:  # measured 5 s, 179 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_summary:  # measured 2 s, 142 MB (largest of 1)
+  placement_summary:  # measured 1 s, 118 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 71 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 102 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_deterministic:  # measured 1 s, 99 MB (largest of 1)
+  uav_deterministic:  # measured 2 s, 98 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 4 s, 171 MB (largest of 1)
+  uav_figure:  # measured 5 s, 175 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_gramians:  # measured 4 s, 102 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 10 s, 379 MB (largest of 22)
+  wing_chunk:  # measured 11 s, 391 MB (largest of 22)
     mem_mb: 800
     runtime: 5
-  wing_deterministic:  # measured 4 s, 188 MB (largest of 1)
+  wing_deterministic:  # measured 5 s, 191 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_figures:  # measured 15 s, 511 MB (largest of 1)
+  wing_figures:  # measured 15 s, 510 MB (largest of 1)
     mem_mb: 1100
     runtime: 5
-  wing_full_order:  # measured 380 s, 516 MB (largest of 1)
+  wing_full_order:  # measured 280 s, 507 MB (largest of 1)
     mem_mb: 1100
-    runtime: 20
-  wing_maps:  # measured 3 s, 361 MB (largest of 1)
-    mem_mb: 800
-    runtime: 5
-  wing_merge:  # measured 17 s, 1080 MB (largest of 4)
-    mem_mb: 2200
-    runtime: 5
-  wing_mesh_convergence:  # measured 5 s, 221 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_mesh_variant:  # measured 280 s, 2241 MB (largest of 5)
-    mem_mb: 4500
     runtime: 14
-  wing_model:  # measured 36 s, 350 MB (largest of 1)
+  wing_maps:  # measured 2 s, 352 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_model_figures:  # measured 7 s, 252 MB (largest of 1)
+  wing_merge:  # measured 29 s, 1292 MB (largest of 4)
+    mem_mb: 2600
+    runtime: 5
+  wing_mesh_convergence:  # measured 7 s, 220 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_mesh_variant:  # measured 271 s, 1095 MB (largest of 5)
+    mem_mb: 2200
+    runtime: 14
+  wing_model:  # measured 48 s, 435 MB (largest of 1)
+    mem_mb: 900
+    runtime: 5
+  wing_model_figures:  # measured 10 s, 251 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_nominal:  # measured 6 s, 187 MB (largest of 1)
+  wing_nominal:  # measured 8 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 57 s, 280 MB (largest of 1)
+  wing_verification:  # measured 52 s, 274 MB (largest of 1)
     mem_mb: 600
     runtime: 5
 # END set-resources
