@@ -40,7 +40,7 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
-from .simulate import NoiseSource, _check_f, diffusion_factor
+from .simulate import NoiseSource, _check_f, array_input, diffusion_factor
 
 __all__ = [
     "CompiledDynamics",
@@ -236,7 +236,7 @@ def euler_differences(
             dW = empty
         else:
             hs = np.repeat(np.diff(t[first - 1 : k0 + count]) / substeps, substeps)
-            dW = noise.take(hs[:steps]).reshape(K, steps, -1, rows.size)
+            dW = noise.take(hs).reshape(K, steps, -1, rows.size)
         kern(x, t, k0, count, substeps, U, dW, rows, y)
         yc = y[:, :, :count]
         with np.errstate(invalid="ignore"):  # inf - inf: the caller names the build
@@ -256,15 +256,13 @@ def fused(f, h, method: str, u) -> bool:
 
 def gramian_differences(f, h, plan, X0, u, G, Q, rngs, substeps: int, block: int, noise: str):
     """The compiled counterpart of the stepping in :func:`stochgram.gramian.output_differences`:
-    the same checks and noise source (64-step blocks per stream, as ``iterate``)."""
+    the same checks and noise source (blocks of ``NOISE_BLOCK`` steps per stream, as
+    ``iterate``)."""
     t = plan.t
-    if u is not None:
-        u = np.asarray(u, dtype=float)
-        if u.shape[0] != t.size:
-            raise ValueError(f"u must have one row per output time ({t.size}), got {u.shape[0]}")
+    u = array_input(u, t)
     _check_f(f, X0, None if u is None else u[0], t[0])
     factor = diffusion_factor(Q, G, X0.shape[-1])
     source = None
     if factor is not None:
-        source = NoiseSource(factor, X0.shape[:-1], rngs, 64, noise == "common")
+        source = NoiseSource(factor, X0.shape[:-1], rngs, common=noise == "common")
     return euler_differences(f, h, X0, t, u=u, substeps=substeps, noise=source, block=block)

@@ -35,8 +35,15 @@ import numpy as np
 
 Dynamics = Callable[[np.ndarray, object, float], np.ndarray]
 
+#: Steps of noise a stream draws at once: the default of :class:`NoiseSource` and of
+#: :func:`iterate`. A trajectory's draws do not depend on it; their scaling by the step
+#: length is bit-identical between two sources only when their blocks are equal.
+NOISE_BLOCK = 64
+
 __all__ = [
+    "NOISE_BLOCK",
     "NoiseSource",
+    "array_input",
     "diffusion_factor",
     "iterate",
     "noise_streams",
@@ -142,7 +149,7 @@ class NoiseSource:
         factor,
         batch,
         rngs: Sequence[np.random.Generator],
-        block: int = 64,
+        block: int = NOISE_BLOCK,
         common: bool = False,
     ):
         if len(batch) == 0:
@@ -212,6 +219,17 @@ class NoiseSource:
         return out
 
 
+def array_input(u, t: np.ndarray):
+    """``u`` as given when None or callable, else as a float array with one row per output
+    time of ``t`` (raises otherwise)."""
+    if u is None or callable(u):
+        return u
+    u = np.asarray(u, dtype=float)
+    if u.shape[0] != t.size:
+        raise ValueError(f"u must have one row per output time ({t.size}), got {u.shape[0]}")
+    return u
+
+
 def _input_at(u, k: int, tk: float):
     if u is None:
         return None
@@ -261,7 +279,7 @@ def iterate(
     rngs: Sequence[np.random.Generator] | None = None,
     substeps: int = 1,
     method: str = "euler",
-    block: int = 64,
+    block: int = NOISE_BLOCK,
     check_finite: bool = True,
     common_noise: bool = False,
 ) -> Iterator[tuple[int, float, np.ndarray]]:
@@ -309,10 +327,7 @@ def iterate(
     substeps = int(substeps)
     if method not in ("euler", "rk4"):
         raise ValueError(f"method must be 'euler' or 'rk4', got {method!r}")
-    if u is not None and not callable(u):
-        u = np.asarray(u, dtype=float)
-        if u.shape[0] != t.size:
-            raise ValueError(f"u must have one row per output time ({t.size}), got {u.shape[0]}")
+    u = array_input(u, t)
     n = x.shape[-1]
     factor = diffusion_factor(Q, G, n)
     if factor is not None and method == "rk4":

@@ -101,13 +101,10 @@ def _solve_relaxation(Wn: np.ndarray, r: int, objective: str):
     2 x 2 Gramians use second-order cones, larger ones linear matrix inequalities
     (``lambda_min(W) >= t  <=>  W - t I psd``; ``det(W)^(1/n) >= t`` through a
     lower-triangular Z with ``[[W, Z], [Z^T, diag Z]] psd`` and ``t <= geo_mean(diag Z)``;
-    ``log_det``). The Gramians are scaled for the solver (see :func:`_scale`).
+    ``log_det``). The Gramians are scaled for the solver (see :func:`_scale`). The caller
+    (:func:`relax`) has checked ``objective`` and ``r``.
     """
-    if objective not in OBJECTIVES:
-        raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
     p, K, n = Wn.shape[:3]
-    if not 1 <= r <= p:
-        raise ValueError(f"r must be in 1..{p}, got {r}")
     s = _scale(Wn, r, objective)
     g = cp.Variable(p)
     cons = [g >= 0, g <= 1, cp.sum(g) == r]
