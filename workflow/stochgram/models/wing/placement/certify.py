@@ -53,8 +53,9 @@ def certificates(problems: dict[str, PlacementProblem], r: int, cases: list[dict
     -------
     DataFrame
         ``ensemble, objective, r, bound, method, cost, gap, node_design``: ``gap = (cost -
-        bound) / |bound|``. A bound enters only if the solver reported it optimal; other
-        rows are dropped and the reason logged. The bound holds for every node design
+        bound) / |bound|``. A bound is the NumPy certificate of a solve that ended optimal
+        (:func:`stochgram.placement.relax.relax`) or the verified kappa bound; where there
+        is none the rows are dropped and the reason logged. The bound holds for every node design
         (``node_design``); designs at continuous positions see interpolated stimuli, which
         are not convex combinations of node Gramians (the sigmoid is nonlinear), so for
         them it is a reference only.
