@@ -27,8 +27,7 @@ out = run_case(
     vmax=pso["vmax"],
     seed_with_grid=pso["seed_with_grid"],
     refine_maxiter=p["refine"]["maxiter"],
-    random_count=p["baselines"]["random_layouts"],
-    qr_modes=p["baselines"]["qr_modes"],
+    random_count=p["random_layouts"],
 )
 write_json(out, snakemake.output[0])
 log.info("r=%d w_nu=%g: cost %.6g in %.1f s", r, w, out["cost"], out["runtime_s"])

@@ -5,9 +5,15 @@ import numpy as np
 import pytest
 
 from stochgram.geometry import min_distance
-from stochgram.models.wing.placement.baselines import greedy, grid, random_layouts
+from stochgram.models.wing.placement.baselines import (
+    greedy,
+    grid,
+    node_layout,
+    qr_ranking,
+    random_layouts,
+)
 from stochgram.models.wing.placement.domain import PlacementProblem
-from stochgram.models.wing.placement.sweep import check_feasible, run_case
+from stochgram.models.wing.placement.sweep import add_baseline, check_feasible, run_case
 from stochgram.placement.pso import pso
 from stochgram.placement.refine import refine
 
@@ -91,7 +97,6 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
         seed_with_grid=False,
         refine_maxiter=50,
         random_count=200,
-        qr_modes=5,
     )
     pos = np.asarray(out["positions"])
     found = sorted(map(tuple, np.round(pos).astype(int)))
@@ -166,3 +171,25 @@ def test_node_gramians_reproduce_the_wing_ensemble():
     idx = [int(np.argmin((x - a) ** 2 + (y - b) ** 2)) for a, b in p.nodes()]
     W = np.moveaxis(ds["W"].values, 1, 0)[idx]
     np.testing.assert_allclose(Wn, W, rtol=1e-4, atol=1e-6 * np.abs(W).max())
+
+
+def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():
+    """GQR on a field whose only strong signals sit at two nodes picks those nodes; the
+    weight-independent layout joins each case with that case's training cost."""
+    good = [(1, 3), (7, 1)]
+    p = synthetic(good)
+    t = np.linspace(0, 2 * np.pi, T, endpoint=False)
+    p.half[3, 1] = 0.05 * np.stack([np.sin(2 * t), np.cos(2 * t)])  # unlike every other node
+    p = PlacementProblem(p.xs, p.ys, p.center, p.half, c=10.0, d=0.5, eps=0.01, dt=0.01)
+    nodes = qr_ranking(p, 2, modes=2)["nodes"]
+    found = sorted(tuple(int(v) for v in xy) for xy in p.nodes()[nodes])
+    assert found == sorted(good)
+    case = {"r": 2, "baselines": {}}
+    for w in (0.0, 0.1):
+        q = p.with_weight(w)
+        out = add_baseline(case, "pysensors_qr", node_layout(q, nodes))
+        entry = out["baselines"]["pysensors_qr"]
+        assert entry["cost"] == pytest.approx(float(q.cost(np.array(entry["positions"])[None])[0]))
+    assert case["baselines"] == {}  # the case itself is not modified
+    with pytest.raises(ValueError, match="3 sensors, not 2"):
+        add_baseline(case, "x", node_layout(p, [0, 1, 2]))

@@ -5,8 +5,8 @@
 # adding a sensor count or a weight runs only the new cases and the aggregates).
 PLACEMENT_JOB = canonical(
     {
-        k: config["placement"][k]
-        for k in ("d_allowed", "penalty", "pso", "refine", "baselines")
+        **{k: config["placement"][k] for k in ("d_allowed", "penalty", "pso", "refine")},
+        "random_layouts": config["placement"]["baselines"]["random_layouts"],
     }
 )
 
@@ -51,7 +51,8 @@ rule placement_summary:
 
 
 rule placement_evaluate:
-    """Score the layouts of the r-sensor cases on the held-out builds and certify them.
+    """Add PySensors' GQR layout (independent of w_nu, so computed once per r), score the
+    layouts of the r-sensor cases on the held-out builds and certify them.
 
     The only reader of the test ensemble (with the estimation stage, which reads nothing
     of it but its noise-free sensitivity).
@@ -73,6 +74,7 @@ rule placement_evaluate:
         "results/benchmarks/placement_evaluate/evaluate_r{r}.tsv"
     params:
         d_allowed=config["placement"]["d_allowed"],
+        qr_modes=config["placement"]["baselines"]["qr_modes"],
     script:
         "../../scripts/placement_evaluate.py"
 

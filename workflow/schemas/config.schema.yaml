@@ -517,7 +517,8 @@ properties:
           runs:
             type: integer
             minimum: 1
-            default: 3
+            description: PSO runs per case (the first seeded with the grid layout when seed_with_grid)
+            default: 1
           particles:
             type: integer
             minimum: 2

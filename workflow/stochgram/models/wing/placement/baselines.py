@@ -19,7 +19,7 @@ from ....placement.select import greedy as greedy_candidates
 from ....placement.select import swap_search
 from .domain import PlacementProblem
 
-__all__ = ["greedy", "grid", "qr_ranking", "random_layouts"]
+__all__ = ["greedy", "grid", "node_layout", "qr_ranking", "random_layouts"]
 
 
 def random_layouts(
@@ -45,9 +45,7 @@ def random_layouts(
     return {"layout": best, "cost": best_cost, "evaluated": drawn}
 
 
-def _node_result(
-    problem: PlacementProblem, nodes: list[int], Wn: np.ndarray | None = None
-) -> dict:
+def node_layout(problem: PlacementProblem, nodes: list[int], Wn: np.ndarray | None = None) -> dict:
     """Layout and cost of a node design, on the node Gramians ``Wn`` if given (else the
     problem's own)."""
     if Wn is None:
@@ -61,7 +59,7 @@ def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> d
     """Greedy node selection; ``Wn`` are the node Gramians (p, K, 2, 2) if precomputed (or
     another ensemble's, which then also gives the cost)."""
     chosen, _ = greedy_candidates(problem.candidates(Wn), r, problem.objective)
-    return _node_result(problem, chosen, Wn)
+    return node_layout(problem, chosen, Wn)
 
 
 def grid(
@@ -70,7 +68,7 @@ def grid(
     """Discrete form: greedy start, then swap a sensor for a better node until none helps
     (node Gramians ``Wn`` as in :func:`greedy`)."""
     chosen, _ = swap_search(problem.candidates(Wn), r, problem.objective, max_passes=max_passes)
-    return _node_result(problem, chosen, Wn)
+    return node_layout(problem, chosen, Wn)
 
 
 def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
@@ -106,4 +104,4 @@ def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
     chosen = [int(k) for k in gqr.get_sensors()[:r]]
     if len(chosen) < r or not far_enough(min_distance(nodes[chosen][None])[0], problem.d_allowed):
         raise ValueError(f"PySensors' GQR found no {r} nodes that keep the spacing")
-    return _node_result(problem, chosen)
+    return node_layout(problem, chosen)

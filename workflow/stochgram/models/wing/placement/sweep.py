@@ -1,5 +1,7 @@
 """One case of the placement sweep (r sensors, weight w_nu): PSO runs, interior-point
-refinement and the baselines, all scored by the same ensemble-mean objective."""
+refinement and the baselines that depend on the weight, all scored by the same
+ensemble-mean objective. PySensors' GQR does not depend on the weight: it is computed once
+per r (:func:`add_baseline`, in the workflow's evaluation job of that r)."""
 
 from __future__ import annotations
 
@@ -10,10 +12,10 @@ import numpy as np
 
 from ....geometry import max_sensors
 from ....placement.continuous import pso_ipm
-from .baselines import greedy, grid, qr_ranking, random_layouts
+from .baselines import greedy, grid, random_layouts
 from .domain import PlacementProblem
 
-__all__ = ["check_feasible", "run_case"]
+__all__ = ["add_baseline", "check_feasible", "run_case"]
 
 log = logging.getLogger(__name__)
 
@@ -51,14 +53,12 @@ def run_case(
     seed_with_grid: bool,
     refine_maxiter: int,
     random_count: int,
-    qr_modes: int,
 ) -> dict:
     """Optimise one case; return a JSON-ready dict (positions in m)."""
     check_feasible(problem, r)
     start = time.perf_counter()
     Wn = problem.node_gramians()
     base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
-    base["pysensors_qr"] = qr_ranking(problem, r, qr_modes)
     rngs = [np.random.default_rng(s) for s in seed.spawn(runs + 1)]
     base["random"] = random_layouts(problem, r, random_count, rngs[-1])
     log.info(
@@ -95,9 +95,18 @@ def run_case(
         "pso_positions": info["pso_positions"].tolist(),
         "pso_seeded_with_grid": bool(seed_with_grid),
         "refinement": info["refinement"],
-        "baselines": {
-            k: {"cost": v["cost"], "positions": np.asarray(v["layout"]).tolist()}
-            for k, v in base.items()
-        },
+        "baselines": {k: _baseline_entry(v) for k, v in base.items()},
         "runtime_s": time.perf_counter() - start,
     }
+
+
+def _baseline_entry(result: dict) -> dict:
+    return {"cost": result["cost"], "positions": np.asarray(result["layout"]).tolist()}
+
+
+def add_baseline(case: dict, name: str, result: dict) -> dict:
+    """The case (a :func:`run_case` dict) with one more baseline ``name``: ``result`` holds
+    its ``layout`` (r, 2) in m and its ``cost`` on the training builds at the case's weight."""
+    if np.asarray(result["layout"]).shape[0] != case["r"]:
+        raise ValueError(f"baseline {name!r} has {len(result['layout'])} sensors, not {case['r']}")
+    return {**case, "baselines": {**case["baselines"], name: _baseline_entry(result)}}
