@@ -19,6 +19,7 @@ uav:
     W_x: 0.35             # [m/s]
     W_y: -0.15            # [m/s]
   states_of_interest: [theta, W_x, W_y]
+  compiled: true          # step the model with its numba kernel (stochgram.compiled): the same Gramians bit for bit, faster [-]
   noise_levels: [0.05, 0.1, 0.2, 0.5, 1.0]   # q in Q = q I₂, Wiener covariance rate on x_E, y_N [m²/s]
   w_nu: [0.0, 5.0e+8]     # weights w_ν of ν in j = κ + w_ν ν [units of W]
   paper:                  # the paper's Table 1 and Sec. 6.1, for the comparison in summary.json

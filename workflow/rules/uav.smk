@@ -15,6 +15,7 @@ UAV_JOB = canonical(
             "builds",
             "x0",
             "states_of_interest",
+            "compiled",
         )
     }
 )

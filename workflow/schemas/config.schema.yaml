@@ -64,6 +64,10 @@ properties:
             type: number
             default: -0.15
         default: {}
+      compiled:
+        type: boolean
+        description: step the model with its numba kernel (stochgram.compiled); bit-identical Gramians
+        default: true
       states_of_interest:
         type: array
         minItems: 1

@@ -36,12 +36,18 @@ from .simulate import Dynamics, NoiseSource, _input_at, diffusion_factor, noise_
 __all__ = ["fisher_information"]
 
 
-def _jacobian(fun, x: np.ndarray, step: np.ndarray) -> np.ndarray:
-    """Central-difference Jacobians (K, out, n) of fun at the states x (K, n), batched."""
+def _jacobian(fun, x: np.ndarray, steps: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """Central-difference Jacobians (K, out, n) of fun at the states x (K, n), batched;
+    ``steps`` from :func:`_steps`."""
+    offsets, twice = steps
     n = x.shape[-1]
-    X = np.concatenate([x[:, None] + np.diag(step), x[:, None] - np.diag(step)], axis=1)
-    Y = np.asarray(fun(X))  # (K, 2n, out)
-    return np.swapaxes((Y[:, :n] - Y[:, n:]) / (2 * step[:, None]), 1, 2)
+    Y = np.asarray(fun(x[:, None] + offsets))  # (K, 2n, out)
+    return np.swapaxes((Y[:, :n] - Y[:, n:]) / twice, 1, 2)
+
+
+def _steps(step: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The offsets ``[diag(step); -diag(step)]`` (2n, n) and ``2 step`` (n, 1)."""
+    return np.concatenate([np.diag(step), -np.diag(step)]), 2 * step[:, None]
 
 
 def fisher_information(
@@ -110,7 +116,8 @@ def fisher_information(
     F_info = np.zeros((K, m, m))
     Xhat = np.zeros((K, n, m))  # the filter's state estimates, fed with the columns of S
     P = np.zeros((K, n, n))  # x0 is the parameter: the noise response starts at zero
-    scale = jacobian_step * np.maximum(np.abs(plan.x0), 1.0)
+    steps = _steps(jacobian_step * np.maximum(np.abs(plan.x0), 1.0))
+    eye = np.eye(n)
     Rm = None
     blocks = output_differences(
         f,
@@ -126,7 +133,7 @@ def fisher_information(
     for ks, D in blocks:  # D (K, m, count, p): the sensitivities, 2 eps S
         S = np.moveaxis(D, 1, -1) / (2.0 * plan.eps)  # (K, count, p, m)
         for j, k in enumerate(ks):
-            Ck = _jacobian(h, x, scale)  # (K, p, n)
+            Ck = _jacobian(h, x, steps)  # (K, p, n)
             if Rm is None:
                 Rm = _measurement_covariance(R, Ck.shape[1])
             Ct = np.swapaxes(Ck, 1, 2)
@@ -144,7 +151,7 @@ def fisher_information(
             for sub in range(substeps):
                 ts = t[k] + sub * step
                 us = u(ts) if callable(u) else uk
-                Fk = np.eye(n) + step * _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, scale)
+                Fk = eye + step * _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, steps)
                 Xhat = Fk @ Xhat
                 P = Fk @ P @ np.swapaxes(Fk, 1, 2) + LLt * step
                 x = x + step * np.asarray(f(x, us, ts))

@@ -28,6 +28,7 @@ from ...fisher import fisher_information
 from ...noise import bias_corrected
 from .model import (
     STATE_NAMES,
+    compiled_model,
     dynamics,
     gramian_ensemble,
     initial_state,
@@ -82,7 +83,8 @@ def level_measures(
         Position noise rate (m^2/s).
     uav : dict
         The ``uav`` config values the Gramians use (airspeed, eps, dt, substeps, t1,
-        builds, x0, states_of_interest).
+        builds, x0, states_of_interest; ``compiled`` (optional) steps the model and its
+        Fisher information with :func:`compiled_model`).
     heading_noise : float
         Heading noise rate (rad^2/s); 0 for the paper's scenario.
     sigma_position : float
@@ -98,10 +100,11 @@ def level_measures(
     common = gramian_ensemble(q, seed=seed, heading_noise=heading_noise, noise="common", **p)
     det = gramian_ensemble(None, seed=seed, **p)
     Gm, Qm = noise_model(q, heading_noise)
+    f, h = compiled_model(p["airspeed"]) if p.get("compiled") else (dynamics(p["airspeed"]), output)
     fisher = {
         sens: fisher_information(
-            dynamics(p["airspeed"]),
-            output,
+            f,
+            h,
             initial_state(p["x0"]),
             output_grid(p["dt"], p["t1"]),
             p["eps"],
