@@ -103,6 +103,7 @@ placement:
     c1: 1.49618             # cognitive coefficient [-]
     c2: 1.49618             # social coefficient [-]
     vmax: 0.2               # velocity limit, fraction of the wing size [-]
+    patience: 30            # stop a run after this many iterations without a lower best cost; null: never [-]
     seed_with_grid: true    # run 1's swarm contains the discrete-form (grid) layout
   refine:
     maxiter: 100            # trust-constr iterations [-]

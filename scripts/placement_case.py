@@ -25,6 +25,7 @@ out = run_case(
     c1=pso["c1"],
     c2=pso["c2"],
     vmax=pso["vmax"],
+    patience=pso["patience"],
     seed_with_grid=pso["seed_with_grid"],
     refine_maxiter=p["refine"]["maxiter"],
     random_count=p["random_layouts"],

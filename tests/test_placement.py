@@ -94,6 +94,7 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
         c1=1.49618,
         c2=1.49618,
         vmax=0.2,
+        patience=None,
         seed_with_grid=False,
         refine_maxiter=50,
         random_count=200,
@@ -193,3 +194,50 @@ def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():
     assert case["baselines"] == {}  # the case itself is not modified
     with pytest.raises(ValueError, match="3 sensors, not 2"):
         add_baseline(case, "x", node_layout(p, [0, 1, 2]))
+
+
+def test_pso_patience_truncates_the_full_run_where_the_best_stalls():
+    """With patience the run is the full run's prefix: the same history up to the stop, the
+    same result whenever the best would not improve later."""
+
+    def f(X):
+        return np.sum(X**2, axis=1)
+
+    args = dict(particles=20, iterations=80, rng=None)
+    full = pso(f, -np.ones(2), np.ones(2), **{**args, "rng": np.random.default_rng(1)})
+    early = pso(
+        f, -np.ones(2), np.ones(2), patience=3, **{**args, "rng": np.random.default_rng(1)}
+    )
+    n = len(early.history)
+    assert n < len(full.history)
+    assert early.history == full.history[:n]
+    assert early.history[-4] <= early.history[-1]  # 3 iterations without improvement
+    assert early.evaluations == 20 * n
+    # a flat objective never improves: the run stops after `patience` iterations
+    flat = pso(
+        lambda X: np.zeros(len(X)),
+        -np.ones(2),
+        np.ones(2),
+        patience=5,
+        **{**args, "rng": np.random.default_rng(1)},
+    )
+    assert len(flat.history) == 6
+    with pytest.raises(ValueError, match="patience"):
+        pso(f, -np.ones(2), np.ones(2), patience=0, **{**args, "rng": np.random.default_rng(1)})
+
+
+def test_layouts_sharing_sensors_evaluate_each_point_once_with_identical_costs():
+    """A finite-difference batch (layouts differing in one coordinate of one sensor) asks
+    for each distinct point once, and its Gramians equal those of layout-by-layout
+    evaluation bit for bit."""
+    p = synthetic([(1, 3), (7, 1)])
+    base = np.array([[1.2, 2.9], [6.6, 1.4], [3.3, 0.7]])
+    batch = np.stack([base] + [base + 1e-3 * np.eye(6)[i].reshape(3, 2) for i in range(6)])
+    dom = p.domain()
+    asked = []
+    inner = dom.point_gramians
+    dom.point_gramians = lambda pts: (asked.append(len(pts)), inner(pts))[1]
+    W = dom.layout_gramians(batch)
+    assert asked == [3 + 6]  # the 3 sensors and the 6 displaced ones
+    one_by_one = np.stack([p.domain().layout_gramians(L[None])[0] for L in batch])
+    np.testing.assert_array_equal(W, one_by_one)

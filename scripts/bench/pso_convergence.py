@@ -4,9 +4,11 @@ For a sample of cases (r, w_nu) it runs the workflow's PSO runs with the workflo
 (run 0 seeded with the grid layout, as `placement_case`), records each run's best cost
 after every iteration, and refines the seeded run's best at several iteration counts and
 with several refinement budgets. It prints, per case, the final cost of each budget
-relative to the full default budget (3 runs x 100 iterations, refinement maxiter 100),
+relative to the former default budget (3 runs x 100 iterations, refinement maxiter 100),
 the iteration after which the seeded run no longer improves by more than 1e-6 relative,
-and the CPU time of each part. The PSO budget in config/config.yaml is set from this table.
+where a seeded run with early stopping (``patience``) would stop and what it loses, and the
+CPU time of each part. The PSO budget in config/config.yaml (``runs``, ``patience``) is set
+from this table and from the histories of a full sweep (``pso_history`` in the case files).
 
 Run:  python scripts/bench/pso_convergence.py [results/wing/ensemble.nc] [--cases 2:0,12:0.1]
 """
@@ -30,8 +32,10 @@ from stochgram.placement.pso import pso  # noqa: E402
 from stochgram.placement.refine import refine  # noqa: E402
 from stochgram.seeds import job_seed  # noqa: E402
 
+RUNS = 3  # the former default: run 0 seeded with the grid layout, two from random swarms
 ITERATIONS = (0, 10, 25, 50, 100)  # PSO iterations of the seeded run before refinement
 MAXITER = (30, 50, 100)  # refinement budgets tried on the 100-iteration result
+PATIENCE = (10, 20, 30)  # early stops of the seeded run (iterations without improvement)
 
 
 def settle(history, rtol=1e-6):
@@ -39,6 +43,17 @@ def settle(history, rtol=1e-6):
     h = np.asarray(history)
     later = np.abs(h - h[-1]) > rtol * abs(h[-1])
     return int(np.nonzero(later)[0][-1] + 1) if later.any() else 0
+
+
+def early_stop(history, patience):
+    """Iteration at which a run with ``patience`` stops, and its best cost (the prefix of
+    the full run's history, as :func:`stochgram.placement.pso.pso` stops)."""
+    stale = 0
+    for it in range(1, len(history)):
+        stale = stale + 1 if history[it] >= history[it - 1] else 0
+        if stale >= patience:
+            return it, history[it]
+    return len(history) - 1, history[-1]
 
 
 def case(problem, r, seed, cfg):
@@ -53,9 +68,9 @@ def case(problem, r, seed, cfg):
     t = time.process_time()
     init = grid(problem, r, problem.node_gramians())["layout"]
     t_grid = time.process_time() - t
-    rngs = job_seed(seed, "placement", f"r={r}", f"w={problem.w_nu:g}").spawn(p["runs"] + 1)
+    rngs = job_seed(seed, "placement", f"r={r}", f"w={problem.w_nu:g}").spawn(RUNS + 1)
     runs, t = [], time.process_time()
-    for k in range(p["runs"]):
+    for k in range(RUNS):
         runs.append(
             pso(
                 f,
@@ -67,13 +82,17 @@ def case(problem, r, seed, cfg):
                 **opts,
             )
         )
-    t_pso = (time.process_time() - t) / p["runs"]
+    t_pso = (time.process_time() - t) / RUNS
     out = {
         "r": r,
         "w_nu": problem.w_nu,
         "grid": float(dom.cost(init[None])[0]),
         "run_costs": [x.cost for x in runs],
         "seeded_settles_at": settle(runs[0].history),
+        "patience": {
+            P: dict(zip(("stops_at", "cost"), early_stop(runs[0].history, P), strict=True))
+            for P in PATIENCE
+        },
         "cpu_grid_s": t_grid,
         "cpu_pso_run_s": t_pso,
         "refined": {},
@@ -125,6 +144,12 @@ def main():
             f"iteration {row['seeded_settles_at']}; CPU-s grid {row['cpu_grid_s']:.1f}, "
             f"PSO run {row['cpu_pso_run_s']:.1f}, refinement {row['cpu_refine100_s']:.1f}"
         )
+        final = row["run_costs"][0]
+        for P, v in row["patience"].items():
+            print(
+                f"    seeded run with patience {P}: stops at iteration {v['stops_at']}, best "
+                f"{v['cost']:.8g} ({(v['cost'] - final) / final:+.2e} relative to 100 iterations)"
+            )
         for k, v in row["refined"].items():
             print(f"    {k:36s} {v:.8g}  ({(v - ref) / ref:+.2e} relative to the default)")
     if a.json:

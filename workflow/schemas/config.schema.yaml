@@ -547,6 +547,11 @@ properties:
             type: number
             exclusiveMinimum: 0
             default: 0.2
+          patience:
+            type: [integer, "null"]
+            minimum: 1
+            description: stop a PSO run after this many iterations without a lower best cost (null never)
+            default: 30
           seed_with_grid:
             type: boolean
             default: true

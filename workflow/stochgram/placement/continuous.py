@@ -65,10 +65,16 @@ class Domain:
         return self.lower, self.upper
 
     def layout_gramians(self, layouts: np.ndarray) -> np.ndarray:
-        """Layout Gramians (P, K, n, n) of layouts (P, r, d): the sum over sensors."""
+        """Layout Gramians (P, K, n, n) of layouts (P, r, d): the sum over sensors.
+
+        Each distinct point is evaluated once (the layouts of a finite-difference gradient
+        share all sensors but one), so ``point_gramians`` must give a point the same
+        Gramian whatever else is in its batch (true of the wing's, bit for bit).
+        """
         layouts = np.asarray(layouts, dtype=float)
         P, r, d = layouts.shape
-        W = self.point_gramians(layouts.reshape(-1, d))
+        points, inverse = np.unique(layouts.reshape(-1, d), axis=0, return_inverse=True)
+        W = self.point_gramians(points)[inverse.ravel()]
         return W.reshape(P, r, *W.shape[1:]).sum(axis=1)
 
     def cost(self, layouts: np.ndarray, penalised: bool = True) -> np.ndarray:
@@ -114,7 +120,7 @@ def pso_ipm(
     log : callable, optional
         Receives progress messages.
     pso_options
-        ``inertia``, ``c1``, ``c2``, ``vmax`` of :func:`~.pso.pso`.
+        ``inertia``, ``c1``, ``c2``, ``vmax``, ``patience`` of :func:`~.pso.pso`.
 
     Returns
     -------

@@ -40,6 +40,7 @@ def pso(
     vmax: float = 0.2,
     init: np.ndarray | None = None,
     callback: Callable[[int, float], None] | None = None,
+    patience: int | None = None,
 ) -> PSOResult:
     """Minimise ``f`` over the box ``[lb, ub]``.
 
@@ -61,12 +62,18 @@ def pso(
         Positions for the first k particles (the rest uniform in the box).
     callback : callable, optional
         ``callback(iteration, best_cost)`` after every iteration.
+    patience : int, optional
+        Stop after this many consecutive iterations without a lower best cost (None: run
+        all ``iterations``). The draws are those of the full run, so the result equals the
+        full run's whenever the best would not have improved later.
     """
     lb, ub = np.asarray(lb, float), np.asarray(ub, float)
     if lb.shape != ub.shape or np.any(ub <= lb):
         raise ValueError("need lb < ub of equal shapes")
     if particles < 2 or iterations < 1:
         raise ValueError("need at least 2 particles and 1 iteration")
+    if patience is not None and patience < 1:
+        raise ValueError(f"patience must be >= 1 or None, got {patience}")
     span = ub - lb
     x = lb + rng.random((particles, lb.size)) * span
     if init is not None:
@@ -77,6 +84,7 @@ def pso(
     pbest, pcost = x.copy(), fx.copy()
     g = int(np.argmin(pcost))
     history = [float(pcost[g])]
+    stale = 0
     for it in range(iterations):
         r1, r2 = rng.random(x.shape), rng.random(x.shape)
         v = inertia * v + c1 * r1 * (pbest - x) + c2 * r2 * (pbest[g] - x)
@@ -92,4 +100,7 @@ def pso(
         history.append(float(pcost[g]))
         if callback is not None:
             callback(it + 1, history[-1])
-    return PSOResult(pbest[g].copy(), float(pcost[g]), history, particles * (iterations + 1))
+        stale = stale + 1 if history[-1] >= history[-2] else 0
+        if patience is not None and stale >= patience:
+            break
+    return PSOResult(pbest[g].copy(), float(pcost[g]), history, particles * len(history))

@@ -100,7 +100,9 @@ def level_measures(
     common = gramian_ensemble(q, seed=seed, heading_noise=heading_noise, noise="common", **p)
     det = gramian_ensemble(None, seed=seed, **p)
     Gm, Qm = noise_model(q, heading_noise)
-    f, h = compiled_model(p["airspeed"]) if p.get("compiled") else (dynamics(p["airspeed"]), output)
+    f, h = (
+        compiled_model(p["airspeed"]) if p.get("compiled") else (dynamics(p["airspeed"]), output)
+    )
     fisher = {
         sens: fisher_information(
             f,

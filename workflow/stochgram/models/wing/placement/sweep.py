@@ -50,6 +50,7 @@ def run_case(
     c1: float,
     c2: float,
     vmax: float,
+    patience: int | None,
     seed_with_grid: bool,
     refine_maxiter: int,
     random_count: int,
@@ -82,6 +83,7 @@ def run_case(
         c1=c1,
         c2=c2,
         vmax=vmax,
+        patience=patience,
     )
     info = sel.info
     return {
