@@ -18,6 +18,7 @@ out = run_case(
     problem,
     r,
     seed=job_seed(snakemake.params.seed, "placement", f"r={r}", f"w={w:g}"),
+    random_seed=job_seed(snakemake.params.seed, "placement", f"r={r}", f"w={w:g}", "random"),
     runs=pso["runs"],
     particles=pso["particles"],
     iterations=pso["iterations"],

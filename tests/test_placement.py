@@ -87,6 +87,7 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
         p,
         2,
         seed=np.random.SeedSequence(3),
+        random_seed=np.random.SeedSequence(4),
         runs=2,
         particles=30,
         iterations=60,

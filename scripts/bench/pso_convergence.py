@@ -68,7 +68,7 @@ def case(problem, r, seed, cfg):
     t = time.process_time()
     init = grid(problem, r, problem.node_gramians())["layout"]
     t_grid = time.process_time() - t
-    rngs = job_seed(seed, "placement", f"r={r}", f"w={problem.w_nu:g}").spawn(RUNS + 1)
+    rngs = job_seed(seed, "placement", f"r={r}", f"w={problem.w_nu:g}").spawn(RUNS)
     runs, t = [], time.process_time()
     for k in range(RUNS):
         runs.append(

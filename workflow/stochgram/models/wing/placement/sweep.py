@@ -43,6 +43,7 @@ def run_case(
     r: int,
     *,
     seed: np.random.SeedSequence,
+    random_seed: np.random.SeedSequence,
     runs: int,
     particles: int,
     iterations: int,
@@ -55,13 +56,17 @@ def run_case(
     refine_maxiter: int,
     random_count: int,
 ) -> dict:
-    """Optimise one case; return a JSON-ready dict (positions in m)."""
+    """Optimise one case; return a JSON-ready dict (positions in m).
+
+    PSO run k draws from child k of ``seed``; the random baseline from ``random_seed``, so
+    that neither depends on the other's settings (e.g. the number of runs).
+    """
     check_feasible(problem, r)
     start = time.perf_counter()
     Wn = problem.node_gramians()
     base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
-    rngs = [np.random.default_rng(s) for s in seed.spawn(runs + 1)]
-    base["random"] = random_layouts(problem, r, random_count, rngs[-1])
+    rngs = [np.random.default_rng(s) for s in seed.spawn(runs)]  # PSO run k: child k
+    base["random"] = random_layouts(problem, r, random_count, np.random.default_rng(random_seed))
     log.info(
         "r=%d w_nu=%g baselines: %s",
         r,
