@@ -103,7 +103,8 @@ placement:
     c1: 1.49618             # cognitive coefficient [-]
     c2: 1.49618             # social coefficient [-]
     vmax: 0.2               # velocity limit, fraction of the wing size [-]
-    patience: 30            # stop a run after this many iterations without a lower best cost; null: never [-]
+    patience: null          # stop a run after this many iterations without a lower best cost; null: never [-]
+    # (30 would stop the w_nu = 0.1 runs, whose seeded run rarely improves, after 30 iterations, but cut off late improvements of 1e-5..1e-3 after plateaus of up to 99 iterations; pso_convergence.py)
     seed_with_grid: true    # run 1's swarm contains the discrete-form (grid) layout
   refine:
     maxiter: 100            # trust-constr iterations [-]

@@ -551,7 +551,7 @@ properties:
             type: [integer, "null"]
             minimum: 1
             description: stop a PSO run after this many iterations without a lower best cost (null never)
-            default: 30
+            default: null
           seed_with_grid:
             type: boolean
             default: true
