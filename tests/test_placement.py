@@ -242,3 +242,11 @@ def test_layouts_sharing_sensors_evaluate_each_point_once_with_identical_costs()
     assert asked == [3 + 6]  # the 3 sensors and the 6 displaced ones
     one_by_one = np.stack([p.domain().layout_gramians(L[None])[0] for L in batch])
     np.testing.assert_array_equal(W, one_by_one)
+
+
+def test_node_differences_equal_the_interpolated_ones_at_the_nodes(rng):
+    q = synthetic([(3, 2)])
+    half = rng.standard_normal(q.half.shape).astype(np.float32)
+    center = rng.standard_normal(q.half.shape).astype(np.float32)
+    p = PlacementProblem(q.xs, q.ys, center, half, c=10.0, d=0.5, eps=0.01, dt=0.01)
+    np.testing.assert_array_equal(p.node_differences(), p.differences(p.nodes()))

@@ -84,7 +84,7 @@ def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
     import pysensors as ps
 
     nodes = problem.nodes()
-    D = problem.differences(nodes)  # (p, K, 2, T)
+    D = problem.node_differences()  # (p, K, 2, T)
     X = D.reshape(D.shape[0], -1).T  # samples x nodes
     basis = ps.basis.SVD(n_basis_modes=min(max(modes, r), *X.shape), random_state=0)
     basis.fit(X)

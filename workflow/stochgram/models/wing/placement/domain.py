@@ -186,6 +186,17 @@ class PlacementProblem:
             center.astype(np.float64), half.astype(np.float64), self.c, self.d
         )
 
+    def node_differences(self) -> np.ndarray:
+        """:meth:`differences` at the nodes (p, K, 2, T), in :meth:`nodes` order, read off
+        the grid (interpolating at a node returns its value exactly)."""
+        shape = (-1, *self.center.shape[2:])
+        return sigmoid_difference(
+            self.center.reshape(shape).astype(np.float64),
+            self.half.reshape(shape).astype(np.float64),
+            self.c,
+            self.d,
+        )
+
     def domain(self) -> Domain:
         """The wing as a continuous domain of :mod:`stochgram.placement.continuous`: the
         interpolating callback :meth:`point_gramians`, the wing's box and the spacing."""
