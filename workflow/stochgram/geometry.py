@@ -65,15 +65,18 @@ def bilinear_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray):
 
 
 def interpolate_nodes(x: np.ndarray, y: np.ndarray, values, pts: np.ndarray) -> np.ndarray:
-    """Values (..., nodes) at nodes (x, y) of a tensor grid, interpolated at points (P, 2)."""
+    """Values (..., nodes) at nodes (x, y) of a tensor grid, interpolated at points (P, 2).
+
+    Only the corners of the points' cells are read (no copy of ``values`` in grid order).
+    """
     xs, ys, ix, iy = tensor_grid(x, y)
-    if xs.size * ys.size != x.size:
+    position = iy * xs.size + ix  # grid position of each node
+    if xs.size * ys.size != x.size or np.unique(position).size != x.size:
         raise ValueError("the nodes do not form a tensor grid")
-    values = np.asarray(values)
-    grid = np.empty((*values.shape[:-1], ys.size * xs.size), dtype=values.dtype)
-    grid[..., iy * xs.size + ix] = values
+    node = np.empty(x.size, dtype=np.intp)
+    node[position] = np.arange(x.size)  # node at each grid position
     idx, w = bilinear_weights(xs, ys, pts)
-    return np.einsum("...pc,pc->...p", grid[..., idx], w)
+    return np.einsum("...pc,pc->...p", np.asarray(values)[..., node[idx]], w)
 
 
 def mirror_nodes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
