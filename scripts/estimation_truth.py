@@ -20,5 +20,5 @@ ds = truth_dataset(
     realisations=e["realisations"],
     seed=job_seed(snakemake.params.seed, "estimation", "truth"),
 )
-write_netcdf(ds, snakemake.output[0])
+write_netcdf(ds, snakemake.output[0], compress=False)  # large float fields
 log.info("%d realisations of delta = %s", ds.sizes["realisation"], e["delta"])

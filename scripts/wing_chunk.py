@@ -21,5 +21,5 @@ log.info(
 seed = job_seed(snakemake.params.seed, spec["label"])
 ds = ensemble_dataset(model, setup, nominal, builds=count, first_build=first, seed=seed)
 ds.attrs["seed_label"] = spec["label"]
-write_netcdf(ds, snakemake.output[0])
+write_netcdf(ds, snakemake.output[0], compress=False)  # large float fields
 log.info("wrote %s", snakemake.output[0])

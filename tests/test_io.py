@@ -37,6 +37,20 @@ def test_round_trip_preserves_values_and_attributes(tmp_path):
     assert ds.attrs["seed"] == 5 and ds.attrs["dt"] == 0.01
 
 
+def test_plain_rewrite_of_a_compressed_file_is_plain_and_equal(tmp_path):
+    """compress=False stores the values plain even when they were read from a compressed
+    file (whose encoding xarray would otherwise carry over), and the values are equal."""
+    import netCDF4
+
+    W = sample()
+    write_netcdf(W, tmp_path / "z.nc")
+    write_netcdf(read_netcdf(tmp_path / "z.nc")["W"], tmp_path / "raw.nc", compress=False)
+    for name, zlib in (("z.nc", True), ("raw.nc", False)):
+        with netCDF4.Dataset(tmp_path / name) as f:
+            assert f["W"].filters()["zlib"] is zlib
+    np.testing.assert_array_equal(read_netcdf(tmp_path / "raw.nc")["W"].values, W.values)
+
+
 def test_failed_write_leaves_nothing(tmp_path):
     path = tmp_path / "out.nc"
     with pytest.raises(RuntimeError), atomic_path(path) as tmp:

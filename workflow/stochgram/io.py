@@ -85,7 +85,10 @@ def write_netcdf(
         Global attributes added to the file (e.g. the run's parameters). Lists of
         numbers become 1-D attributes, dicts and nested lists JSON strings, bools ints.
     compress : bool
-        zlib-compress numeric variables (lossless).
+        zlib-compress numeric variables (lossless). Without it they are stored plain, also
+        when read from a compressed file: worth it for large float fields that hardly
+        compress (the wing's stimulus ensembles: 26 % smaller, but 9 s instead of 0.4 s to
+        write and twice the time to read 100 builds).
     """
     if isinstance(obj, xr.DataArray):
         if obj.name is None:
@@ -97,10 +100,9 @@ def write_netcdf(
         ds.attrs.update(attrs)
     _clean_attrs(ds)
     encoding = {}
-    if compress:
-        for name, var in ds.data_vars.items():
-            if var.dtype.kind in "iuf":
-                encoding[name] = {"zlib": True, "complevel": 4}
+    for name, var in ds.data_vars.items():
+        if var.dtype.kind in "iuf":
+            encoding[name] = {"zlib": True, "complevel": 4} if compress else {"zlib": False}
     with atomic_path(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
 
