@@ -48,6 +48,7 @@ __all__ = [
     "bending_strain_operator",
     "build_plate",
     "chord_coordinates",
+    "factorise",
     "geometric_stiffness",
     "membrane_fields",
     "mirror_dofs",
@@ -205,6 +206,22 @@ def build_plate(p: PlateParams) -> Plate:
     return Plate(p, mesh, basis, K.tocsr(), M.tocsr(), basis.complement_dofs(root))
 
 
+def factorise(A) -> sla.SuperLU:
+    """Sparse LU of a symmetric positive definite FE matrix, ordered for symmetry.
+
+    SuperLU's default column ordering (COLAMD, for unsymmetric matrices) fills the plate's
+    stiffness twice as much as a minimum-degree ordering of A^T + A with diagonal pivots
+    (symmetric mode), whose solves are 3-7 times faster here (``python
+    scripts/bench/wing_factorisation.py``). The solutions agree to round-off.
+    """
+    return sla.splu(
+        sp.csc_matrix(A),
+        permc_spec="MMD_AT_PLUS_A",
+        diag_pivot_thresh=0.0,
+        options={"SymmetricMode": True},
+    )
+
+
 def natural_modes(plate: Plate, k: int, extra=None, solve=None):
     """Lowest ``k`` circular frequencies (rad/s) and mass-normalised modes (free DOFs).
 
@@ -217,7 +234,8 @@ def natural_modes(plate: Plate, k: int, extra=None, solve=None):
     # a fixed start vector: ARPACK's default one is random, which makes the modes (and all
     # results) differ in the last digits from run to run
     v0 = np.cos(np.arange(Kf.shape[0]) * 0.7) + 1.0
-    opinv = None if solve is None else sla.LinearOperator(Kf.shape, matvec=solve, dtype=float)
+    solve = factorise(Kf).solve if solve is None else solve
+    opinv = sla.LinearOperator(Kf.shape, matvec=solve, dtype=float)
     lam, X = sla.eigsh(Kf.tocsc(), k=k, M=Mf, sigma=0.0, which="LM", v0=v0, OPinv=opinv)
     order = np.argsort(lam)
     lam, X = lam[order], X[:, order]
@@ -309,7 +327,7 @@ def membrane_fields(plate: Plate, fields: dict | None = None):
     Km = asm(membrane, mb)
     root = mb.get_dofs(lambda x: np.isclose(x[0], 0.0)).all()
     free = mb.complement_dofs(root)
-    lu = sla.splu(Km[free][:, free].tocsc())
+    lu = factorise(Km[free][:, free])
     resultants, strain = {}, []
     for name, field in fields.items():
 

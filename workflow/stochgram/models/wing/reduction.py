@@ -28,9 +28,8 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse.linalg as sla
 
-from .fe import Plate, mirror_dofs, natural_modes
+from .fe import Plate, factorise, mirror_dofs, natural_modes
 
 __all__ = ["BasisParams", "reduction_basis"]
 log = logging.getLogger(__name__)
@@ -92,7 +91,7 @@ def reduction_basis(plate: Plate, params: BasisParams, KG: list, Fx, Fy) -> np.n
         )
         extra = sigma * (KG[0] - Mf) if sigma else None
         A = Kf + extra if extra is not None else Kf
-        lu = sla.splu(A.tocsc())
+        lu = factorise(A)
         _, X = natural_modes(plate, params.modes_per_level, extra, solve=lu.solve)
         vecs.append(X)
         if params.static_vectors:
