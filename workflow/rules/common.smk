@@ -164,3 +164,13 @@ def mesh_variant_inputs(wc):
             inputs["nominal"] = "results/wing/nominal.nc"
             inputs["ensemble"] = "results/wing/ensemble.nc"
     return inputs
+
+
+# The longest jobs (full-order reference, mesh variants) and the cases whose layouts the mesh
+# variants wait for start first, so that with -j2 none of them is left running alone at
+# the end (the scheduler otherwise picks among ready jobs without regard to their length).
+LONG_JOB_PRIORITY = 10
+
+
+def layout_case_priority(wc):
+    return LONG_JOB_PRIORITY if int(wc.r) == config["placement"]["layout_r"] else 0

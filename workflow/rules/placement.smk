@@ -5,7 +5,9 @@
 # adding a sensor count or a weight runs only the new cases and the aggregates).
 PLACEMENT_JOB = canonical(
     {
-        **{k: config["placement"][k] for k in ("d_allowed", "penalty", "pso", "refine")},
+        **{
+            k: config["placement"][k] for k in ("d_allowed", "penalty", "pso", "refine")
+        },
         "random_layouts": config["placement"]["baselines"]["random_layouts"],
     }
 )
@@ -21,6 +23,7 @@ rule placement_case:
         "results/logs/placement/r{r}_w{w}.log",
     benchmark:
         "results/benchmarks/placement_case/r{r}_w{w}.tsv"
+    priority: layout_case_priority
     params:
         placement=PLACEMENT_JOB,
         seed=config["seed"],

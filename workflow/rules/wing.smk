@@ -184,6 +184,7 @@ rule wing_full_order:
         "results/logs/wing/full_order.log",
     benchmark:
         "results/benchmarks/wing_full_order/full_order.tsv"
+    priority: LONG_JOB_PRIORITY
     params:
         wing=canonical({k: v for k, v in WING.items() if k != "mesh_study"}),
         seed=config["seed"],
@@ -219,6 +220,7 @@ rule wing_mesh_variant:
     wildcard_constraints:
         mesh="[a-zA-Z0-9]+",
         strain="|-bending",
+    priority: LONG_JOB_PRIORITY
     params:
         wing=lambda wc: canonical(
             {
