@@ -83,6 +83,7 @@ OUTPUT_FILES = [
     "figures/wing_convergence.png",
     "figures/wing_mesh_convergence.png",
     "placement/train/r1_w0.json",
+    "placement/layouts/r1_w0.json",
     "placement/r1_w0.json",
     "placement/r3_w0.1.json",
     "placement/summary.csv",
@@ -207,6 +208,7 @@ def copy_run(src: Path, dest: Path) -> Path:
 # what the sweep's case files feed: the evaluation (held-out scores and certificates), the
 # aggregates, the mesh study (the layout_r layouts) and the estimation study
 SWEEP = {
+    "placement_layouts": 2,
     "placement_evaluate": 2,
     "placement_summary": 1,
     "placement_figures": 1,
@@ -325,6 +327,7 @@ def edited_config(root: Path, edit) -> str:
             {
                 "all": 1,
                 "placement_case": 2,
+                "placement_layouts": 1,
                 "placement_evaluate": 1,
                 "placement_summary": 1,
                 "placement_figures": 1,

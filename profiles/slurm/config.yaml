@@ -25,6 +25,7 @@ groups:
   noise_study_uav: uav
   wing_chunk: chunks
   placement_case: cases
+  placement_layouts: layouts
   placement_evaluate: evaluate
   uav_figure: figures
   wing_figures: figures
@@ -36,6 +37,7 @@ group-components:
   uav: 8
   chunks: 6
   cases: 4
+  layouts: 4
   evaluate: 4
   figures: 6
 # Per-rule resources from the measured results/benchmarks/ of the default config on one
@@ -71,6 +73,9 @@ set-resources:
     runtime: 5
   placement_certificates:  # measured 1 s, 74 MB (largest of 1)
     mem_mb: 500
+    runtime: 5
+  placement_layouts:  # not yet measured: placement_evaluate's values
+    mem_mb: 3500
     runtime: 5
   placement_evaluate:  # measured 33 s, 1729 MB (largest of 20)
     mem_mb: 3500

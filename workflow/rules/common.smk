@@ -95,7 +95,8 @@ def wing_outputs():
 
 def placement_cases(r=None, stage=None):
     """Case files of the sweep (all sensor counts, or those in ``r``), every w_nu: the
-    scored ones, or with ``stage="train"`` the optimiser's (which never saw the test builds).
+    scored ones, or with ``stage="train"`` the optimiser's (which never saw the test builds),
+    with ``stage="layouts"`` those completed with the baselines computed once per r.
     """
     p = config["placement"]
     folder = "results/placement" if stage is None else f"results/placement/{stage}"

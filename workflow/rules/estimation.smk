@@ -29,7 +29,7 @@ rule estimation_wing:
         deterministic="results/wing/deterministic.nc",
         common="results/wing/ensemble_common.nc",
         independent="results/wing/ensemble.nc",
-        cases=placement_cases(),  # every layout, the baselines added per r included
+        cases=placement_cases(stage="layouts"),  # every layout, never the test scores
         lib=lib("estimation_wing.py"),
     output:
         table="results/estimation/wing.csv",

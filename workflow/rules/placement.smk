@@ -53,15 +53,37 @@ rule placement_summary:
         "../../scripts/placement_summary.py"
 
 
+rule placement_layouts:
+    """Complete the r-sensor cases with PySensors' GQR layout, which does not depend on w_nu
+    (computed once per r, on the training builds)."""
+    input:
+        cases=lambda wc: placement_cases(r=[int(wc.r)], stage="train"),
+        ensemble="results/wing/ensemble.nc",
+        lib=lib("placement_layouts.py"),
+    output:
+        expand(
+            "results/placement/layouts/r{{r}}_w{w}.json",
+            w=[qlabel(w) for w in config["placement"]["w_nu"]],
+        ),
+    log:
+        "results/logs/placement/layouts_r{r}.log",
+    benchmark:
+        "results/benchmarks/placement_layouts/layouts_r{r}.tsv"
+    params:
+        d_allowed=config["placement"]["d_allowed"],
+        qr_modes=config["placement"]["baselines"]["qr_modes"],
+    script:
+        "../../scripts/placement_layouts.py"
+
+
 rule placement_evaluate:
-    """Add PySensors' GQR layout (independent of w_nu, so computed once per r), score the
-    layouts of the r-sensor cases on the held-out builds and certify them.
+    """Score the layouts of the r-sensor cases on the held-out builds and certify them.
 
     The only reader of the test ensemble (with the estimation stage, which reads nothing
     of it but its noise-free sensitivity).
     """
     input:
-        cases=lambda wc: placement_cases(r=[int(wc.r)], stage="train"),
+        cases=lambda wc: placement_cases(r=[int(wc.r)], stage="layouts"),
         ensemble="results/wing/ensemble.nc",
         ensemble_test="results/wing/ensemble_test.nc",
         lib=lib("placement_evaluate.py"),
@@ -77,7 +99,6 @@ rule placement_evaluate:
         "results/benchmarks/placement_evaluate/evaluate_r{r}.tsv"
     params:
         d_allowed=config["placement"]["d_allowed"],
-        qr_modes=config["placement"]["baselines"]["qr_modes"],
     script:
         "../../scripts/placement_evaluate.py"
 

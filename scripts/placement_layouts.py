@@ -1,0 +1,26 @@
+"""Rule placement_layouts: the r-sensor cases completed with PySensors' GQR layout, which
+does not depend on w_nu (computed once per r, on the training builds)."""
+
+import json
+
+from stochgram.io import read_netcdf, write_json
+from stochgram.models.wing.placement.baselines import node_layout, qr_ranking
+from stochgram.models.wing.placement.domain import PlacementProblem
+from stochgram.models.wing.placement.sweep import add_baseline
+from stochgram.pipeline.logs import job_logger
+
+log = job_logger(snakemake.log[0])
+r = int(snakemake.wildcards.r)
+train = PlacementProblem.from_ensemble(
+    read_netcdf(snakemake.input.ensemble, ["xi_center", "xi_halfdiff"]),
+    d_allowed=snakemake.params.d_allowed,
+)
+nodes = qr_ranking(train, r, snakemake.params.qr_modes)["nodes"]
+cases = {}
+for src in snakemake.input.cases:
+    case = json.loads(open(src).read())
+    base = node_layout(train.with_weight(case["w_nu"]), nodes)
+    cases[case["w_nu"]] = add_baseline(case, "pysensors_qr", base)
+    log.info("r=%d w_nu=%g pysensors_qr: %.6g (nodes %s)", r, case["w_nu"], base["cost"], nodes)
+for dst in snakemake.output:
+    write_json(cases[float(dst.rsplit("_w", 1)[1].removesuffix(".json"))], dst)
