@@ -136,6 +136,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_figures": 1,
         "wing_model_figures": 1,
         "placement_case": 40,
+        "placement_layouts": 20,
         "placement_evaluate": 20,
         "placement_summary": 1,
         "placement_figures": 1,
