@@ -95,7 +95,7 @@ placement:
   layout_r: 12              # r of the layout figure (paper Fig. 5 bottom) [-]
   test_builds: 100          # held-out wing builds (own seed) that score every layout and nothing else [-]
   pso:
-    runs: 1                 # PSO runs per case; run 1 is seeded with the grid layout, more runs start from random swarms [-]
+    runs: 1                 # PSO runs per case; run 1 is seeded with the grid and the best random layout, more runs start from random swarms [-]
     # (python scripts/bench/pso_convergence.py: unseeded runs never beat the seeded one, e.g. r = 12: 5.70, 4.66 vs 4.636 at w_nu = 0; 2039, 2212 vs 969 at w_nu = 0.1)
     particles: 40           # swarm size [-]
     iterations: 100         # iterations per run [-]
@@ -105,7 +105,8 @@ placement:
     vmax: 0.2               # velocity limit, fraction of the wing size [-]
     patience: null          # stop a run after this many iterations without a lower best cost; null: never [-]
     # (30 would stop the w_nu = 0.1 runs, whose seeded run rarely improves, after 30 iterations, but cut off late improvements of 1e-5..1e-3 after plateaus of up to 99 iterations; pso_convergence.py)
-    seed_with_grid: true    # run 1's swarm contains the discrete-form (grid) layout
+    seed_with_grid: true    # run 1's swarm contains the discrete-form (grid) layout [-]
+    seed_with_random: true  # and the best random layout (seeded with the grid alone, r = 1 missed a better tip position) [-]
   refine:
     maxiter: 100            # trust-constr iterations [-]
   baselines:

@@ -90,6 +90,7 @@ placement:
     c2: 1.49618
     vmax: 0.2
     seed_with_grid: true
+    seed_with_random: true
   refine:
     maxiter: 5
   baselines:

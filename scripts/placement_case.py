@@ -28,6 +28,7 @@ out = run_case(
     vmax=pso["vmax"],
     patience=pso["patience"],
     seed_with_grid=pso["seed_with_grid"],
+    seed_with_random=pso["seed_with_random"],
     refine_maxiter=p["refine"]["maxiter"],
     random_count=p["random_layouts"],
 )

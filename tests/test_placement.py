@@ -97,6 +97,7 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
         vmax=0.2,
         patience=None,
         seed_with_grid=False,
+        seed_with_random=False,
         refine_maxiter=50,
         random_count=200,
     )

@@ -555,6 +555,10 @@ properties:
           seed_with_grid:
             type: boolean
             default: true
+          seed_with_random:
+            type: boolean
+            description: run 1's swarm also holds the best of the random baseline's layouts
+            default: true
         default: {}
       refine:
         type: object

@@ -113,8 +113,8 @@ def pso_ipm(
         One per PSO run (seeded by the caller, e.g. from ``SeedSequence.spawn``).
     particles, iterations : int
         Swarm size and iterations of each run.
-    init : (r, d) ndarray, optional
-        A layout placed in the first run's swarm (e.g. the best node design).
+    init : (r, d) or (k, r, d) ndarray, optional
+        Layouts placed in the first run's swarm (e.g. the best node design).
     refine_maxiter : int
         Iterations of the interior-point refinement.
     log : callable, optional
@@ -139,7 +139,7 @@ def pso_ipm(
 
     runs = []
     for k, rng in enumerate(rngs):
-        start = np.asarray(init).ravel()[None] if (init is not None and k == 0) else None
+        start = np.asarray(init).reshape(-1, r * d) if (init is not None and k == 0) else None
         res = pso(
             f,
             np.tile(lb, r),

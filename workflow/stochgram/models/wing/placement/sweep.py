@@ -53,13 +53,17 @@ def run_case(
     vmax: float,
     patience: int | None,
     seed_with_grid: bool,
+    seed_with_random: bool,
     refine_maxiter: int,
     random_count: int,
 ) -> dict:
     """Optimise one case; return a JSON-ready dict (positions in m).
 
     PSO run k draws from child k of ``seed``; the random baseline from ``random_seed``, so
-    that neither depends on the other's settings (e.g. the number of runs).
+    that neither depends on the other's settings (e.g. the number of runs). The first run's
+    swarm holds the grid layout and the best random layout (``seed_with_grid``,
+    ``seed_with_random``): a swarm seeded with the grid layout alone converges to it and can
+    miss a better region between the nodes that random draws find (r = 1, w_nu = 0).
     """
     check_feasible(problem, r)
     start = time.perf_counter()
@@ -74,7 +78,9 @@ def run_case(
         {k: round(v["cost"], 4) for k, v in base.items()},
     )
 
-    init = base["grid"]["layout"] if seed_with_grid else None
+    chosen = {"grid": seed_with_grid, "random": seed_with_random}
+    seeds = [base[k]["layout"] for k, on in chosen.items() if on]
+    init = np.stack(seeds) if seeds else None
     sel = pso_ipm(
         problem.domain(),
         r,
@@ -101,6 +107,7 @@ def run_case(
         **{k: info[k] for k in ("pso_cost", "pso_run_costs", "pso_history", "pso_evaluations")},
         "pso_positions": info["pso_positions"].tolist(),
         "pso_seeded_with_grid": bool(seed_with_grid),
+        "pso_seeded_with_random": bool(seed_with_random),
         "refinement": info["refinement"],
         "baselines": {k: _baseline_entry(v) for k, v in base.items()},
         "runtime_s": time.perf_counter() - start,
