@@ -47,94 +47,94 @@ group-components:
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 7 s, 185 MB (largest of 1)
+  estimation_figures:  # measured 3 s, 173 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 29 s, 232 MB (largest of 1)
+  estimation_truth:  # measured 11 s, 603 MB (largest of 1)
+    mem_mb: 1300
+    runtime: 5
+  estimation_uav:  # measured 9 s, 87 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_uav:  # measured 22 s, 87 MB (largest of 1)
+  estimation_wing:  # measured 8 s, 1157 MB (largest of 1)
+    mem_mb: 2400
+    runtime: 5
+  noise_study_uav:  # measured 31 s, 250 MB (largest of 2)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 208 s, 1468 MB (largest of 1)
-    mem_mb: 3000
-    runtime: 11
-  noise_study_uav:  # measured 114 s, 111 MB (largest of 2)
-    mem_mb: 500
-    runtime: 6
-  noise_study_uav_summary:  # measured 8 s, 186 MB (largest of 1)
+  noise_study_uav_summary:  # measured 4 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 44 s, 1661 MB (largest of 1)
-    mem_mb: 3400
+  noise_study_wing:  # measured 19 s, 1821 MB (largest of 1)
+    mem_mb: 3700
     runtime: 5
-  placement_case:  # measured 87 s, 1568 MB (largest of 40)
-    mem_mb: 3200
+  placement_case:  # measured 13 s, 575 MB (largest of 40)
+    mem_mb: 1200
     runtime: 5
-  placement_certificates:  # measured 1 s, 74 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 75 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # not yet measured: placement_evaluate's values
-    mem_mb: 3500
+  placement_evaluate:  # measured 15 s, 1523 MB (largest of 20)
+    mem_mb: 3100
     runtime: 5
-  placement_evaluate:  # measured 33 s, 1729 MB (largest of 20)
-    mem_mb: 3500
-    runtime: 5
-  placement_figures:  # measured 6 s, 193 MB (largest of 1)
+  placement_figures:  # measured 3 s, 193 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 5 s, 179 MB (largest of 1)
+  placement_gap_figure:  # measured 3 s, 179 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_summary:  # measured 1 s, 118 MB (largest of 1)
+  placement_layouts:  # measured 6 s, 1202 MB (largest of 20)
+    mem_mb: 2500
+    runtime: 5
+  placement_summary:  # measured 1 s, 93 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_aggregate:  # measured 1 s, 102 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_deterministic:  # measured 2 s, 98 MB (largest of 1)
+  uav_deterministic:  # measured 2 s, 222 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 5 s, 175 MB (largest of 1)
+  uav_figure:  # measured 3 s, 175 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_gramians:  # measured 4 s, 102 MB (largest of 5)
+  uav_gramians:  # measured 3 s, 237 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 11 s, 391 MB (largest of 22)
+  wing_chunk:  # measured 4 s, 359 MB (largest of 22)
     mem_mb: 800
     runtime: 5
-  wing_deterministic:  # measured 5 s, 191 MB (largest of 1)
+  wing_deterministic:  # measured 2 s, 191 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_figures:  # measured 15 s, 510 MB (largest of 1)
-    mem_mb: 1100
-    runtime: 5
-  wing_full_order:  # measured 280 s, 507 MB (largest of 1)
-    mem_mb: 1100
-    runtime: 14
-  wing_maps:  # measured 2 s, 352 MB (largest of 1)
+  wing_figures:  # measured 5 s, 384 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_merge:  # measured 29 s, 1292 MB (largest of 4)
-    mem_mb: 2600
-    runtime: 5
-  wing_mesh_convergence:  # measured 7 s, 220 MB (largest of 1)
+  wing_full_order:  # measured 121 s, 511 MB (largest of 1)
+    mem_mb: 1100
+    runtime: 7
+  wing_maps:  # measured 1 s, 102 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_mesh_variant:  # measured 271 s, 1095 MB (largest of 5)
-    mem_mb: 2200
-    runtime: 14
-  wing_model:  # measured 48 s, 435 MB (largest of 1)
-    mem_mb: 900
+  wing_merge:  # measured 4 s, 1314 MB (largest of 4)
+    mem_mb: 2700
     runtime: 5
-  wing_model_figures:  # measured 10 s, 251 MB (largest of 1)
-    mem_mb: 600
-    runtime: 5
-  wing_nominal:  # measured 8 s, 186 MB (largest of 1)
+  wing_mesh_convergence:  # measured 3 s, 220 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 52 s, 274 MB (largest of 1)
+  wing_mesh_variant:  # measured 121 s, 2142 MB (largest of 5)
+    mem_mb: 4300
+    runtime: 7
+  wing_model:  # measured 21 s, 360 MB (largest of 1)
+    mem_mb: 800
+    runtime: 5
+  wing_model_figures:  # measured 4 s, 251 MB (largest of 1)
     mem_mb: 600
+    runtime: 5
+  wing_nominal:  # measured 4 s, 186 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_verification:  # measured 20 s, 535 MB (largest of 1)
+    mem_mb: 1100
     runtime: 5
 # END set-resources

@@ -43,6 +43,7 @@ DEPENDS = {
     "wing_maps": "K",
     "placement_case": "objective",
     "placement_evaluate": "objective",
+    "placement_layouts": "K",  # the GQR snapshot matrix holds every build
     "uav_gramians": "levels",
     "noise_study_uav": "levels",
 }
