@@ -75,15 +75,17 @@ class PlacementProblem:
         """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)."""
         x, y = ds["x"].values, ds["y"].values
         xs, ys, ix, iy = tensor_grid(x, y)
-        if xs.size * ys.size != x.size:
+        position = iy * xs.size + ix
+        if xs.size * ys.size != x.size or np.unique(position).size != x.size:
             raise ValueError("the ensemble's nodes do not form a tensor grid")
+        node = np.empty(x.size, dtype=np.intp)
+        node[position] = np.arange(x.size)  # node at each grid position
         shape = (ys.size, xs.size, ds.sizes["build"], 2, ds.sizes["time"])
         grids = []
         for name in ("xi_center", "xi_halfdiff"):
-            v = np.moveaxis(ds[name].values.astype(np.float32), -1, 0)  # (node, K, 2, T)
-            g = np.empty(shape, dtype=np.float32)
-            g[iy, ix] = v
-            grids.append(g)
+            v = ds[name].transpose("build", "state", "time", "node").values
+            rows = v.reshape(-1, x.size).T  # (node, K 2 T), a view
+            grids.append(rows[node].astype(np.float32, copy=False).reshape(shape))  # one pass
         a = ds.attrs
         return cls(
             xs,
@@ -128,7 +130,8 @@ class PlacementProblem:
 
     def __post_init__(self):
         ny, nx = self.center.shape[:2]
-        self._flat = np.stack([self.center, self.half]).reshape(2, ny * nx, -1)  # (2, p, F)
+        # (p, F) rows of the centre and the half-difference: views of contiguous grids
+        self._flat = tuple(a.reshape(ny * nx, -1) for a in (self.center, self.half))
 
     def _weights(self, pts: np.ndarray):
         """Node indices (N, 4) and bilinear weights (N, 4, float32) of points (N, 2)."""
