@@ -15,6 +15,7 @@ __all__ = [
     "SPACING_RTOL",
     "bilinear_weights",
     "far_enough",
+    "grid_order",
     "interpolate_nodes",
     "max_sensors",
     "min_distance",
@@ -64,17 +65,28 @@ def bilinear_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray):
     return idx, w
 
 
+def grid_order(x: np.ndarray, y: np.ndarray, what: str = "the nodes"):
+    """Grid lines and the node at each grid position: ``(xs, ys, node)``.
+
+    ``node[j * xs.size + i]`` is the index of the node at ``(xs[i], ys[j])`` (the row-major
+    numbering of :func:`bilinear_weights`). Raises ``ValueError`` naming ``what`` unless
+    every grid position holds exactly one node.
+    """
+    xs, ys, ix, iy = tensor_grid(x, y)
+    position = iy * xs.size + ix  # grid position of each node
+    if xs.size * ys.size != x.size or np.unique(position).size != x.size:
+        raise ValueError(f"{what} do not form a tensor grid")
+    node = np.empty(x.size, dtype=np.intp)
+    node[position] = np.arange(x.size)
+    return xs, ys, node
+
+
 def interpolate_nodes(x: np.ndarray, y: np.ndarray, values, pts: np.ndarray) -> np.ndarray:
     """Values (..., nodes) at nodes (x, y) of a tensor grid, interpolated at points (P, 2).
 
     Only the corners of the points' cells are read (no copy of ``values`` in grid order).
     """
-    xs, ys, ix, iy = tensor_grid(x, y)
-    position = iy * xs.size + ix  # grid position of each node
-    if xs.size * ys.size != x.size or np.unique(position).size != x.size:
-        raise ValueError("the nodes do not form a tensor grid")
-    node = np.empty(x.size, dtype=np.intp)
-    node[position] = np.arange(x.size)  # node at each grid position
+    xs, ys, node = grid_order(x, y)
     idx, w = bilinear_weights(xs, ys, pts)
     return np.einsum("...pc,pc->...p", np.asarray(values)[..., node[idx]], w)
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
-from ....geometry import bilinear_weights, tensor_grid
+from ....geometry import bilinear_weights, grid_order
 from ....gramian import gramian_from_differences
 from ....noise import noise_floor
 from ....placement.continuous import Domain
@@ -74,12 +74,7 @@ class PlacementProblem:
     def from_ensemble(cls, ds: xr.Dataset, **kw) -> PlacementProblem:
         """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)."""
         x, y = ds["x"].values, ds["y"].values
-        xs, ys, ix, iy = tensor_grid(x, y)
-        position = iy * xs.size + ix
-        if xs.size * ys.size != x.size or np.unique(position).size != x.size:
-            raise ValueError("the ensemble's nodes do not form a tensor grid")
-        node = np.empty(x.size, dtype=np.intp)
-        node[position] = np.arange(x.size)  # node at each grid position
+        xs, ys, node = grid_order(x, y, "the ensemble's nodes")
         shape = (ys.size, xs.size, ds.sizes["build"], 2, ds.sizes["time"])
         grids = []
         for name in ("xi_center", "xi_halfdiff"):

@@ -1,7 +1,7 @@
 """One case of the placement sweep (r sensors, weight w_nu): PSO runs, interior-point
 refinement and the baselines that depend on the weight, all scored by the same
 ensemble-mean objective. PySensors' GQR does not depend on the weight: it is computed once
-per r (:func:`add_baseline`, in the workflow's evaluation job of that r)."""
+per r and added with :func:`add_baseline` (the workflow's ``placement_layouts`` job)."""
 
 from __future__ import annotations
 
