@@ -174,6 +174,11 @@ def test_node_gramians_reproduce_the_wing_ensemble():
     idx = [int(np.argmin((x - a) ** 2 + (y - b) ** 2)) for a, b in p.nodes()]
     W = np.moveaxis(ds["W"].values, 1, 0)[idx]
     np.testing.assert_allclose(Wn, W, rtol=1e-4, atol=1e-6 * np.abs(W).max())
+    # the files are node-major; a build-major dataset (older files) gives the same problem
+    assert ds["xi_center"].dims[0] == "node"
+    q = PlacementProblem.from_ensemble(ds.transpose("build", "state", "time", "node", ...))
+    np.testing.assert_array_equal(q.center, p.center)
+    np.testing.assert_array_equal(q.half, p.half)
 
 
 def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():

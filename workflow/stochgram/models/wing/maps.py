@@ -20,7 +20,8 @@ def merge_ensembles(parts: list[xr.Dataset]) -> xr.Dataset:
         compat="override",
         join="override",
     )
-    ds = ds.sortby("build")
+    if np.any(np.diff(ds["build"].values) < 0):  # sortby copies every field: only if needed
+        ds = ds.sortby("build")
     if len(np.unique(ds["build"].values)) != ds.sizes["build"]:
         raise ValueError("the chunks overlap: a build index occurs twice")
     return ds
@@ -28,8 +29,9 @@ def merge_ensembles(parts: list[xr.Dataset]) -> xr.Dataset:
 
 def xi_from_dataset(ds: xr.Dataset) -> np.ndarray:
     """Reconstruct ``xi`` (K, 4, T, nodes) in float64 from centre and half-difference."""
-    c = ds["xi_center"].values.astype(float)
-    h = ds["xi_halfdiff"].values.astype(float)
+    dims = ("build", "state", "time", "node")
+    c = ds["xi_center"].transpose(*dims).values.astype(float)
+    h = ds["xi_halfdiff"].transpose(*dims).values.astype(float)
     xi = np.empty((c.shape[0], 4, *c.shape[2:]))
     xi[:, 0::2] = c + h
     xi[:, 1::2] = c - h

@@ -100,8 +100,9 @@ def ensemble_dataset(
 ) -> xr.Dataset:
     """Projected stimuli and per-node Gramians of ``builds`` builds (or the noise-free case).
 
-    The stimulus of the 4 perturbed simulations is stored as centre and half-difference,
-    ``xi^{+i} = xi_center + xi_halfdiff``, ``xi^{-i} = xi_center - xi_halfdiff`` (float32):
+    The stimulus of the 4 perturbed simulations is stored node-major as centre and
+    half-difference, ``xi^{+i} = xi_center + xi_halfdiff``, ``xi^{-i} = xi_center -
+    xi_halfdiff`` (float32):
     the half-difference keeps its own relative precision, which the small differences
     caused by eps would lose if each xi were rounded to float32.
     """
@@ -120,19 +121,21 @@ def ensemble_dataset(
     )
     xi = out["xi"]
     K = xi.shape[0]
-    center = 0.5 * (xi[:, 0::2] + xi[:, 1::2])
-    half = 0.5 * (xi[:, 0::2] - xi[:, 1::2])
-    dims4 = ("build", "state", "time", "node")
+    # node-major (node, build, state, time): a reader gathers each node's samples as one
+    # contiguous row (the placement jobs read every node's whole history)
+    center = np.moveaxis(0.5 * (xi[:, 0::2] + xi[:, 1::2]), -1, 0)
+    half = np.moveaxis(0.5 * (xi[:, 0::2] - xi[:, 1::2]), -1, 0)
+    dims4 = ("node", "build", "state", "time")
     ds = xr.Dataset(
         {
             "xi_center": (
                 dims4,
-                center.astype(np.float32),
+                np.ascontiguousarray(center, dtype=np.float32),
                 {"long_name": "projected stimulus, mean of the +/- simulations"},
             ),
             "xi_halfdiff": (
                 dims4,
-                half.astype(np.float32),
+                np.ascontiguousarray(half, dtype=np.float32),
                 {"long_name": "projected stimulus, half the +/- difference"},
             ),
             "W": (

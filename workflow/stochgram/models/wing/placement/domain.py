@@ -78,9 +78,10 @@ class PlacementProblem:
         shape = (ys.size, xs.size, ds.sizes["build"], 2, ds.sizes["time"])
         grids = []
         for name in ("xi_center", "xi_halfdiff"):
-            v = ds[name].transpose("build", "state", "time", "node").values
-            rows = v.reshape(-1, x.size).T  # (node, K 2 T), a view
-            grids.append(rows[node].astype(np.float32, copy=False).reshape(shape))  # one pass
+            # the files are node-major (no copy here); a row per node, gathered in one pass
+            rows = ds[name].transpose("node", "build", "state", "time").values
+            rows = rows.reshape(x.size, -1)
+            grids.append(rows[node].astype(np.float32, copy=False).reshape(shape))
         a = ds.attrs
         return cls(
             xs,
