@@ -69,7 +69,8 @@ wing:
     noise: independent      # independent (the paper's 2n-simulation method) | common (one noise path per build)
     noise_start: perturbation       # perturbation (noise from t0) | zero (from t = 0)
     builds: 40              # K [-]
-    chunks: 4               # jobs the K builds are split into [-]
+    chunks: 2               # jobs the K builds are split into; the test ensemble uses chunks of the same size [-]
+    # (20 builds per job: a job's start-up, about 2 s of imports and model set-up, was half the cost of a 10-build chunk)
   encoder:
     a: 0.005                # STA delay [s]
     b: 0.004                # STA width [s]

@@ -125,7 +125,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "uav_figure": 1,
         "wing_model": 1,
         "wing_nominal": 1,
-        "wing_chunk": 4 + 10 + 4 + 4,  # training, test, common-noise and per-step-Q builds
+        "wing_chunk": 2 + 5 + 2 + 2,  # training, test, common-noise and per-step-Q builds
         "wing_deterministic": 1,
         "wing_merge": 4,
         "wing_maps": 1,
@@ -510,7 +510,7 @@ def test_slurm_profile_plans_the_dag(tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm")  # requirements-slurm.txt
     root = copy_project(tmp_path)
     counts = planned(root, "--workflow-profile", "profiles/slurm")
-    assert counts["wing_chunk"] == 22 and counts["uav_gramians"] == 5
+    assert counts["wing_chunk"] == 11 and counts["uav_gramians"] == 5
 
 
 def test_every_rule_has_resources_in_the_slurm_profile():
