@@ -47,94 +47,94 @@ group-components:
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 3 s, 174 MB (largest of 1)
+  estimation_figures:  # measured 3 s, 173 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 13 s, 735 MB (largest of 1)
+  estimation_truth:  # measured 12 s, 729 MB (largest of 1)
     mem_mb: 1500
     runtime: 5
-  estimation_uav:  # measured 7 s, 87 MB (largest of 1)
+  estimation_uav:  # measured 8 s, 87 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 7 s, 901 MB (largest of 1)
+  estimation_wing:  # measured 7 s, 909 MB (largest of 1)
     mem_mb: 1900
     runtime: 5
-  noise_study_uav:  # measured 32 s, 251 MB (largest of 2)
-    mem_mb: 600
-    runtime: 5
-  noise_study_uav_summary:  # measured 4 s, 186 MB (largest of 1)
+  noise_study_uav:  # measured 32 s, 249 MB (largest of 2)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 14 s, 1403 MB (largest of 1)
-    mem_mb: 2900
+  noise_study_uav_summary:  # measured 3 s, 186 MB (largest of 1)
+    mem_mb: 500
     runtime: 5
-  placement_case:  # measured 12 s, 406 MB (largest of 40)
+  noise_study_wing:  # measured 17 s, 1397 MB (largest of 1)
+    mem_mb: 2800
+    runtime: 5
+  placement_case:  # measured 14 s, 407 MB (largest of 40)
     mem_mb: 900
     runtime: 5
-  placement_certificates:  # measured 0 s, 1 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 86 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 13 s, 898 MB (largest of 20)
-    mem_mb: 1800
+  placement_evaluate:  # measured 16 s, 922 MB (largest of 20)
+    mem_mb: 1900
     runtime: 5
-  placement_figures:  # measured 3 s, 196 MB (largest of 1)
+  placement_figures:  # measured 3 s, 193 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 3 s, 178 MB (largest of 1)
+  placement_gap_figure:  # measured 4 s, 179 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 5 s, 1067 MB (largest of 20)
+  placement_layouts:  # measured 6 s, 1077 MB (largest of 20)
     mem_mb: 2200
     runtime: 5
-  placement_summary:  # measured 1 s, 99 MB (largest of 1)
+  placement_summary:  # measured 1 s, 141 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_aggregate:  # measured 1 s, 99 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_deterministic:  # measured 3 s, 215 MB (largest of 1)
+  uav_deterministic:  # measured 2 s, 216 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 2 s, 175 MB (largest of 1)
+  uav_figure:  # measured 2 s, 172 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_gramians:  # measured 3 s, 237 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 8 s, 591 MB (largest of 11)
+  wing_chunk:  # measured 8 s, 594 MB (largest of 11)
     mem_mb: 1200
     runtime: 5
-  wing_deterministic:  # measured 2 s, 191 MB (largest of 1)
+  wing_deterministic:  # measured 3 s, 187 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_figures:  # measured 5 s, 383 MB (largest of 1)
+  wing_figures:  # measured 6 s, 381 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 109 s, 500 MB (largest of 1)
-    mem_mb: 1000
-    runtime: 6
-  wing_maps:  # measured 1 s, 102 MB (largest of 1)
+  wing_full_order:  # measured 127 s, 510 MB (largest of 1)
+    mem_mb: 1100
+    runtime: 7
+  wing_maps:  # measured 1 s, 114 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_merge:  # measured 1 s, 459 MB (largest of 4)
-    mem_mb: 1000
+  wing_merge:  # measured 2 s, 582 MB (largest of 4)
+    mem_mb: 1200
     runtime: 5
-  wing_mesh_convergence:  # measured 3 s, 220 MB (largest of 1)
+  wing_mesh_convergence:  # measured 5 s, 220 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_mesh_variant:  # measured 111 s, 1044 MB (largest of 5)
-    mem_mb: 2100
-    runtime: 6
-  wing_model:  # measured 22 s, 367 MB (largest of 1)
+  wing_mesh_variant:  # measured 130 s, 1075 MB (largest of 5)
+    mem_mb: 2200
+    runtime: 7
+  wing_model:  # measured 21 s, 360 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_model_figures:  # measured 4 s, 251 MB (largest of 1)
-    mem_mb: 600
+  wing_model_figures:  # measured 4 s, 245 MB (largest of 1)
+    mem_mb: 500
     runtime: 5
   wing_nominal:  # measured 4 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 18 s, 575 MB (largest of 1)
-    mem_mb: 1200
+  wing_verification:  # measured 21 s, 517 MB (largest of 1)
+    mem_mb: 1100
     runtime: 5
 # END set-resources
