@@ -382,7 +382,7 @@ properties:
           chunks:
             type: integer
             minimum: 1
-            default: 4
+            default: 2
         default: {}
       encoder:
         type: object
