@@ -75,10 +75,6 @@ def main() -> None:
         print(f"{str(path):32s} {ds.sizes['build']:6d} {t_b:14.3f} {t_n:13.3f} {t_b / t_n:7.1f}")
     # merge: chunks of 20 builds of the last ensemble, in order and reversed
     parts = [node.isel(build=slice(s, s + 20)) for s in range(0, node.sizes["build"], 20)]
-    parts = [
-        p.assign_coords(build=np.arange(s, s + p.sizes["build"]))
-        for s, p in zip(range(0, node.sizes["build"], 20), parts, strict=True)
-    ]
     t_in = best(lambda: merge_ensembles(parts), a.repeat)
     t_out = best(lambda: merge_ensembles(parts[::-1]), a.repeat)
     print(f"merge of {len(parts)} chunks: in order {t_in:.3f} s, out of order {t_out:.3f} s")
