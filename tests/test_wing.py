@@ -254,9 +254,8 @@ def test_ensemble_chunks_compose_and_float32_storage_keeps_the_gramians(small):
     in_order = merge_ensembles(parts)  # already sorted: no reordering copy, same dataset
     for v in merged.data_vars:
         np.testing.assert_array_equal(in_order[v].values, merged[v].values)
-    np.testing.assert_allclose(
-        merged["xi_halfdiff"].values, whole["xi_halfdiff"].values, rtol=1e-6, atol=0
-    )
+    for v in ("xi_center", "xi_halfdiff"):  # the builds do not depend on the chunking
+        np.testing.assert_array_equal(merged[v].values, whole[v].values)
     W = whole["W"].values
     assert W.shape == (4, model.x.size, 2, 2)
     np.testing.assert_allclose(W, W.transpose(0, 1, 3, 2))
