@@ -4,6 +4,7 @@ known optima, and the objective on a real (small) wing ensemble."""
 import numpy as np
 import pytest
 
+from stochgram.encoder import p_fire
 from stochgram.geometry import min_distance
 from stochgram.models.wing.placement.baselines import (
     greedy,
@@ -12,7 +13,7 @@ from stochgram.models.wing.placement.baselines import (
     qr_ranking,
     random_layouts,
 )
-from stochgram.models.wing.placement.domain import PlacementProblem
+from stochgram.models.wing.placement.domain import PlacementProblem, sigmoid_difference
 from stochgram.models.wing.placement.sweep import add_baseline, check_feasible, run_case
 from stochgram.placement.pso import pso
 from stochgram.placement.refine import refine
@@ -256,3 +257,31 @@ def test_node_differences_equal_the_interpolated_ones_at_the_nodes(rng):
     center = rng.standard_normal(q.half.shape).astype(np.float32)
     p = PlacementProblem(q.xs, q.ys, center, half, c=10.0, d=0.5, eps=0.01, dt=0.01)
     np.testing.assert_array_equal(p.node_differences(), p.differences(p.nodes()))
+
+
+def test_sigmoid_difference_is_the_difference_of_the_firing_probabilities(rng):
+    c, d = 10.0, 0.5
+    center = rng.uniform(-2.0, 3.0, 4000)
+    half = rng.uniform(-0.3, 0.3, 4000)
+    D = sigmoid_difference(center, half, c, d)
+    # the closed form without its cancellation-free rewriting: 1e-12, round-off of a few
+    # operations in float64 on values of order 1
+    exact = np.sinh(c * half) / (np.cosh(c * (center - d)) + np.cosh(c * half))
+    np.testing.assert_allclose(D, exact, rtol=1e-12, atol=0)
+    # the plain difference of P_fire loses digits to cancellation where |h| is small:
+    # absolute 1e-14 (a few ulp of probabilities <= 1)
+    plain = p_fire(center + half, c, d) - p_fire(center - half, c, d)
+    np.testing.assert_allclose(D, plain, rtol=0, atol=1e-14)
+    # float32, as in the objective: relative 1e-5 (float32 round-off of about 10 operations;
+    # measured at most 1.6e-6 on the wing ensemble by scripts/bench/sigmoid.py)
+    D32 = sigmoid_difference(center.astype(np.float32), half.astype(np.float32), c, d)
+    assert D32.dtype == np.float32
+    ref = sigmoid_difference(
+        center.astype(np.float32).astype(float), half.astype(np.float32).astype(float), c, d
+    )
+    np.testing.assert_allclose(D32, ref, rtol=1e-5, atol=0)
+    # odd in h exactly, zero at h = 0, and finite (tending to 0) far from d
+    np.testing.assert_array_equal(sigmoid_difference(center, -half, c, d), -D)
+    assert np.all(sigmoid_difference(center, 0.0 * half, c, d) == 0.0)
+    far = sigmoid_difference(np.array([-1e3, 1e3], dtype=np.float32), np.float32(0.1), c, d)
+    assert np.all(np.isfinite(far)) and np.all(far == 0.0)

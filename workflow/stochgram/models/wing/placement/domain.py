@@ -30,10 +30,20 @@ def sigmoid_difference(center, half, c, d):
     """``P(c (z + h)) - P(c (z - h)) = sinh(c h) / (cosh(c z) + cosh(c h))``, ``z = center - d``.
 
     The difference of the two firing probabilities of the +/- simulations without the
-    cancellation of subtracting them; computed in the dtype of ``center`` and ``half``.
+    cancellation of subtracting them; computed in the dtype of ``center`` and ``half``, as
+    ``tanh(a) / (1 + cosh(b) / cosh(a))`` (a = c h, b = c z) with
+    ``cosh(b) / cosh(a) = exp(|b| - |a|) (1 + exp(-2|b|)) / (1 + exp(-2|a|))``: every term
+    is positive (no cancellation), and where exp(|b| - |a|) overflows the ratio is inf and
+    the difference its limit 0. Why not sinh and cosh themselves: NumPy vectorises tanh and
+    exp at every x86-64 SIMD level, but sinh and cosh only with AVX-512; without it they cost
+    4 times as much (``python scripts/bench/sigmoid.py``).
     """
-    ch = c * half
-    return np.sinh(ch) / (np.cosh(c * (center - d)) + np.cosh(ch))
+    a = c * half
+    A, B = np.abs(a), np.abs(c * (center - d))
+    one = np.ones((), dtype=A.dtype)
+    with np.errstate(over="ignore"):
+        ratio = np.exp(B - A) * (one + np.exp(-2 * B)) / (one + np.exp(-2 * A))
+    return np.tanh(a) / (one + ratio)
 
 
 @dataclass
