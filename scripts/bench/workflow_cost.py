@@ -5,6 +5,14 @@ wall seconds ``s``, ``cpu_time`` in CPU-seconds, ``max_rss`` in MB) and prints, 
 the number of jobs, the summed wall and CPU seconds, the largest job and the peak memory,
 with the totals; ``--json`` also writes them.
 
+``cpu_time`` undercounts long jobs. Snakemake samples a job's CPU time every 0.5 s for its
+first 15 s and then every 30 s, and records the last sample, so a job that runs longer
+than 15 s loses the CPU time since its last sample (up to 30 s). ``cpu_s`` is therefore a
+lower bound; ``wall_s`` is exact and, for these single-threaded jobs on a core each, an
+upper bound. ``long_jobs`` counts the jobs of a rule that ran past the 15 s. The exact CPU
+time of a whole run is the user + system time of ``/usr/bin/time snakemake`` (Snakemake's
+own process included).
+
 Run:  python scripts/bench/workflow_cost.py [results/benchmarks] [--json out.json]
 """
 
@@ -16,9 +24,13 @@ from pathlib import Path
 
 import pandas as pd
 
+#: Snakemake samples a benchmarked job every 0.5 s for 30 samples, then every 30 s.
+DENSE_SAMPLING_S = 15.0
+
 
 def rule_costs(folder: Path) -> pd.DataFrame:
-    """Per-rule ``jobs, wall_s, cpu_s, largest_cpu_s, max_rss_mb`` of a benchmarks folder."""
+    """Per-rule ``jobs, wall_s, cpu_s, largest_cpu_s, long_jobs, max_rss_mb`` of a benchmarks
+    folder (``long_jobs``: wall time above :data:`DENSE_SAMPLING_S`, whose ``cpu_s`` is low)."""
     rows = []
     for f in sorted(folder.glob("*/*.tsv")):
         b = pd.read_csv(f, sep="\t")
@@ -41,6 +53,7 @@ def rule_costs(folder: Path) -> pd.DataFrame:
             "wall_s": g["wall_s"].sum(),
             "cpu_s": g["cpu_s"].sum(),
             "largest_cpu_s": g["cpu_s"].max(),
+            "long_jobs": g["wall_s"].agg(lambda w: int((w > DENSE_SAMPLING_S).sum())),
             "max_rss_mb": g["max_rss_mb"].max(),
         }
     )
@@ -55,10 +68,11 @@ def main() -> None:
     table = rule_costs(args.folder)
     with pd.option_context("display.width", 120, "display.max_rows", 100):
         print(table.round(1).to_string())
-    total = table[["jobs", "wall_s", "cpu_s"]].sum()
+    total = table[["jobs", "wall_s", "cpu_s", "long_jobs"]].sum()
     print(
-        f"\ntotal: {int(total.jobs)} jobs, {total.cpu_s:.0f} CPU-s, {total.wall_s:.0f} wall-s "
-        "summed over jobs"
+        f"\ntotal: {int(total.jobs)} jobs, {total.cpu_s:.0f} CPU-s (sampled: a lower bound), "
+        f"{total.wall_s:.0f} wall-s summed over jobs; {int(total.long_jobs)} jobs ran longer "
+        f"than {DENSE_SAMPLING_S:g} s, where the sampled CPU time misses up to 30 s each"
     )
     if args.json:
         args.json.write_text(
