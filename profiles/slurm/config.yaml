@@ -47,94 +47,94 @@ group-components:
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 3 s, 173 MB (largest of 1)
+  estimation_figures:  # measured 8 s, 173 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 12 s, 729 MB (largest of 1)
-    mem_mb: 1500
-    runtime: 5
-  estimation_uav:  # measured 8 s, 87 MB (largest of 1)
+  estimation_truth:  # measured 21 s, 232 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 7 s, 909 MB (largest of 1)
+  estimation_uav:  # measured 18 s, 87 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  estimation_wing:  # measured 9 s, 901 MB (largest of 1)
     mem_mb: 1900
     runtime: 5
-  noise_study_uav:  # measured 32 s, 249 MB (largest of 2)
+  noise_study_uav:  # measured 74 s, 248 MB (largest of 2)
     mem_mb: 500
     runtime: 5
-  noise_study_uav_summary:  # measured 3 s, 186 MB (largest of 1)
+  noise_study_uav_summary:  # measured 5 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 17 s, 1397 MB (largest of 1)
-    mem_mb: 2800
+  noise_study_wing:  # measured 26 s, 1697 MB (largest of 1)
+    mem_mb: 3400
     runtime: 5
-  placement_case:  # measured 14 s, 407 MB (largest of 40)
+  placement_case:  # measured 22 s, 405 MB (largest of 40)
     mem_mb: 900
     runtime: 5
   placement_certificates:  # measured 1 s, 86 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 16 s, 922 MB (largest of 20)
+  placement_evaluate:  # measured 19 s, 921 MB (largest of 20)
     mem_mb: 1900
     runtime: 5
-  placement_figures:  # measured 3 s, 193 MB (largest of 1)
+  placement_figures:  # measured 6 s, 195 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 4 s, 179 MB (largest of 1)
+  placement_gap_figure:  # measured 5 s, 179 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 6 s, 1077 MB (largest of 20)
-    mem_mb: 2200
+  placement_layouts:  # measured 9 s, 1326 MB (largest of 20)
+    mem_mb: 2700
     runtime: 5
-  placement_summary:  # measured 1 s, 141 MB (largest of 1)
+  placement_summary:  # measured 2 s, 141 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 99 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 101 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_deterministic:  # measured 2 s, 216 MB (largest of 1)
+  uav_deterministic:  # measured 3 s, 233 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 2 s, 172 MB (largest of 1)
+  uav_figure:  # measured 3 s, 174 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_gramians:  # measured 3 s, 237 MB (largest of 5)
+  uav_gramians:  # measured 5 s, 237 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 8 s, 594 MB (largest of 11)
+  wing_chunk:  # measured 11 s, 569 MB (largest of 11)
     mem_mb: 1200
     runtime: 5
-  wing_deterministic:  # measured 3 s, 187 MB (largest of 1)
+  wing_deterministic:  # measured 5 s, 191 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_figures:  # measured 6 s, 381 MB (largest of 1)
+  wing_figures:  # measured 8 s, 383 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 127 s, 510 MB (largest of 1)
+  wing_full_order:  # measured 170 s, 508 MB (largest of 1)
     mem_mb: 1100
-    runtime: 7
-  wing_maps:  # measured 1 s, 114 MB (largest of 1)
+    runtime: 9
+  wing_maps:  # measured 1 s, 100 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_merge:  # measured 2 s, 582 MB (largest of 4)
+  wing_merge:  # measured 2 s, 461 MB (largest of 4)
+    mem_mb: 1000
+    runtime: 5
+  wing_mesh_convergence:  # measured 6 s, 220 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_mesh_variant:  # measured 111 s, 1045 MB (largest of 5)
+    mem_mb: 2100
+    runtime: 6
+  wing_model:  # measured 23 s, 361 MB (largest of 1)
+    mem_mb: 800
+    runtime: 5
+  wing_model_figures:  # measured 7 s, 250 MB (largest of 1)
+    mem_mb: 600
+    runtime: 5
+  wing_nominal:  # measured 6 s, 186 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_verification:  # measured 15 s, 579 MB (largest of 1)
     mem_mb: 1200
-    runtime: 5
-  wing_mesh_convergence:  # measured 5 s, 220 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_mesh_variant:  # measured 130 s, 1075 MB (largest of 5)
-    mem_mb: 2200
-    runtime: 7
-  wing_model:  # measured 21 s, 360 MB (largest of 1)
-    mem_mb: 800
-    runtime: 5
-  wing_model_figures:  # measured 4 s, 245 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_nominal:  # measured 4 s, 186 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_verification:  # measured 21 s, 517 MB (largest of 1)
-    mem_mb: 1100
     runtime: 5
 # END set-resources

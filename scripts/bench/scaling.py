@@ -5,8 +5,10 @@ Measures on one core, from a finished run's results (``snakemake -j2`` first):
 - one wing chunk (the stochastic FE builds) against its builds;
 - the placement objective (one swarm of 40 layouts) against K (the first K training builds)
   and against r;
-and fits each as ``a K^b``. It then scales the run's own per-rule CPU-seconds
-(``results/benchmarks``, as ``workflow_cost.py`` sums them) to a 10x Monte Carlo: K = 400
+and fits each as ``a K^b``. It then scales the run's own per-rule job seconds (the wall
+time of its single-threaded jobs, ``results/benchmarks`` as ``workflow_cost.py`` sums them;
+exact, where Snakemake's sampled ``cpu_time`` undercounts jobs longer than 15 s) to a 10x
+Monte Carlo: K = 400
 wing builds (training ensemble) and 50 UAV noise levels. A stage is scaled by the measured
 exponent of the quantity it depends on (the placement cases and certificates by the
 objective's exponent in K, the wing chunks and merges linearly in their builds, the UAV levels
@@ -152,16 +154,16 @@ def main() -> None:
     for rule, row in costs.iterrows():
         dep = DEPENDS.get(rule)
         scaled[rule] = {
-            "cpu_s": float(row.cpu_s),
+            "job_s": float(row.wall_s),
             "depends_on": dep or "-",
-            "cpu_s_10x": float(row.cpu_s * (factor[dep] if dep else 1.0)),
+            "job_s_10x": float(row.wall_s * (factor[dep] if dep else 1.0)),
             "jobs": int(row.jobs),
         }
-    total, total10 = (sum(v[k] for v in scaled.values()) for k in ("cpu_s", "cpu_s_10x"))
-    res["ten_x"] = {"rules": scaled, "cpu_s": total, "cpu_s_10x": total10, "factors": factor}
-    print(f"\n{'rule':28s} {'grows with':>10s} {'CPU-s':>9s} {'10x MC':>9s}")
-    for rule, v in sorted(scaled.items(), key=lambda kv: -kv[1]["cpu_s_10x"]):
-        print(f"{rule:28s} {v['depends_on']:>10s} {v['cpu_s']:9.0f} {v['cpu_s_10x']:9.0f}")
+    total, total10 = (sum(v[k] for v in scaled.values()) for k in ("job_s", "job_s_10x"))
+    res["ten_x"] = {"rules": scaled, "job_s": total, "job_s_10x": total10, "factors": factor}
+    print(f"\n{'rule':28s} {'grows with':>10s} {'job s':>9s} {'10x MC':>9s}")
+    for rule, v in sorted(scaled.items(), key=lambda kv: -kv[1]["job_s_10x"]):
+        print(f"{rule:28s} {v['depends_on']:>10s} {v['job_s']:9.0f} {v['job_s_10x']:9.0f}")
     print(
         f"{'total':28s} {'':>10s} {total:9.0f} {total10:9.0f}  "
         f"(one 2-core machine: about {total10 / 2 / 60:.0f} min of ideal -j2 wall)"
