@@ -8,11 +8,10 @@ Measures on one core, from a finished run's results (``snakemake -j2`` first):
 and fits each as ``a K^b``. It then scales the run's own per-rule job seconds (the wall
 time of its single-threaded jobs, ``results/benchmarks`` as ``workflow_cost.py`` sums them;
 exact, where Snakemake's sampled ``cpu_time`` undercounts jobs longer than 15 s) to a 10x
-Monte Carlo: K = 400
-wing builds (training ensemble) and 50 UAV noise levels. A stage is scaled by the measured
-exponent of the quantity it depends on (the placement cases and certificates by the
-objective's exponent in K, the wing chunks and merges linearly in their builds, the UAV levels
-linearly in their number); the stages that do not depend on K stay.
+Monte Carlo: K = 400 wing builds (training ensemble) and 50 UAV noise levels. A stage is
+scaled by the measured exponent of the quantity it depends on (the placement cases and
+certificates by the objective's exponent in K, the wing chunks and merges linearly in their
+builds, the UAV levels linearly in their number); the stages that do not depend on K stay.
 
 Run:  python scripts/bench/scaling.py [results] [--json out.json]
 """

@@ -23,30 +23,38 @@ import scipy.sparse as sp
 import yaml
 from skfem import Basis, BilinearForm, ElementQuadBFS, MeshQuad, asm
 
-from stochgram.geometry import mirror_nodes
-from stochgram.models.wing.fe import build_plate, chord_coordinates, mirror_dofs, span_coordinates
+from stochgram.models.wing.fe import (
+    Plate,
+    build_plate,
+    chord_coordinates,
+    mirror_dofs,
+    span_coordinates,
+)
 from stochgram.models.wing.setup import setup_from_config
 
 
-def reflection(basis: Basis) -> sp.csr_matrix:
-    """R on all DOFs of a BFS basis (nodes to their mirror images, y-derivatives negated)."""
-    nd, mir = basis.nodal_dofs, mirror_nodes(basis.mesh.p[0], basis.mesh.p[1])
-    perm, sign = np.empty(basis.N, dtype=int), np.empty(basis.N)
-    for row, sg in zip(range(4), (1.0, 1.0, -1.0, -1.0), strict=True):
-        perm[nd[row]], sign[nd[row]] = nd[row, mir], sg
-    return sp.csr_matrix((sign, (np.arange(basis.N), perm)), shape=(basis.N, basis.N))
+def reflection(plate: Plate) -> sp.csr_matrix:
+    """R on the plate's free DOFs as a sparse matrix (:func:`.fe.mirror_dofs`)."""
+    perm, sign = mirror_dofs(plate)
+    return sp.csr_matrix((sign, (np.arange(perm.size), perm)), shape=(perm.size, perm.size))
+
+
+def asymmetry(A, R) -> float:
+    """``||R A R^T - A|| / ||A||`` (Frobenius)."""
+    return sp.linalg.norm(R @ A @ R.T - A) / sp.linalg.norm(A)
 
 
 def shifted_mass_asymmetry(p) -> float:
-    """``||R M R^T - M|| / ||M||`` of the unit-density mass on the mesh moved by L/2 in x."""
+    """:func:`asymmetry` of the unit-density mass (all DOFs) on the mesh moved by L/2 in x."""
     xs = span_coordinates(p.span, p.elements_span, p.root_refinement, p.root_zone)
     mesh = MeshQuad.init_tensor(
         xs + p.span / 2, chord_coordinates(p.chord, p.elements_chord, p.edge_zone)
     )
     basis = Basis(mesh, ElementQuadBFS(), intorder=p.intorder)
     M = asm(BilinearForm(lambda u, v, w: u * v), basis).tocsr()
-    R = reflection(basis)
-    return sp.linalg.norm(R @ M @ R.T - M) / sp.linalg.norm(M)
+    # a plate of this mesh with every DOF free: mirror_dofs needs only its mesh and basis
+    shifted = Plate(p, mesh, basis, M, M, np.arange(basis.N))
+    return asymmetry(M, reflection(shifted))
 
 
 def main() -> None:
@@ -64,19 +72,15 @@ def main() -> None:
                 elements_chord=f * setup.plate.elements_chord,
             )
             fe = build_plate(p)
-            perm, sign = mirror_dofs(fe)
-            n = perm.size
-            R = sp.csr_matrix((sign, (np.arange(n), perm)), shape=(n, n))
-            rel = {}
-            for name, A in (("K", fe.restrict(fe.K)), ("M", fe.restrict(fe.M))):
-                D = R @ A @ R.T - A
-                rel[name] = sp.linalg.norm(D) / sp.linalg.norm(A)
-            D = abs(R @ fe.restrict(fe.M) @ R.T - fe.restrict(fe.M)).tocoo()
+            R = reflection(fe)
+            K, M = fe.restrict(fe.K), fe.restrict(fe.M)
+            D = abs(R @ M @ R.T - M).tocoo()
             nd = fe.basis.nodal_dofs
             node = np.empty(fe.basis.N, dtype=int)
             node[nd.ravel()] = np.tile(np.arange(nd.shape[1]), nd.shape[0])
             worst = D.row[np.argmax(D.data)]
             x_worst = fe.mesh.p[0, node[fe.free[worst]]]
+            rel = {"K": asymmetry(K, R), "M": sp.linalg.norm(D) / sp.linalg.norm(M)}
             print(
                 f"{mesh} x{f} ({p.elements_span} x {p.elements_chord} elements, "
                 f"{fe.free.size} free DOFs): ||RKR^T - K||/||K|| {rel['K']:.1e}, "
