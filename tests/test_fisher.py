@@ -1,5 +1,8 @@
 """The Kalman-whitened Fisher information against the dense linear-Gaussian formula."""
 
+import functools
+import math
+
 import numpy as np
 import pytest
 from conftest import random_stable_system
@@ -126,3 +129,84 @@ def test_heading_noise_makes_the_wind_observable_only_along_the_noisy_path():
     lam_com = np.linalg.eigvalsh(com)
     assert lam_det[0] < 1e-8 * lam_det[-1]
     assert np.all(lam_com[:, 0] > 1e-6 * lam_com[:, -1])
+
+
+
+@functools.cache
+def compiled_models():
+    """A linear system (A, C from a fixed seed) and a damped pendulum with an input, as
+    compiled models (stochgram.compiled); built once, so each kernel compiles once."""
+    import numba
+
+    from stochgram import compiled
+
+    A, C = random_stable_system(np.random.default_rng(11), n=3, p=2)
+
+    @numba.njit
+    def linear_f(x, u, t, dx):
+        dx[:] = A @ x
+
+    @numba.njit
+    def linear_h(x, y):
+        y[:] = C @ x
+
+    @numba.njit
+    def pendulum_f(x, u, t, dx):
+        dx[0] = x[1]
+        dx[1] = -math.sin(x[0]) - 0.1 * x[1] + u[0]
+
+    @numba.njit
+    def pendulum_h(x, y):
+        y[0] = x[0]
+        y[1] = x[0] * x[1]
+
+    linear = (A, C, compiled.dynamics(linear_f), compiled.output(linear_h, 2))
+    return linear, (compiled.dynamics(pendulum_f), compiled.output(pendulum_h, 2))
+
+
+@pytest.mark.parametrize("substeps", [1, 2])
+def test_compiled_filter_equals_the_dense_fisher_information(substeps):
+    """The compiled Kalman filter (stochgram.compiled_kalman) on a compiled linear model: the
+    same closed form and tolerance as the NumPy filter."""
+    (A, C, f, h), _ = compiled_models()
+    G = np.array([[1.0, 0.0], [0.0, 1.0], [0.5, -0.3]])
+    Q = np.array([[0.3, 0.05], [0.05, 0.2]])
+    R = np.diag([0.02, 0.05])
+    t = np.linspace(0.0, 1.5, 31)
+    kw = dict(states=[0, 2], G=G, Q=Q, R=R, substeps=substeps)
+    Fk = fisher_information(f, h, np.array([0.3, -0.1, 0.2]), t, 1e-3, **kw).values[0]
+    Fd = dense_fisher(A, C, G, Q, R, [0, 2], t, substeps)
+    np.testing.assert_allclose(Fk, Fd, rtol=1e-8, atol=1e-10 * np.abs(Fd).max())
+
+
+@pytest.mark.parametrize("sensitivity", ["deterministic", "common"])
+def test_compiled_filter_equals_the_numpy_filter_on_a_nonlinear_model(sensitivity):
+    """A damped pendulum with an input and 3 substeps, noise on the velocity (so the common
+    path changes the linearisation): the compiled filter takes the same noise and differs
+    only in the order of its floating-point operations (Cholesky instead of an inverse).
+    1e-10 of the largest entry allows round-off to grow over 300 samples."""
+    _, (f1, h1) = compiled_models()
+
+    def f(x, u, t):
+        return np.stack([x[..., 1], -np.sin(x[..., 0]) - 0.1 * x[..., 1] + u], axis=-1)
+
+    def h(x):
+        return np.stack([x[..., 0], x[..., 0] * x[..., 1]], axis=-1)
+
+    t = np.linspace(0.0, 3.0, 301)
+    kw = dict(
+        u=0.2 * np.sin(t),
+        G=[[0.0], [1.0]],
+        Q=[[0.05]],
+        R=np.diag([0.01, 0.02]),
+        substeps=3,
+        sensitivity=sensitivity,
+        builds=3,
+        seed=7,
+    )
+    plain = fisher_information(f, h, [0.4, 0.0], t, 1e-3, **kw).values
+    fast = fisher_information(f1, h1, [0.4, 0.0], t, 1e-3, **kw).values
+    assert fast.shape == plain.shape == (1 if sensitivity == "deterministic" else 3, 2, 2)
+    np.testing.assert_allclose(fast, plain, rtol=0, atol=1e-10 * np.abs(plain).max())
+    if sensitivity == "common":  # the builds' noise paths differ, and so do their F
+        assert np.abs(plain[0] - plain[1]).max() > 1e-6 * np.abs(plain).max()

@@ -29,9 +29,17 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
+from . import compiled, compiled_kalman
 from .gramian import output_differences
 from .perturbations import perturbations
-from .simulate import Dynamics, NoiseSource, _input_at, diffusion_factor, noise_streams
+from .simulate import (
+    Dynamics,
+    NoiseSource,
+    _input_at,
+    array_input,
+    diffusion_factor,
+    noise_streams,
+)
 
 __all__ = ["fisher_information"]
 
@@ -116,9 +124,8 @@ def fisher_information(
     F_info = np.zeros((K, m, m))
     Xhat = np.zeros((K, n, m))  # the filter's state estimates, fed with the columns of S
     P = np.zeros((K, n, n))  # x0 is the parameter: the noise response starts at zero
-    steps = _steps(jacobian_step * np.maximum(np.abs(plan.x0), 1.0))
-    eye = np.eye(n)
-    Rm = None
+    step = jacobian_step * np.maximum(np.abs(plan.x0), 1.0)
+    Rm = _measurement_covariance(R, np.asarray(h(x)).shape[-1])
     blocks = output_differences(
         f,
         h,
@@ -130,33 +137,13 @@ def fisher_information(
         substeps=substeps,
         noise="common",
     )
+    state = (x, Xhat, P, F_info)
+    if compiled.fused(f, h, "euler", u):
+        update = _compiled_update(f, h, t, u, substeps, noise, step, LLt, Rm)
+    else:
+        update = _numpy_update(f, h, t, u, substeps, noise, _steps(step), LLt, Rm)
     for ks, D in blocks:  # D (K, m, count, p): the sensitivities, 2 eps S
-        S = np.moveaxis(D, 1, -1) / (2.0 * plan.eps)  # (K, count, p, m)
-        for j, k in enumerate(ks):
-            Ck = _jacobian(h, x, steps)  # (K, p, n)
-            if Rm is None:
-                Rm = _measurement_covariance(R, Ck.shape[1])
-            Ct = np.swapaxes(Ck, 1, 2)
-            Sinv = np.linalg.inv(Ck @ P @ Ct + Rm)
-            psi = S[:, j] - Ck @ Xhat  # (K, p, m) innovations of the sensitivity
-            F_info += np.swapaxes(psi, 1, 2) @ Sinv @ psi
-            gain = P @ Ct @ Sinv
-            Xhat = Xhat + gain @ psi
-            P = P - gain @ Ck @ P
-            P = 0.5 * (P + np.swapaxes(P, 1, 2))
-            if k == t.size - 1:
-                break
-            step = (t[k + 1] - t[k]) / substeps
-            uk = None if callable(u) else _input_at(u, k, t[k])
-            for sub in range(substeps):
-                ts = t[k] + sub * step
-                us = u(ts) if callable(u) else uk
-                Fk = eye + step * _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, steps)
-                Xhat = Fk @ Xhat
-                P = Fk @ P @ np.swapaxes(Fk, 1, 2) + LLt * step
-                x = x + step * np.asarray(f(x, us, ts))
-                if noise is not None:
-                    x[:, noise.rows] += noise(step)[:, 0]
+        update(state, np.moveaxis(D, 1, -1) / (2.0 * plan.eps), ks)  # S (K, count, p, m)
     return xr.DataArray(
         0.5 * (F_info + np.swapaxes(F_info, 1, 2)),
         dims=("build", "row", "col"),
@@ -169,6 +156,79 @@ def fisher_information(
         },
         name="F",
     )
+
+
+def _numpy_update(f, h, t, u, substeps, noise, steps, LLt, Rm):
+    """The filter in NumPy, all builds at once: ``update(state, S, ks)`` filters the
+    sensitivities S (K, count, p, m) of samples ks and steps ``state = (x, Xhat, P, F)``
+    (updated in place) to the next block."""
+    eye = np.eye(LLt.shape[0])
+
+    def update(state, S, ks):
+        x, Xhat, P, F_info = state
+        for j, k in enumerate(ks):
+            Ck = _jacobian(h, x, steps)  # (K, p, n)
+            Ct = np.swapaxes(Ck, 1, 2)
+            Sinv = np.linalg.inv(Ck @ P @ Ct + Rm)
+            psi = S[:, j] - Ck @ Xhat  # (K, p, m) innovations of the sensitivity
+            F_info += np.swapaxes(psi, 1, 2) @ Sinv @ psi
+            gain = P @ Ct @ Sinv
+            Xhat += gain @ psi
+            P -= gain @ Ck @ P
+            P[:] = 0.5 * (P + np.swapaxes(P, 1, 2))
+            if k == t.size - 1:
+                break
+            dt = (t[k + 1] - t[k]) / substeps
+            uk = None if callable(u) else _input_at(u, k, t[k])
+            for sub in range(substeps):
+                ts = t[k] + sub * dt
+                us = u(ts) if callable(u) else uk
+                Fk = eye + dt * _jacobian(lambda X, us=us, ts=ts: f(X, us, ts), x, steps)
+                Xhat[:] = Fk @ Xhat
+                P[:] = Fk @ P @ np.swapaxes(Fk, 1, 2) + LLt * dt
+                x += dt * np.asarray(f(x, us, ts))
+                if noise is not None:
+                    x[:, noise.rows] += noise(dt)[:, 0]
+
+    return update
+
+
+def _compiled_update(f, h, t, u, substeps, noise, step, LLt, Rm):
+    """The same update for a compiled model: one jitted call per block
+    (:mod:`stochgram.compiled_kalman`); the linearisation path takes the block's noise at
+    once (:meth:`NoiseSource.take`, the same draws as step by step)."""
+    kern = compiled_kalman.kalman_kernel(f, h)
+    u = array_input(u, t)
+    U = np.zeros((t.size, 0)) if u is None else u.reshape(t.size, -1)
+    n = LLt.shape[0]
+    rows = np.zeros(0, dtype=np.int64) if noise is None else np.arange(n)[noise.rows]
+    empty = np.zeros((1, 0, 1, 0))
+
+    def update(state, S, ks):
+        x, Xhat, P, F_info = state
+        stepped = ks[ks < t.size - 1]  # the samples after which the state is stepped
+        dW = empty
+        if noise is not None and stepped.size:
+            hs = np.repeat((t[stepped + 1] - t[stepped]) / substeps, substeps)
+            dW = noise.take(hs)
+        kern(
+            x,
+            Xhat,
+            P,
+            F_info,
+            np.ascontiguousarray(S),
+            int(ks[0]),
+            t,
+            substeps,
+            U,
+            dW,
+            rows,
+            step,
+            LLt,
+            Rm,
+        )
+
+    return update
 
 
 def _measurement_covariance(R, p: int) -> np.ndarray:
