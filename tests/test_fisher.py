@@ -131,7 +131,6 @@ def test_heading_noise_makes_the_wind_observable_only_along_the_noisy_path():
     assert np.all(lam_com[:, 0] > 1e-6 * lam_com[:, -1])
 
 
-
 @functools.cache
 def compiled_models():
     """A linear system (A, C from a fixed seed) and a damped pendulum with an input, as
