@@ -95,6 +95,20 @@ def single_rate(steps: int, trajectories: int) -> float:
     return trajectories * steps / (time.perf_counter() - t0)
 
 
+def normal_draw_ns(block_values: int = 64 * 6 * 2, repeat: int = 20000) -> float:
+    """Nanoseconds per standard normal drawn as :class:`stochgram.simulate.NoiseSource`
+    draws them for one UAV build (a block of 64 steps x 6 trajectories x 2 components, one
+    call per stream), best of 3. Every compiled or plain path consumes these same draws."""
+    g, z = np.random.default_rng(1), np.empty(block_values)
+    best = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for _ in range(repeat):
+            g.standard_normal(out=z)
+        best = min(best, time.perf_counter() - t0)
+    return best / (repeat * block_values) * 1e9
+
+
 def peak_memory_mib(t1: float) -> float:
     """Peak RSS (MiB) of a fresh process computing one level's 100-build ensemble."""
     # VmHWM (peak resident set) is reset by exec, unlike ru_maxrss, which a child
@@ -116,6 +130,10 @@ def main() -> None:
     res["compiled_over_plain_ratio_batch600"] = (
         res["compiled_traj_steps_per_s_batch600"] / res["gramian_traj_steps_per_s_batch600"]
     )
+    ns = normal_draw_ns()
+    res["normal_draw_ns_per_value"] = ns
+    # 2 noise components per trajectory-step (x_E, y_N): the rate the draws alone allow
+    res["noise_draws_bound_traj_steps_per_s"] = 1e9 / (2 * ns)
     res["compiled_first_call_seconds"] = compile_seconds()
     res["compiled_equals_plain_bitwise"] = float(identical())
     res["simulate_traj_steps_per_s_batch600"] = simulate_rate(100, 15000, 600)

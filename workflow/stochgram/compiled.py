@@ -155,30 +155,37 @@ def _make_euler_block(numba, pair):
     @numba.njit(cache=False)
     def euler_block(x, t, k0, count, substeps, u, dW, rows, y):
         """Step every trajectory of x (K, J, n) through output samples k0 .. k0+count-1
-        (sample 0 is not stepped) and write their outputs into y (K, J, count, p)."""
+        (sample 0 is not stepped) and write their outputs into y (K, J, count, p).
+
+        A build's J trajectories advance together, step by step: their arithmetic is
+        independent, so the processor overlaps it (one trajectory alone is a chain of
+        dependent libm calls); each trajectory's operations are those of the plain path."""
         K, J, n = x.shape
-        dx = np.empty(n)
+        dx = np.empty((J, n))
         noisy = dW.shape[1] > 0
         common = dW.shape[2] == 1
         for b in range(K):
-            for j in range(J):
-                xj = x[b, j]
-                jn = 0 if common else j
-                s_all = 0
-                for c in range(count):
-                    k = k0 + c
-                    if k > 0:
-                        h = (t[k] - t[k - 1]) / substeps
-                        for s in range(substeps):
-                            ts = t[k - 1] + s * h
-                            f1(xj, u[k - 1], ts, dx)
+            xb = x[b]
+            s_all = 0
+            for c in range(count):
+                k = k0 + c
+                if k > 0:
+                    h = (t[k] - t[k - 1]) / substeps
+                    uk = u[k - 1]
+                    for s in range(substeps):
+                        ts = t[k - 1] + s * h
+                        for j in range(J):
+                            f1(xb[j], uk, ts, dx[j])
+                        for j in range(J):
+                            jn = 0 if common else j
                             for i in range(n):
-                                xj[i] += dx[i] * h
+                                xb[j, i] += dx[j, i] * h
                             if noisy:
                                 for a in range(rows.size):
-                                    xj[rows[a]] += dW[b, s_all, jn, a]
-                            s_all += 1
-                    h1(xj, y[b, j, c])
+                                    xb[j, rows[a]] += dW[b, s_all, jn, a]
+                        s_all += 1
+                for j in range(J):
+                    h1(xb[j], y[b, j, c])
 
     return euler_block
 
