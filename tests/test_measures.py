@@ -84,3 +84,27 @@ def test_cost_from_measures_is_kappa_alone_for_zero_weight_even_when_singular():
     direct = M.combined_cost(W, 0.3)
     via = M.cost_from_measures(M.condition_number(W), M.unobservability_index(W), 0.3)
     np.testing.assert_allclose(via, direct, rtol=1e-15)
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_measures_are_their_definitions_from_the_eigenvalues_bit_for_bit(rng, n):
+    """The measures skip NumPy's reductions over the short eigenvalue axis (max |lambda| from
+    the ends, a sum of two as one addition); the numbers are those of the reductions, exactly,
+    for definite, singular and negative definite matrices alike."""
+    A = rng.normal(size=(200, n, n)) * rng.lognormal(0, 6, size=(200, 1, 1))
+    W = A @ np.swapaxes(A, -1, -2)
+    W[:20] *= -1.0
+    lam = M.eigenvalues(W)
+    lmax = np.abs(lam).max(axis=-1)
+    singular = lam[..., 0] <= M.default_rtol(n) * lmax
+    safe = np.where(singular[..., None], 1.0, lam)
+    with np.errstate(divide="ignore"):
+        kappa = np.where(singular, np.inf, lam[..., -1] / np.where(singular, 1.0, lam[..., 0]))
+    np.testing.assert_array_equal(M.condition_number(W), kappa)
+    np.testing.assert_array_equal(
+        M.det_root(W), np.where(singular, 0.0, np.exp(np.log(safe).mean(axis=-1)))
+    )
+    np.testing.assert_array_equal(
+        M.log_det(W), np.where(singular, -np.inf, np.log(safe).sum(axis=-1))
+    )
+    assert singular[:20].all() and not singular[20:].all()

@@ -67,11 +67,19 @@ def eigenvalues(W) -> np.ndarray:
     return np.linalg.eigvalsh(0.5 * (W + np.swapaxes(W, -1, -2)))
 
 
+def _sum_last(x: np.ndarray) -> np.ndarray:
+    """``x.sum(axis=-1)``; for two entries ``x[..., 0] + x[..., 1]``, the same number
+    without the slow reduction over a short axis."""
+    return x[..., 0] + x[..., 1] if x.shape[-1] == 2 else x.sum(axis=-1)
+
+
 def _lam_min_max(W, rtol: float | None):
     lam = eigenvalues(W)
     n = lam.shape[-1]
     rtol = default_rtol(n) if rtol is None else rtol
-    lmax = np.abs(lam).max(axis=-1)
+    # max |lambda| of ascending eigenvalues is at one end (the same number as
+    # np.abs(lam).max(axis=-1), whose reduction over so short an axis is 25x slower)
+    lmax = np.maximum(np.abs(lam[..., 0]), np.abs(lam[..., -1]))
     lmin = lam[..., 0]
     singular = lmin <= rtol * lmax
     return lam, lmin, lam[..., -1], singular
@@ -97,7 +105,7 @@ def det_root(W, rtol: float | None = None) -> np.ndarray:
     """``det(W)^(1/n)``, the geometric mean of the eigenvalues (0 when singular)."""
     lam, _, _, singular = _lam_min_max(W, rtol)
     safe = np.where(singular[..., None], 1.0, lam)
-    return np.where(singular, 0.0, np.exp(np.log(safe).mean(axis=-1)))
+    return np.where(singular, 0.0, np.exp(_sum_last(np.log(safe)) / lam.shape[-1]))
 
 
 def inv_det_root(W, rtol: float | None = None) -> np.ndarray:
@@ -111,7 +119,7 @@ def log_det(W, rtol: float | None = None) -> np.ndarray:
     """``log det(W)`` (-inf when singular)."""
     lam, _, _, singular = _lam_min_max(W, rtol)
     safe = np.where(singular[..., None], 1.0, lam)
-    return np.where(singular, -np.inf, np.log(safe).sum(axis=-1))
+    return np.where(singular, -np.inf, _sum_last(np.log(safe)))
 
 
 def trace(W) -> np.ndarray:
