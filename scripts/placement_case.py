@@ -13,6 +13,7 @@ ens = read_netcdf(snakemake.input.ensemble, variables=["xi_center", "xi_halfdiff
 problem = PlacementProblem.from_ensemble(
     ens, w_nu=w, d_allowed=p["d_allowed"], penalty=p["penalty"]
 )
+Wn = problem.stored_node_gramians(read_netcdf(snakemake.input.nodes, ["W"])["W"])
 pso = p["pso"]
 out = run_case(
     problem,
@@ -31,6 +32,7 @@ out = run_case(
     seed_with_random=pso["seed_with_random"],
     refine_maxiter=p["refine"]["maxiter"],
     random_count=p["random_layouts"],
+    Wn=Wn,
 )
 write_json(out, snakemake.output[0])
 log.info("r=%d w_nu=%g: cost %.6g in %.1f s", r, w, out["cost"], out["runtime_s"])

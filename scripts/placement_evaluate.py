@@ -21,6 +21,10 @@ problems = {
         ("test", snakemake.input.ensemble_test),
     )
 }
+node_gramians = {
+    name: problems[name].stored_node_gramians(read_netcdf(path, ["W"])["W"])
+    for name, path in (("train", snakemake.input.nodes), ("test", snakemake.input.nodes_test))
+}
 cases = {}
 for src in snakemake.input.cases:
     case = json.loads(open(src).read())
@@ -38,7 +42,7 @@ for src in snakemake.input.cases:
 for dst in snakemake.output.cases:
     w = float(dst.rsplit("_w", 1)[1].removesuffix(".json"))
     write_json(cases[w], dst)
-table = certificates(problems, r, list(cases.values()))
+table = certificates(problems, r, list(cases.values()), node_gramians)
 with atomic_path(snakemake.output.certificates) as tmp:
     table.to_csv(tmp, index=False, float_format="%.10g")
 log.info("r=%d bounds: %s", r, table.groupby(["ensemble", "objective"])["bound"].first().to_dict())

@@ -285,3 +285,21 @@ def test_sigmoid_difference_is_the_difference_of_the_firing_probabilities(rng):
     assert np.all(sigmoid_difference(center, 0.0 * half, c, d) == 0.0)
     far = sigmoid_difference(np.array([-1e3, 1e3], dtype=np.float32), np.float32(0.1), c, d)
     assert np.all(np.isfinite(far)) and np.all(far == 0.0)
+
+
+def test_stored_node_gramians_are_the_computed_ones_and_must_match_the_ensemble(tmp_path):
+    """The workflow computes the node Gramians once (placement_node_gramians) and the cases
+    and the evaluation read them: the NetCDF round trip is exact, and Gramians of another
+    grid or another number of builds are refused."""
+    from dataclasses import replace
+
+    from stochgram.io import read_netcdf, write_netcdf
+
+    p = synthetic([(1, 3), (7, 1)])
+    write_netcdf(p.node_gramian_array(), tmp_path / "nodes.nc", compress=False)
+    W = read_netcdf(tmp_path / "nodes.nc", ["W"])["W"]
+    np.testing.assert_array_equal(p.stored_node_gramians(W), p.node_gramians())
+    with pytest.raises(ValueError, match="other nodes"):
+        replace(p, xs=p.xs + 0.5).stored_node_gramians(W)
+    with pytest.raises(ValueError, match="shape"):
+        replace(p, center=p.center[:, :, :1], half=p.half[:, :, :1]).stored_node_gramians(W)

@@ -135,6 +135,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_mesh_convergence": 1,
         "wing_figures": 1,
         "wing_model_figures": 1,
+        "placement_node_gramians": 2,  # training and test ensembles
         "placement_case": 40,
         "placement_layouts": 20,
         "placement_evaluate": 20,
@@ -234,6 +235,7 @@ WING_AFTER_ENCODER = {
     "wing_full_order": 1,
     "noise_study_wing": 1,
     "estimation_truth": 1,
+    "placement_node_gramians": 2,
     **PLACEMENT_ALL,
 }
 UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}
@@ -316,6 +318,7 @@ def edited_config(root: Path, edit) -> str:
                 "all": 1,
                 "wing_chunk": 2,
                 "wing_merge": 1,
+                "placement_node_gramians": 1,
                 "placement_evaluate": 2,
                 "placement_summary": 1,
                 "placement_figures": 1,

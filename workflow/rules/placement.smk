@@ -13,9 +13,28 @@ PLACEMENT_JOB = canonical(
 )
 
 
+rule placement_node_gramians:
+    """The Gramians of a sensor at every node of one ensemble (the discrete form's
+    candidates), computed once for the cases and the evaluation."""
+    input:
+        ensemble="results/wing/{ensemble}.nc",
+        lib=lib("placement_node_gramians.py"),
+    output:
+        "results/placement/nodes/{ensemble}.nc",
+    log:
+        "results/logs/placement/nodes_{ensemble}.log",
+    benchmark:
+        "results/benchmarks/placement_node_gramians/{ensemble}.tsv"
+    wildcard_constraints:
+        ensemble="ensemble|ensemble_test",
+    script:
+        "../../scripts/placement_node_gramians.py"
+
+
 rule placement_case:
     input:
         ensemble="results/wing/ensemble.nc",
+        nodes="results/placement/nodes/ensemble.nc",
         lib=lib("placement_case.py"),
     output:
         "results/placement/train/r{r}_w{w}.json",
@@ -86,6 +105,8 @@ rule placement_evaluate:
         cases=lambda wc: placement_cases(r=[int(wc.r)], stage="layouts"),
         ensemble="results/wing/ensemble.nc",
         ensemble_test="results/wing/ensemble_test.nc",
+        nodes="results/placement/nodes/ensemble.nc",
+        nodes_test="results/placement/nodes/ensemble_test.nc",
         lib=lib("placement_evaluate.py"),
     output:
         cases=expand(

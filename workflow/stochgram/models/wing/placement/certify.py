@@ -34,7 +34,12 @@ def _bound(Wn: np.ndarray, r: int, objective: str):
     return rel["bound"], rel["gamma"]
 
 
-def certificates(problems: dict[str, PlacementProblem], r: int, cases: list[dict]) -> pd.DataFrame:
+def certificates(
+    problems: dict[str, PlacementProblem],
+    r: int,
+    cases: list[dict],
+    node_gramians: dict[str, np.ndarray] | None = None,
+) -> pd.DataFrame:
     """Bounds and gaps for r sensors on each ensemble.
 
     Parameters
@@ -48,6 +53,8 @@ def certificates(problems: dict[str, PlacementProblem], r: int, cases: list[dict
     cases : list of dict
         The sweep's case files for this r (one per w_nu); every design in them is scored
         on each objective.
+    node_gramians : dict, optional
+        The node Gramians (p, K, 2, 2) of each ensemble, if already computed.
 
     Returns
     -------
@@ -68,7 +75,7 @@ def certificates(problems: dict[str, PlacementProblem], r: int, cases: list[dict
                 designs[f"{name}_w{w}"] = pos
     rows = []
     for ensemble, problem in problems.items():
-        cand = problem.candidates()
+        cand = problem.candidates((node_gramians or {}).get(ensemble))
         nodes = cand.coords
         for obj in OBJECTIVES:
             bound, extra = _bound(cand.gramians, r, obj)

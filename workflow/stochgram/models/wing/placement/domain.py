@@ -228,3 +228,27 @@ class PlacementProblem:
     def node_gramians(self) -> np.ndarray:
         """Gramians (p, K, 2, 2) of sensors at the nodes (the discrete form's candidates)."""
         return self.point_gramians(self.nodes())
+
+    def node_gramian_array(self) -> xr.DataArray:
+        """:meth:`node_gramians` with the nodes' coordinates, to be stored and read back
+        with :meth:`stored_node_gramians` (dims node, build, row, col)."""
+        xy = self.nodes()
+        return xr.DataArray(
+            self.node_gramians(),
+            dims=("node", "build", "row", "col"),
+            coords={"x": ("node", xy[:, 0]), "y": ("node", xy[:, 1])},
+            attrs={"long_name": "Gramian of a sensor at each node", "units": "s"},
+            name="W",
+        )
+
+    def stored_node_gramians(self, W: xr.DataArray) -> np.ndarray:
+        """The node Gramians (p, K, 2, 2) from :meth:`node_gramian_array` of this problem's
+        ensemble, checked against its nodes and builds (raises ValueError otherwise)."""
+        xy = self.nodes()
+        shape = (xy.shape[0], self.builds, 2, 2)
+        if W.shape != shape:
+            raise ValueError(f"stored node Gramians have shape {W.shape}, this ensemble {shape}")
+        stored = np.column_stack([W["x"].values, W["y"].values])
+        if not np.allclose(stored, xy, rtol=0, atol=1e-12):  # m; the same grid, not a near one
+            raise ValueError("stored node Gramians belong to other nodes than this ensemble's")
+        return np.asarray(W.values, dtype=float)

@@ -56,6 +56,7 @@ def run_case(
     seed_with_random: bool,
     refine_maxiter: int,
     random_count: int,
+    Wn: np.ndarray | None = None,
 ) -> dict:
     """Optimise one case; return a JSON-ready dict (positions in m).
 
@@ -64,10 +65,12 @@ def run_case(
     swarm holds the grid layout and the best random layout (``seed_with_grid``,
     ``seed_with_random``): a swarm seeded with the grid layout alone converges to it and can
     miss a better region between the nodes that random draws find (r = 1, w_nu = 0).
+    ``Wn`` are the node Gramians (p, K, 2, 2) if already computed
+    (:meth:`PlacementProblem.node_gramians`).
     """
     check_feasible(problem, r)
     start = time.perf_counter()
-    Wn = problem.node_gramians()
+    Wn = problem.node_gramians() if Wn is None else Wn
     base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
     rngs = [np.random.default_rng(s) for s in seed.spawn(runs)]  # PSO run k: child k
     base["random"] = random_layouts(problem, r, random_count, np.random.default_rng(random_seed))
