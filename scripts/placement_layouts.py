@@ -15,7 +15,8 @@ train = PlacementProblem.from_ensemble(
     read_netcdf(snakemake.input.ensemble, ["xi_center", "xi_halfdiff"]),
     d_allowed=snakemake.params.d_allowed,
 )
-nodes = qr_ranking(train, r, snakemake.params.qr_modes)["nodes"]
+basis = read_netcdf(snakemake.input.basis, ["basis"])["basis"].values
+nodes = qr_ranking(train, r, snakemake.params.qr_modes, basis)["nodes"]
 cases = {}
 for src in snakemake.input.cases:
     case = json.loads(open(src).read())

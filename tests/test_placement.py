@@ -10,6 +10,8 @@ from stochgram.models.wing.placement.baselines import (
     greedy,
     grid,
     node_layout,
+    qr_basis,
+    qr_modes,
     qr_ranking,
     random_layouts,
 )
@@ -193,6 +195,13 @@ def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():
     nodes = qr_ranking(p, 2, modes=2)["nodes"]
     found = sorted(tuple(int(v) for v in xy) for xy in p.nodes()[nodes])
     assert found == sorted(good)
+    # the workflow's shared basis (placement_qr_basis) gives the same nodes; a basis with
+    # another number of modes is not used
+    basis = qr_basis(p, qr_modes(p, 2, 2))
+    assert basis.shape == (p.nodes().shape[0], 2)
+    assert qr_ranking(p, 2, modes=2, basis=basis)["nodes"] == nodes
+    assert qr_ranking(p, 2, modes=2, basis=np.zeros((basis.shape[0], 3)))["nodes"] == nodes
+    assert qr_modes(p, 30, 2) == 30 and qr_modes(p, 90, 2) == p.nodes().shape[0]
     case = {"r": 2, "baselines": {}}
     for w in (0.0, 0.1):
         q = p.with_weight(w)

@@ -137,6 +137,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_model_figures": 1,
         "placement_node_gramians": 2,  # training and test ensembles
         "placement_case": 40,
+        "placement_qr_basis": 1,
         "placement_layouts": 20,
         "placement_evaluate": 20,
         "placement_summary": 1,
@@ -236,6 +237,7 @@ WING_AFTER_ENCODER = {
     "noise_study_wing": 1,
     "estimation_truth": 1,
     "placement_node_gramians": 2,
+    "placement_qr_basis": 1,
     **PLACEMENT_ALL,
 }
 UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}

@@ -72,12 +72,31 @@ rule placement_summary:
         "../../scripts/placement_summary.py"
 
 
+rule placement_qr_basis:
+    """PySensors' SVD basis of the training ensemble's perturbation signals, computed once
+    for the GQR layouts of every r."""
+    input:
+        ensemble="results/wing/ensemble.nc",
+        lib=lib("placement_qr_basis.py"),
+    output:
+        "results/placement/qr_basis.nc",
+    log:
+        "results/logs/placement/qr_basis.log",
+    benchmark:
+        "results/benchmarks/placement_qr_basis/qr_basis.tsv"
+    params:
+        qr_modes=config["placement"]["baselines"]["qr_modes"],
+    script:
+        "../../scripts/placement_qr_basis.py"
+
+
 rule placement_layouts:
     """Complete the r-sensor cases with PySensors' GQR layout, which does not depend on w_nu
     (computed once per r, on the training builds)."""
     input:
         cases=lambda wc: placement_cases(r=[int(wc.r)], stage="train"),
         ensemble="results/wing/ensemble.nc",
+        basis="results/placement/qr_basis.nc",
         lib=lib("placement_layouts.py"),
     output:
         expand(

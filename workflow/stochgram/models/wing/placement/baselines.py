@@ -19,7 +19,7 @@ from ....placement.select import greedy as greedy_candidates
 from ....placement.select import swap_search
 from .domain import PlacementProblem
 
-__all__ = ["greedy", "grid", "node_layout", "qr_ranking", "random_layouts"]
+__all__ = ["greedy", "grid", "node_layout", "qr_basis", "qr_modes", "qr_ranking", "random_layouts"]
 
 
 def random_layouts(
@@ -71,26 +71,48 @@ def grid(
     return node_layout(problem, chosen, Wn)
 
 
-def qr_ranking(problem: PlacementProblem, r: int, modes: int = 20) -> dict:
+def qr_modes(problem: PlacementProblem, r: int, modes: int = 20) -> int:
+    """Modes of the SVD basis that :func:`qr_ranking` uses for r sensors: ``max(modes, r)``,
+    at most the snapshot matrix's rank bound (samples x nodes)."""
+    samples = int(np.prod(problem.center.shape[2:]))
+    return min(max(modes, r), samples, problem.nodes().shape[0])
+
+
+def qr_basis(problem: PlacementProblem, n_modes: int) -> np.ndarray:
+    """PySensors' SVD basis (nodes x n_modes) of the snapshot matrix of the perturbation
+    signals: the output differences of every node (samples x nodes), in float64."""
+    import pysensors as ps
+
+    D = problem.node_differences()  # (p, K, 2, T)
+    X = D.reshape(D.shape[0], -1).T  # samples x nodes
+    basis = ps.basis.SVD(n_basis_modes=n_modes, random_state=0)
+    basis.fit(X)
+    return basis.matrix_representation()
+
+
+def qr_ranking(
+    problem: PlacementProblem, r: int, modes: int = 20, basis: np.ndarray | None = None
+) -> dict:
     """PySensors' general QR (GQR) with its distance constraint on the perturbation signals.
 
     The snapshot matrix holds the output differences of every node (samples x nodes); its
-    SVD basis has ``max(modes, r)`` modes, so that all r pivots are chosen by the QR. The
-    constraint zeroes the column norms of nodes closer than ``d_allowed`` to a chosen one;
-    its radius is ``d_allowed (1 - SPACING_RTOL)`` so that it applies the library's spacing
-    rule (PySensors tests ``distance < radius``). The design is checked against the rule.
+    SVD basis (:func:`qr_basis`) has :func:`qr_modes` modes, so that all r pivots are chosen
+    by the QR; ``basis`` is that basis if already computed (one with another number of modes
+    is not used). The constraint zeroes the column norms of nodes closer than ``d_allowed``
+    to a chosen one; its radius is ``d_allowed (1 - SPACING_RTOL)`` so that it applies the
+    library's spacing rule (PySensors tests ``distance < radius``). The design is checked
+    against the rule.
     """
     import pandas as pd
     import pysensors as ps
 
     nodes = problem.nodes()
-    D = problem.node_differences()  # (p, K, 2, T)
-    X = D.reshape(D.shape[0], -1).T  # samples x nodes
-    basis = ps.basis.SVD(n_basis_modes=min(max(modes, r), *X.shape), random_state=0)
-    basis.fit(X)
+    n_modes = qr_modes(problem, r, modes)
+    if basis is None or basis.shape != (nodes.shape[0], n_modes):
+        basis = qr_basis(problem, n_modes)
     info = pd.DataFrame({"x": nodes[:, 0], "y": nodes[:, 1]})
     gqr = ps.optimizers.GQR().fit(
-        basis.matrix_representation(),
+        basis,
         idx_constrained=[],
         n_const_sensors=0,
         all_sensors=np.arange(nodes.shape[0]),
