@@ -44,7 +44,9 @@ DEPENDS = {
     "wing_maps": "K",
     "placement_case": "objective",
     "placement_evaluate": "objective",
-    "placement_layouts": "K",  # the GQR snapshot matrix holds every build
+    "placement_layouts": "K",  # the GQR layout's cost on every build
+    "placement_qr_basis": "K",  # the GQR snapshot matrix holds every build
+    "placement_node_gramians": "K",
     "uav_gramians": "levels",
     "noise_study_uav": "levels",
 }
