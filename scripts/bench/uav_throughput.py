@@ -1,6 +1,7 @@
 """Benchmark: UAV simulation throughput, batching ratio and peak memory vs horizon.
 
 Prints figures (not a test). Run:  python scripts/bench/uav_throughput.py
+[--compiled-rate: only the compiled path's rate, best of 5, to compare two checkouts]
 Single core: set OMP_NUM_THREADS=1 etc. (done below before NumPy is imported).
 """
 
@@ -122,6 +123,12 @@ def peak_memory_mib(t1: float) -> float:
 
 
 def main() -> None:
+    if "--compiled-rate" in sys.argv:  # for A/B runs of two checkouts (PYTHONPATH=...)
+        import stochgram
+
+        rate = gramian_rate(100, 150.0, repeat=5, compiled=True)
+        print(f"compiled_traj_steps_per_s_batch600 {rate:.4g} ({stochgram.__file__})")
+        return
     res = {}
     res["gramian_traj_steps_per_s_batch600"] = gramian_rate(100, 150.0)
     res["gramian_traj_steps_per_s_batch3000"] = gramian_rate(500, 150.0, repeat=1)
