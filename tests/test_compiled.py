@@ -6,11 +6,10 @@ bit (checked on the UAV). Elsewhere numba's libm sin/cos may differ from NumPy's
 so the generic comparisons allow 1e-12 relative.
 """
 
-import math
-
 import numba
 import numpy as np
 import pytest
+from conftest import pendulum
 
 from stochgram import compiled, empirical_gramian
 from stochgram.models.uav import model as uav
@@ -19,27 +18,7 @@ X0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
 UAV = dict(airspeed=10.0, eps=1e-3, dt=0.01, x0=X0, states_of_interest=["theta", "W_x", "W_y"])
 
 
-@numba.njit
-def pendulum_f(x, u, t, dx):
-    dx[0] = x[1]
-    dx[1] = -math.sin(x[0]) - 0.1 * x[1] + u[0]
-
-
-@numba.njit
-def pendulum_h(x, y):
-    y[0] = x[0]
-    y[1] = x[0] * x[1]
-
-
-def pendulum_plain(x, u, t):
-    u = 0.0 if u is None else u
-    return np.stack([x[..., 1], -np.sin(x[..., 0]) - 0.1 * x[..., 1] + u], axis=-1)
-
-
-def pendulum_output(x):
-    return np.stack([x[..., 0], x[..., 0] * x[..., 1]], axis=-1)
-
-
+pendulum_f, pendulum_h, pendulum_plain, pendulum_output = pendulum()
 F, H = compiled.dynamics(pendulum_f), compiled.output(pendulum_h, 2)
 T = np.linspace(0.0, 3.0, 301)
 U = 0.2 * np.sin(T)

@@ -1,11 +1,10 @@
 """The Kalman-whitened Fisher information against the dense linear-Gaussian formula."""
 
 import functools
-import math
 
 import numpy as np
 import pytest
-from conftest import random_stable_system
+from conftest import pendulum, random_stable_system
 
 from stochgram import empirical_gramian
 from stochgram.fisher import fisher_information
@@ -133,7 +132,7 @@ def test_heading_noise_makes_the_wind_observable_only_along_the_noisy_path():
 
 @functools.cache
 def compiled_models():
-    """A linear system (A, C from a fixed seed) and a damped pendulum with an input, as
+    """A linear system (A, C from a fixed seed) and the damped pendulum of conftest, as
     compiled models (stochgram.compiled); built once, so each kernel compiles once."""
     import numba
 
@@ -149,15 +148,7 @@ def compiled_models():
     def linear_h(x, y):
         y[:] = C @ x
 
-    @numba.njit
-    def pendulum_f(x, u, t, dx):
-        dx[0] = x[1]
-        dx[1] = -math.sin(x[0]) - 0.1 * x[1] + u[0]
-
-    @numba.njit
-    def pendulum_h(x, y):
-        y[0] = x[0]
-        y[1] = x[0] * x[1]
+    pendulum_f, pendulum_h, _, _ = pendulum()
 
     linear = (A, C, compiled.dynamics(linear_f), compiled.output(linear_h, 2))
     return linear, (compiled.dynamics(pendulum_f), compiled.output(pendulum_h, 2))
@@ -185,12 +176,7 @@ def test_compiled_filter_equals_the_numpy_filter_on_a_nonlinear_model(sensitivit
     only in the order of its floating-point operations (Cholesky instead of an inverse).
     1e-10 of the largest entry allows round-off to grow over 300 samples."""
     _, (f1, h1) = compiled_models()
-
-    def f(x, u, t):
-        return np.stack([x[..., 1], -np.sin(x[..., 0]) - 0.1 * x[..., 1] + u], axis=-1)
-
-    def h(x):
-        return np.stack([x[..., 0], x[..., 0] * x[..., 1]], axis=-1)
+    f, h = pendulum()[2:]
 
     t = np.linspace(0.0, 3.0, 301)
     kw = dict(

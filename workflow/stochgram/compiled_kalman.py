@@ -20,35 +20,35 @@ from .compiled import CompiledDynamics, CompiledOutput, _kernel
 __all__ = ["kalman_kernel"]
 
 
-def _make_kalman_block(numba, pair):
-    f1, h1 = pair
+def _central_differences(numba, fun):
+    """A jitted ``jac(xb, u, ts, step, xp, plus, minus, J)``: ``J = d fun / dx`` at xb by
+    central differences (as fisher._jacobian), for ``fun(x, u, t, out)``."""
 
     @numba.njit(cache=False)
-    def jacobian_f(xb, u, ts, step, xp, fp, fm, A):
-        """A = df/dx at xb by central differences (as fisher._jacobian)."""
+    def jac(xb, u, ts, step, xp, plus, minus, J):
         n = xb.size
         for i in range(n):
             for a in range(n):
                 xp[a] = xb[a]
             xp[i] = xb[i] + step[i]
-            f1(xp, u, ts, fp)
+            fun(xp, u, ts, plus)
             xp[i] = xb[i] - step[i]
-            f1(xp, u, ts, fm)
-            for r in range(n):
-                A[r, i] = (fp[r] - fm[r]) / (2.0 * step[i])
+            fun(xp, u, ts, minus)
+            for r in range(plus.size):
+                J[r, i] = (plus[r] - minus[r]) / (2.0 * step[i])
+
+    return jac
+
+
+def _make_kalman_block(numba, pair):
+    f1, h1 = pair
 
     @numba.njit(cache=False)
-    def jacobian_h(xb, step, xp, yp, ym, C):
-        """C = dh/dx at xb by central differences."""
-        for i in range(xb.size):
-            for a in range(xb.size):
-                xp[a] = xb[a]
-            xp[i] = xb[i] + step[i]
-            h1(xp, yp)
-            xp[i] = xb[i] - step[i]
-            h1(xp, ym)
-            for r in range(yp.size):
-                C[r, i] = (yp[r] - ym[r]) / (2.0 * step[i])
+    def h_of_x(x, u, t, y):  # the output map in the drift's signature
+        h1(x, y)
+
+    jacobian_f = _central_differences(numba, f1)
+    jacobian_h = _central_differences(numba, h_of_x)
 
     @numba.njit(cache=False)
     def measurement_update(C, Sk, R, Xb, Pb, Fb, V, L, Z):
@@ -148,7 +148,7 @@ def _make_kalman_block(numba, pair):
             s_all = 0
             for c in range(count):
                 k = k0 + c
-                jacobian_h(xb, step, xp, yp, ym, C)
+                jacobian_h(xb, u[k], t[k], step, xp, yp, ym, C)
                 measurement_update(C, S[b, c], R, Xb, Pb, Fb, V, L, Z)
                 if k == last:
                     break
