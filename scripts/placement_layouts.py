@@ -1,5 +1,6 @@
 """Rule placement_layouts: the r-sensor cases completed with PySensors' GQR layout, which
-does not depend on w_nu (computed once per r, on the training builds)."""
+does not depend on w_nu (once per r, on the training builds; for r <= qr_modes the first r of
+the stored GQR pivots, so PySensors is not imported)."""
 
 import json
 
@@ -15,8 +16,10 @@ train = PlacementProblem.from_ensemble(
     read_netcdf(snakemake.input.ensemble, ["xi_center", "xi_halfdiff"]),
     d_allowed=snakemake.params.d_allowed,
 )
-basis = read_netcdf(snakemake.input.basis, ["basis"])["basis"].values
-nodes = qr_ranking(train, r, snakemake.params.qr_modes, basis)["nodes"]
+qr = read_netcdf(snakemake.input.basis, ["basis", "pivots"])
+nodes = qr_ranking(train, r, snakemake.params.qr_modes, qr["basis"].values, qr["pivots"].values)[
+    "nodes"
+]
 cases = {}
 for src in snakemake.input.cases:
     case = json.loads(open(src).read())

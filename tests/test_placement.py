@@ -12,6 +12,7 @@ from stochgram.models.wing.placement.baselines import (
     node_layout,
     qr_basis,
     qr_modes,
+    qr_pivots,
     qr_ranking,
     random_layouts,
 )
@@ -202,6 +203,10 @@ def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():
     assert qr_ranking(p, 2, modes=2, basis=basis)["nodes"] == nodes
     assert qr_ranking(p, 2, modes=2, basis=np.zeros((basis.shape[0], 3)))["nodes"] == nodes
     assert qr_modes(p, 30, 2) == 30 and qr_modes(p, 90, 2) == p.nodes().shape[0]
+    # stored pivots give the same design without a fit; pivots of another basis are not used
+    pivots = qr_pivots(p, basis)
+    assert qr_ranking(p, 2, modes=2, basis=basis, pivots=pivots)["nodes"] == nodes
+    assert qr_ranking(p, 2, modes=2, basis=basis, pivots=pivots[:1])["nodes"] == nodes
     case = {"r": 2, "baselines": {}}
     for w in (0.0, 0.1):
         q = p.with_weight(w)
@@ -312,3 +317,36 @@ def test_stored_node_gramians_are_the_computed_ones_and_must_match_the_ensemble(
         replace(p, xs=p.xs + 0.5).stored_node_gramians(W)
     with pytest.raises(ValueError, match="shape"):
         replace(p, center=p.center[:, :, :1], half=p.half[:, :, :1]).stored_node_gramians(W)
+
+
+def test_gqr_pivots_are_the_designs_of_every_r():
+    """PySensors' GQR with the distance constraint asked for r sensors chooses the first r
+    of the pivots it chooses when asked for all of them (what placement_qr_basis stores):
+    the distance constraint does not use the number of sensors."""
+    import pandas as pd
+    import pysensors as ps
+
+    from stochgram.geometry import SPACING_RTOL
+
+    rng = np.random.default_rng(3)
+    p = synthetic([(1, 3), (7, 1)], d_allowed=1.5)  # excludes the 8 neighbours of a node
+    p.half[...] += 0.02 * rng.standard_normal(p.half.shape).astype(p.half.dtype)
+    basis = qr_basis(p, 5)
+    pivots = qr_pivots(p, basis)
+    nodes = p.nodes()
+    gaps = np.linalg.norm(nodes[pivots][:, None] - nodes[pivots][None], axis=-1)
+    assert gaps[np.triu_indices(5, 1)].min() >= 1.5  # the constraint acted
+    for r in range(1, 6):
+        gqr = ps.optimizers.GQR().fit(
+            basis,
+            idx_constrained=[],
+            n_const_sensors=0,
+            all_sensors=np.arange(nodes.shape[0]),
+            n_sensors=r,
+            constraint_option="distance",
+            info=pd.DataFrame({"x": nodes[:, 0], "y": nodes[:, 1]}),
+            X_axis="x",
+            Y_axis="y",
+            r=p.d_allowed * (1.0 - SPACING_RTOL),
+        )
+        assert gqr.get_sensors()[:r].tolist() == pivots[:r].tolist()

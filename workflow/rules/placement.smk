@@ -73,8 +73,8 @@ rule placement_summary:
 
 
 rule placement_qr_basis:
-    """PySensors' SVD basis of the training ensemble's perturbation signals, computed once
-    for the GQR layouts of every r."""
+    """PySensors' SVD basis of the training ensemble's perturbation signals and its GQR
+    pivots, computed once for the GQR layouts of every r."""
     input:
         ensemble="results/wing/ensemble.nc",
         lib=lib("placement_qr_basis.py"),
@@ -85,6 +85,7 @@ rule placement_qr_basis:
     benchmark:
         "results/benchmarks/placement_qr_basis/qr_basis.tsv"
     params:
+        d_allowed=config["placement"]["d_allowed"],
         qr_modes=config["placement"]["baselines"]["qr_modes"],
     script:
         "../../scripts/placement_qr_basis.py"

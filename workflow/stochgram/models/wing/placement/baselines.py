@@ -19,7 +19,16 @@ from ....placement.select import greedy as greedy_candidates
 from ....placement.select import swap_search
 from .domain import PlacementProblem
 
-__all__ = ["greedy", "grid", "node_layout", "qr_basis", "qr_modes", "qr_ranking", "random_layouts"]
+__all__ = [
+    "greedy",
+    "grid",
+    "node_layout",
+    "qr_basis",
+    "qr_modes",
+    "qr_pivots",
+    "qr_ranking",
+    "random_layouts",
+]
 
 
 def random_layouts(
@@ -90,40 +99,58 @@ def qr_basis(problem: PlacementProblem, n_modes: int) -> np.ndarray:
     return basis.matrix_representation()
 
 
-def qr_ranking(
-    problem: PlacementProblem, r: int, modes: int = 20, basis: np.ndarray | None = None
-) -> dict:
-    """PySensors' general QR (GQR) with its distance constraint on the perturbation signals.
+def qr_pivots(problem: PlacementProblem, basis: np.ndarray) -> np.ndarray:
+    """The nodes (n_modes,) that PySensors' general QR (GQR) with its distance constraint
+    chooses on ``basis`` (nodes x n_modes), in the order it chooses them.
 
-    The snapshot matrix holds the output differences of every node (samples x nodes); its
-    SVD basis (:func:`qr_basis`) has :func:`qr_modes` modes, so that all r pivots are chosen
-    by the QR; ``basis`` is that basis if already computed (one with another number of modes
-    is not used). The constraint zeroes the column norms of nodes closer than ``d_allowed``
-    to a chosen one; its radius is ``d_allowed (1 - SPACING_RTOL)`` so that it applies the
-    library's spacing rule (PySensors tests ``distance < radius``). The design is checked
-    against the rule.
+    The constraint zeroes the column norms of nodes closer than ``d_allowed`` to a chosen
+    one; its radius is ``d_allowed (1 - SPACING_RTOL)`` so that it applies the library's
+    spacing rule (PySensors tests ``distance < radius``). Its pivots do not depend on the
+    number of sensors asked for (the distance constraint does not use it), so the design of
+    r sensors is the first r of them, for every r up to the number of modes.
     """
     import pandas as pd
     import pysensors as ps
 
     nodes = problem.nodes()
-    n_modes = qr_modes(problem, r, modes)
-    if basis is None or basis.shape != (nodes.shape[0], n_modes):
-        basis = qr_basis(problem, n_modes)
     info = pd.DataFrame({"x": nodes[:, 0], "y": nodes[:, 1]})
     gqr = ps.optimizers.GQR().fit(
         basis,
         idx_constrained=[],
         n_const_sensors=0,
         all_sensors=np.arange(nodes.shape[0]),
-        n_sensors=r,
+        n_sensors=basis.shape[1],
         constraint_option="distance",
         info=info,
         X_axis="x",
         Y_axis="y",
         r=problem.d_allowed * (1.0 - SPACING_RTOL),
     )
-    chosen = [int(k) for k in gqr.get_sensors()[:r]]
+    return np.asarray(gqr.get_sensors()[: basis.shape[1]], dtype=int)
+
+
+def qr_ranking(
+    problem: PlacementProblem,
+    r: int,
+    modes: int = 20,
+    basis: np.ndarray | None = None,
+    pivots: np.ndarray | None = None,
+) -> dict:
+    """PySensors' GQR design of r sensors on the perturbation signals (:func:`qr_pivots`).
+
+    The snapshot matrix holds the output differences of every node (samples x nodes); its
+    SVD basis (:func:`qr_basis`) has :func:`qr_modes` modes, so that all r pivots are chosen
+    by the QR. ``basis`` is that basis and ``pivots`` its :func:`qr_pivots`, if already
+    computed (a basis with another number of modes is not used, nor pivots without it). The
+    design is checked against the spacing rule.
+    """
+    nodes = problem.nodes()
+    n_modes = qr_modes(problem, r, modes)
+    if basis is None or basis.shape != (nodes.shape[0], n_modes):
+        basis, pivots = qr_basis(problem, n_modes), None
+    if pivots is None or len(pivots) != n_modes:
+        pivots = qr_pivots(problem, basis)
+    chosen = [int(k) for k in pivots[:r]]
     if len(chosen) < r or not far_enough(min_distance(nodes[chosen][None])[0], problem.d_allowed):
         raise ValueError(f"PySensors' GQR found no {r} nodes that keep the spacing")
     return node_layout(problem, chosen)
