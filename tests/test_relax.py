@@ -5,6 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
+from stochgram.placement import kappa
 from stochgram.placement.kappa import kappa_bounds
 from stochgram.placement.objectives import Objective
 from stochgram.placement.relax import linearised_bound, relax
@@ -103,3 +104,24 @@ def test_working_set_reaches_the_full_relaxation(rng, objective):
     assert full["working_set"] == 120 and ws["working_set"] < 120
     assert ws["bound"] == pytest.approx(full["bound"], rel=1e-5)
     assert full["value"] - full["bound"] <= 1e-5 * abs(full["value"])
+
+
+@pytest.mark.parametrize("r", [1, 3, 7, 40])
+def test_compiled_dinkelbach_matches_numpy(rng, r):
+    """The compiled Dinkelbach loop (numba) and the NumPy one give the same verified bounds on
+    every (build, direction), to round-off: the sums of the r chosen entries are added in
+    another order (1e-13 relative); for r = 1 the bound lies below the exact minimum, the
+    smallest q / s of one node."""
+    pytest.importorskip("numba")
+    p, K, M = 40, 6, 16
+    Wn = tiny(rng, p=p, K=K)
+    a, b, c = Wn[:, :, 0, 0].T, Wn[:, :, 0, 1].T, Wn[:, :, 1, 1].T
+    u, v, s = a - c, 2 * b, a + c
+    theta = rng.uniform(0, 2 * np.pi, (K, M))
+    plain = kappa._phi_numpy(u, v, s, theta, r)
+    compiled = kappa._phi_compiled(kappa._dinkelbach_kernel(), u, v, s, theta, r)
+    assert np.all(np.isfinite(plain))
+    np.testing.assert_allclose(compiled, plain, rtol=1e-13, atol=1e-15)
+    if r == 1:  # phi is the smallest q / s of a single node
+        q = np.cos(theta)[..., None] * u[:, None] + np.sin(theta)[..., None] * v[:, None]
+        assert np.all(compiled <= (q / s[:, None]).min(axis=-1))

@@ -18,7 +18,10 @@ simplex is exact by Dinkelbach's iteration (each step picks the r smallest of ``
 s``), so every evaluated direction gives a bound that holds without a solver's tolerance;
 the largest one, over a scan of directions refined by golden sections, is returned after a
 check in floating point that it is below the minimum (``min sum gamma (q - lambda s) >= 0``).
-All builds and directions are vectorised.
+All builds and directions are vectorised; with numba installed, one compiled loop runs the
+iteration of every (build, direction) (:mod:`.kappa_compiled`: the same steps, bounds equal
+to NumPy's to round-off and verified in the same way; ``python
+scripts/bench/certificates.py``).
 
 Larger Gramians: ``min t`` subject to ``I <= W(g) <= t I`` over the homogenised designs, a
 linear matrix inequality program per build (cvxpy), lowered by its tolerance.
@@ -42,9 +45,20 @@ def _smallest_sum(v: np.ndarray, r: int) -> np.ndarray:
 def _phi(u: np.ndarray, v: np.ndarray, s: np.ndarray, theta: np.ndarray, r: int) -> np.ndarray:
     """Verified lower bounds (K, M) on phi(theta) for directions theta (K, M).
 
-    u, v, s: (K, p) entries ``a - c``, ``2 b``, ``a + c`` of every node and build. Each
-    Dinkelbach step works on the (build, direction) rows that have not converged.
+    u, v, s: (K, p) entries ``a - c``, ``2 b``, ``a + c`` of every node and build.
+    Compiled (:func:`_phi_compiled`) when numba is installed, else :func:`_phi_numpy`.
     """
+    kernel = _dinkelbach_kernel()
+    if kernel is None:
+        return _phi_numpy(u, v, s, theta, r)
+    return _phi_compiled(kernel, u, v, s, theta, r)
+
+
+def _phi_numpy(
+    u: np.ndarray, v: np.ndarray, s: np.ndarray, theta: np.ndarray, r: int
+) -> np.ndarray:
+    """:func:`_phi` in NumPy: each Dinkelbach step works on the (build, direction) rows that
+    have not converged."""
     K, M = theta.shape
     q = (np.cos(theta)[..., None] * u[:, None] + np.sin(theta)[..., None] * v[:, None]).reshape(
         K * M, -1
@@ -70,6 +84,24 @@ def _phi(u: np.ndarray, v: np.ndarray, s: np.ndarray, theta: np.ndarray, r: int)
     low = lam - 1e-10 * np.maximum(1.0, np.abs(lam))
     ok = _smallest_sum(q - low[:, None] * S, r) >= 0
     return np.where(ok, low, -np.inf).reshape(K, M)
+
+
+def _phi_compiled(kernel, u, v, s, theta, r: int) -> np.ndarray:
+    """:func:`_phi` by the compiled kernel (:mod:`.kappa_compiled`)."""
+    theta = np.ascontiguousarray(theta, dtype=float)
+    out = np.empty(theta.shape)
+    u, v, s = (np.ascontiguousarray(a, dtype=float) for a in (u, v, s))
+    kernel(u, v, s, np.cos(theta), np.sin(theta), r, out)
+    return out
+
+
+def _dinkelbach_kernel():
+    """:func:`stochgram.placement.kappa_compiled.dinkelbach_rows` (numba), or None."""
+    try:
+        from .kappa_compiled import dinkelbach_rows
+    except ImportError:  # pragma: no cover - depends on the environment
+        return None
+    return dinkelbach_rows
 
 
 def _kappa_bounds_2x2(Wn: np.ndarray, r: int) -> np.ndarray:
