@@ -67,18 +67,32 @@ class Candidates:
             self.coords = np.asarray(self.coords, dtype=float).reshape(self.p, -1)
         elif self.min_distance > 0:
             raise ValueError("a minimum distance needs the candidates' coordinates")
+        self._close: dict[int, np.ndarray] = {}
 
     @property
     def p(self) -> int:
         return self.gramians.shape[0]
 
     def allowed(self, chosen) -> np.ndarray:
-        """Which candidates keep the minimum distance to every chosen one (chosen excluded)."""
+        """Which candidates keep the minimum distance to every chosen one (chosen excluded).
+
+        Each candidate's too-close neighbours are found once (:func:`spacing_mask` of that
+        candidate alone) and kept: the searches ask about overlapping sets many times.
+        """
         ok = np.ones(self.p, dtype=bool)
         if self.coords is not None and self.min_distance > 0:
-            ok = spacing_mask(self.coords, list(chosen), self.min_distance)
+            for k in chosen:
+                ok[self._too_close(int(k))] = False
         ok[list(chosen)] = False
         return ok
+
+    def _too_close(self, k: int) -> np.ndarray:
+        """Indices of the candidates closer than the minimum distance to candidate k."""
+        close = self._close.get(k)
+        if close is None:
+            close = np.flatnonzero(~spacing_mask(self.coords, [k], self.min_distance))
+            self._close[k] = close
+        return close
 
     def layout_gramians(self, indices) -> np.ndarray:
         """Gramians (K, n, n) of the layout of the candidates ``indices``."""
