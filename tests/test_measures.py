@@ -108,3 +108,26 @@ def test_measures_are_their_definitions_from_the_eigenvalues_bit_for_bit(rng, n)
         M.log_det(W), np.where(singular, -np.inf, np.log(safe).sum(axis=-1))
     )
     assert singular[:20].all() and not singular[20:].all()
+
+
+def test_compiled_2x2_eigenvalues_are_numpys_bit_for_bit(rng):
+    """The compiled 2 x 2 loop (used where numba is loaded) gives NumPy's closed form bit for
+    bit: random matrices over 400 decades of scale, diagonal, zero, negative, equal diagonal,
+    exactly singular and non-symmetric ones (-0.0 and NaN from overflow included)."""
+    pytest.importorskip("numba")
+    m = 20000
+    W = rng.standard_normal((m, 2, 2)) * 10.0 ** rng.uniform(-200, 200, (m, 1, 1))
+    W[:1000, 0, 1] = W[:1000, 1, 0] = 0.0
+    W[1000:2000] = 0.0
+    W[2000:3000] *= -1.0
+    W[3000:4000, 1, 1] = W[3000:4000, 0, 0]
+    v = rng.standard_normal((1000, 2))
+    W[4000:5000] = v[:, :, None] * v[:, None, :]  # rank one
+    W[5000:6000, 1, 0] = 0.0  # not symmetric: the symmetric part's eigenvalues
+    with np.errstate(all="ignore"):
+        plain = M._eig2_numpy(W)
+        M._eig2_kernel(M.JIT_MATRICES)  # compile (loads numba)
+        compiled = M.eigenvalues(W)
+    assert np.array_equal(plain.view(np.int64), compiled.view(np.int64))
+    assert compiled.shape == (m, 2)
+    assert M.eigenvalues(W[:3].reshape(3, 1, 2, 2)).shape == (3, 1, 2)

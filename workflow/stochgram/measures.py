@@ -16,6 +16,9 @@ A ``W`` with non-finite entries is rejected with ``ValueError``.
 
 from __future__ import annotations
 
+import math
+import sys
+
 import numpy as np
 
 __all__ = [
@@ -53,18 +56,71 @@ def eigenvalues(W) -> np.ndarray:
     2 x 2: the closed form ``lambda_max = (a + c)/2 + hypot((a - c)/2, b)`` and
     ``lambda_min = (a c - b^2) / lambda_max`` (no cancellation for diagonal matrices), five
     times faster than LAPACK on many small matrices and as accurate (both err by a few eps
-    times the largest eigenvalue); larger: ``numpy.linalg.eigvalsh``.
+    times the largest eigenvalue); larger: ``numpy.linalg.eigvalsh``. Where numba is
+    already loaded (or for very many matrices), the 2 x 2 form runs as one compiled loop
+    (:func:`_eig2_loop`): the same numbers bit for bit, about twice as fast, since NumPy's
+    ``hypot`` loop costs twice the libm call it wraps.
     """
     W = _as_gramian(W)
     if W.shape[-1] == 2:
-        a, c = W[..., 0, 0], W[..., 1, 1]
-        b = 0.5 * (W[..., 0, 1] + W[..., 1, 0])
-        big = 0.5 * (a + c) + np.hypot(0.5 * (a - c), b)
-        det = a * c - b * b
-        with np.errstate(invalid="ignore", divide="ignore"):
-            small = np.where(big > 0, det / np.where(big > 0, big, 1.0), a + c - big)
-        return np.stack([np.minimum(small, big), np.maximum(small, big)], axis=-1)
+        kernel = _eig2_kernel(W.size // 4)
+        if kernel is None:
+            return _eig2_numpy(W)
+        flat = np.ascontiguousarray(W).reshape(-1, 2, 2)
+        out = np.empty((flat.shape[0], 2))
+        kernel(flat, out)
+        return out.reshape(W.shape[:-1])
     return np.linalg.eigvalsh(0.5 * (W + np.swapaxes(W, -1, -2)))
+
+
+def _eig2_numpy(W: np.ndarray) -> np.ndarray:
+    """:func:`eigenvalues` of 2 x 2 matrices ``W`` (..., 2, 2) in NumPy."""
+    a, c = W[..., 0, 0], W[..., 1, 1]
+    b = 0.5 * (W[..., 0, 1] + W[..., 1, 0])
+    big = 0.5 * (a + c) + np.hypot(0.5 * (a - c), b)
+    det = a * c - b * b
+    with np.errstate(invalid="ignore", divide="ignore"):
+        small = np.where(big > 0, det / np.where(big > 0, big, 1.0), a + c - big)
+    return np.stack([np.minimum(small, big), np.maximum(small, big)], axis=-1)
+
+
+def _eig2_loop(W, out):  # pragma: no cover - runs compiled (numba)
+    """:func:`_eig2_numpy` one matrix at a time: W (m, 2, 2) -> out (m, 2).
+
+    The same IEEE operations in the same order (numba contracts no multiply-adds by
+    default) and the rules of ``np.minimum`` and ``np.maximum`` (NaN propagates; of equal
+    values the second is returned), so the numbers are NumPy's bit for bit.
+    """
+    for i in range(W.shape[0]):
+        a, c = W[i, 0, 0], W[i, 1, 1]
+        b = 0.5 * (W[i, 0, 1] + W[i, 1, 0])
+        big = 0.5 * (a + c) + math.hypot(0.5 * (a - c), b)
+        det = a * c - b * b
+        small = det / big if big > 0 else a + c - big
+        out[i, 0] = small if (small < big or small != small) else big
+        out[i, 1] = small if (small > big or small != small) else big
+
+
+JIT_MATRICES = 1 << 20
+"""2 x 2 matrices from which :func:`eigenvalues` loads numba itself (about 0.5 s, the time
+NumPy takes for 5e6 matrices); below, it uses the compiled loop only if numba is loaded."""
+
+_KERNEL: list = []  # [compiled _eig2_loop, or None without numba], built on first use
+
+
+def _eig2_kernel(matrices: int):
+    """The compiled :func:`_eig2_loop` (cached on disk by numba) if it pays for a batch of
+    ``matrices``, else None (also without numba)."""
+    if not _KERNEL:
+        if matrices < JIT_MATRICES and "numba" not in sys.modules:
+            return None
+        try:
+            import numba
+        except ImportError:  # pragma: no cover - depends on the environment
+            _KERNEL.append(None)
+        else:
+            _KERNEL.append(numba.njit(cache=True)(_eig2_loop))
+    return _KERNEL[0]
 
 
 def _sum_last(x: np.ndarray) -> np.ndarray:
