@@ -77,8 +77,12 @@ def certificates(
     for ensemble, problem in problems.items():
         cand = problem.candidates((node_gramians or {}).get(ensemble))
         nodes = cand.coords
+        # the kappa bound first: its compiled kernel loads numba, whose 2 x 2 eigenvalues
+        # (measures.eigenvalues) then also serve the roundings' swap searches
+        order = sorted(OBJECTIVES, key=lambda obj: obj != "kappa")
+        bounds = {obj: _bound(cand.gramians, r, obj) for obj in order}
         for obj in OBJECTIVES:
-            bound, extra = _bound(cand.gramians, r, obj)
+            bound, extra = bounds[obj]
             if bound is None:
                 log.warning("r=%d %s %s: no certified bound (%s)", r, ensemble, obj, extra)
                 continue
