@@ -13,6 +13,16 @@ from stochgram.pipeline.deps import library_modules  # noqa: E402
 
 validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
+# glibc's malloc gives freed temporaries above its dynamic mmap threshold back to the
+# system and page-faults the next ones in; with the threshold fixed at 64 MiB (and trimming
+# from 256 MiB) the placement evaluation runs 13-17 % faster (python
+# scripts/bench/malloc.py). Allocation changes no number. The jobs inherit it; a value the
+# user set is kept; other C libraries ignore it.
+os.environ.setdefault(
+    "GLIBC_TUNABLES",
+    "glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456",
+)
+
 
 wildcard_constraints:
     q=r"[0-9]+(\.[0-9]+)?(e-?[0-9]+)?",
