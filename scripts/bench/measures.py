@@ -5,6 +5,8 @@ loaded it runs the same operations as one compiled loop (``_eig2_loop``). This t
 the arrays a rounding's swap search evaluates (every node's Gramian plus those of 19 other
 sensors, on the held-out builds: 2520 x 100 matrices), checks that they agree bit for bit,
 and times NumPy's ``hypot`` (the closed form's costly step) against ``sqrt(x^2 + y^2)``.
+The NumPy form makes about ten temporaries of 2 MB, so its time depends on the allocator's
+state (see ``malloc.py``): it is timed in four blocks, each on a fresh copy of the array.
 
 Run:  python scripts/bench/measures.py [results/placement/nodes/ensemble_test.nc]
 """
@@ -42,13 +44,21 @@ def main() -> None:
     rest = np.random.default_rng(0).choice(G.shape[0], 19, replace=False)
     W = G[rest].sum(axis=0)[None] + G
     m = W.shape[0] * W.shape[1]
-    plain = best(lambda: measures._eig2_numpy(W))
+    blocks = []
+    for _ in range(4):
+        copy = W.copy()
+        blocks.append(best(lambda copy=copy: measures._eig2_numpy(copy), repeat=10))
+    plain = min(blocks)
     measures._eig2_kernel(measures.JIT_MATRICES)  # load numba and compile (or read the cache)
     compiled = best(lambda: measures.eigenvalues(W))
     same = np.array_equal(
         measures._eig2_numpy(W).view(np.int64), measures.eigenvalues(W).view(np.int64)
     )
-    print(f"{m} matrices (2 x 2): NumPy {plain * 1e3:.2f} ms, compiled {compiled * 1e3:.2f} ms")
+    print(
+        f"{m} matrices (2 x 2): NumPy {plain * 1e3:.2f} ms (best of each block: "
+        + ", ".join(f"{b * 1e3:.2f}" for b in blocks)
+        + f" ms), compiled {compiled * 1e3:.2f} ms"
+    )
     print(f"ratio NumPy / compiled = {plain / compiled:.2f}; bit for bit equal: {same}")
     x, y = 0.5 * (W[..., 0, 0] - W[..., 1, 1]), W[..., 0, 1]
     x, y = np.ascontiguousarray(x), np.ascontiguousarray(y)

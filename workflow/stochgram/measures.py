@@ -58,8 +58,9 @@ def eigenvalues(W) -> np.ndarray:
     times faster than LAPACK on many small matrices and as accurate (both err by a few eps
     times the largest eigenvalue); larger: ``numpy.linalg.eigvalsh``. Where numba is
     already loaded (or for very many matrices), the 2 x 2 form runs as one compiled loop
-    (:func:`_eig2_loop`): the same numbers bit for bit, about twice as fast, since NumPy's
-    ``hypot`` loop costs twice the libm call it wraps.
+    (:func:`_eig2_loop`): the same numbers bit for bit, in one pass instead of about ten
+    temporaries (1.6-2.8 times faster for 252 000 matrices, ``python
+    scripts/bench/measures.py``).
     """
     W = _as_gramian(W)
     if W.shape[-1] == 2:
