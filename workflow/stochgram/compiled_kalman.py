@@ -51,6 +51,16 @@ def _make_kalman_block(numba, pair):
     jacobian_h = _central_differences(numba, h_of_x)
 
     @numba.njit(cache=False)
+    def add_transposed_product(X, Y, sign, out):
+        """``out += sign X^T Y`` (sign +1 or -1: the same numbers as ``out -= X^T Y``)."""
+        for a in range(X.shape[1]):
+            for c in range(Y.shape[1]):
+                s = 0.0
+                for r in range(X.shape[0]):
+                    s += X[r, a] * Y[r, c]
+                out[a, c] += sign * s
+
+    @numba.njit(cache=False)
     def measurement_update(C, Sk, R, Xb, Pb, Fb, V, L, Z):
         """``Sigma = C P C^T + R = L L^T``, ``Z = L^-1 (S_k - C Xhat)``, ``Y = L^-1 C P``
         (in V); ``F += Z^T Z``, ``Xhat += Y^T Z``, ``P -= Y^T Y``."""
@@ -83,23 +93,9 @@ def _make_kalman_block(numba, pair):
                 for i in range(r):
                     s -= L[r, i] * V[i, j]
                 V[r, j] = s / L[r, r]
-        for a in range(m):
-            for c in range(m):
-                s = 0.0
-                for r in range(p):
-                    s += Z[r, a] * Z[r, c]
-                Fb[a, c] += s
-        for a in range(n):
-            for c in range(m):
-                s = 0.0
-                for r in range(p):
-                    s += V[r, a] * Z[r, c]
-                Xb[a, c] += s
-            for c in range(n):
-                s = 0.0
-                for r in range(p):
-                    s += V[r, a] * V[r, c]
-                Pb[a, c] -= s
+        add_transposed_product(Z, Z, 1.0, Fb)
+        add_transposed_product(V, Z, 1.0, Xb)
+        add_transposed_product(V, V, -1.0, Pb)
 
     @numba.njit(cache=False)
     def time_update(A, dt, LLt, Xb, Pb, T):

@@ -33,23 +33,23 @@ def dinkelbach_rows(u, v, s, cos_t, sin_t, r, out):  # pragma: no cover - compil
             _r_smallest(vals, r, idx)
             lam = _ratio(q, s[b], idx)
             for _ in range(100):
-                for k in range(p):
-                    vals[k] = q[k] - lam * s[b, k]
-                _r_smallest(vals, r, idx)
-                total = 0.0
-                for i in range(r):
-                    total += vals[idx[i]]
-                if not total < -1e-14:
+                if not _smallest_sum(q, s[b], lam, r, vals, idx) < -1e-14:
                     break
                 lam = _ratio(q, s[b], idx)
             low = lam - 1e-10 * max(1.0, abs(lam))
-            for k in range(p):
-                vals[k] = q[k] - low * s[b, k]
-            _r_smallest(vals, r, idx)
-            total = 0.0
-            for i in range(r):
-                total += vals[idx[i]]
-            out[b, m] = low if total >= 0 else -np.inf
+            out[b, m] = low if _smallest_sum(q, s[b], low, r, vals, idx) >= 0 else -np.inf
+
+
+@numba.njit(cache=True)
+def _smallest_sum(q, s, lam, r, vals, idx):  # pragma: no cover - compiled
+    """Sum of the r smallest entries of ``q - lam s`` (into vals); their indices in idx."""
+    for k in range(q.size):
+        vals[k] = q[k] - lam * s[k]
+    _r_smallest(vals, r, idx)
+    total = 0.0
+    for i in range(r):
+        total += vals[idx[i]]
+    return total
 
 
 @numba.njit(cache=True)
