@@ -23,6 +23,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
+from timing import best  # noqa: E402
 
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.maps import merge_ensembles  # noqa: E402
@@ -39,16 +40,8 @@ def contiguous(ds: xr.Dataset, dims: tuple[str, ...]) -> xr.Dataset:
     return out
 
 
-def best(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        times.append(time.process_time() - t0)
-    return min(times)
-
-
 def main() -> None:
+    cpu = time.process_time  # CPU time of this process (the loads are single-threaded)
     ap = argparse.ArgumentParser()
     default = ["results/wing/ensemble.nc", "results/wing/ensemble_test.nc"]
     ap.add_argument("ensembles", nargs="*", type=Path, default=[Path(p) for p in default])
@@ -70,13 +63,13 @@ def main() -> None:
         )
         if not same:
             raise SystemExit(f"{path}: the two layouts give different problems")
-        t_b = best(lambda b=build: PlacementProblem.from_ensemble(b), a.repeat)
-        t_n = best(lambda n=node: PlacementProblem.from_ensemble(n), a.repeat)
+        t_b = best(lambda b=build: PlacementProblem.from_ensemble(b), a.repeat, clock=cpu)
+        t_n = best(lambda n=node: PlacementProblem.from_ensemble(n), a.repeat, clock=cpu)
         print(f"{str(path):32s} {ds.sizes['build']:6d} {t_b:14.3f} {t_n:13.3f} {t_b / t_n:7.1f}")
     # merge: chunks of 20 builds of the last ensemble, in order and reversed
     parts = [node.isel(build=slice(s, s + 20)) for s in range(0, node.sizes["build"], 20)]
-    t_in = best(lambda: merge_ensembles(parts), a.repeat)
-    t_out = best(lambda: merge_ensembles(parts[::-1]), a.repeat)
+    t_in = best(lambda: merge_ensembles(parts), a.repeat, clock=cpu)
+    t_out = best(lambda: merge_ensembles(parts[::-1]), a.repeat, clock=cpu)
     print(f"merge of {len(parts)} chunks: in order {t_in:.3f} s, out of order {t_out:.3f} s")
 
 

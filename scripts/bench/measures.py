@@ -17,23 +17,12 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(var, "1")
 
 import argparse  # noqa: E402
-import time  # noqa: E402
 
 import numpy as np  # noqa: E402
+from timing import best  # noqa: E402
 
 from stochgram import measures  # noqa: E402
 from stochgram.io import read_netcdf  # noqa: E402
-
-
-def best(f, repeat: int = 20) -> float:
-    """Smallest wall time of ``repeat`` calls (s)."""
-    f()
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:
@@ -47,10 +36,10 @@ def main() -> None:
     blocks = []
     for _ in range(4):
         copy = W.copy()
-        blocks.append(best(lambda copy=copy: measures._eig2_numpy(copy), repeat=10))
+        blocks.append(best(lambda copy=copy: measures._eig2_numpy(copy), 10, warmup=True))
     plain = min(blocks)
     measures._eig2_kernel(measures.JIT_MATRICES)  # load numba and compile (or read the cache)
-    compiled = best(lambda: measures.eigenvalues(W))
+    compiled = best(lambda: measures.eigenvalues(W), 20, warmup=True)
     same = np.array_equal(
         measures._eig2_numpy(W).view(np.int64), measures.eigenvalues(W).view(np.int64)
     )
@@ -62,8 +51,8 @@ def main() -> None:
     print(f"ratio NumPy / compiled = {plain / compiled:.2f}; bit for bit equal: {same}")
     x, y = 0.5 * (W[..., 0, 0] - W[..., 1, 1]), W[..., 0, 1]
     x, y = np.ascontiguousarray(x), np.ascontiguousarray(y)
-    hyp = best(lambda: np.hypot(x, y))
-    root = best(lambda: np.sqrt(x * x + y * y))
+    hyp = best(lambda: np.hypot(x, y), 20, warmup=True)
+    root = best(lambda: np.sqrt(x * x + y * y), 20, warmup=True)
     print(
         f"np.hypot {hyp / m * 1e9:.1f} ns per element, sqrt(x^2 + y^2) {root / m * 1e9:.1f} ns "
         f"(not the same numbers); hypot is {hyp / plain:.0%} of the NumPy form"

@@ -23,11 +23,11 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import argparse  # noqa: E402
 import json  # noqa: E402
-import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+from timing import best  # noqa: E402
 from workflow_cost import rule_costs  # noqa: E402
 
 from stochgram.io import read_netcdf  # noqa: E402
@@ -52,15 +52,6 @@ DEPENDS = {
 }
 
 
-def best_time(fn, repeat: int = 2) -> float:
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def fit_power(x, y) -> tuple[float, float]:
     """``(a, b)`` of the least-squares fit ``log y = log a + b log x``."""
     b, loga = np.polyfit(np.log(x), np.log(y), 1)
@@ -78,7 +69,7 @@ def uav_scaling(cfg: dict) -> dict:
         states_of_interest=u["states_of_interest"],
     )
     Ks = [25, 50, 100, 200]
-    secs = [best_time(lambda K=K: uav.gramian_ensemble(0.1, builds=K, seed=1, **p)) for K in Ks]
+    secs = [best(lambda K=K: uav.gramian_ensemble(0.1, builds=K, seed=1, **p), 2) for K in Ks]
     return {"K": Ks, "seconds": secs}
 
 
@@ -88,8 +79,7 @@ def wing_scaling(cfg: dict, results: Path) -> dict:
     nominal = nominal_from_dataset(read_netcdf(results / "wing/nominal.nc"))
     Ks = [2, 5, 10]
     secs = [
-        best_time(lambda K=K: ensemble_dataset(model, setup, nominal, builds=K, seed=1), repeat=1)
-        for K in Ks
+        best(lambda K=K: ensemble_dataset(model, setup, nominal, builds=K, seed=1), 1) for K in Ks
     ]
     return {"K": Ks, "seconds": secs}
 
@@ -106,7 +96,7 @@ def objective_scaling(results: Path) -> dict:
             X = lb + (ub - lb) * rng.random((40, r, 2))
             out["K"].append(K)
             out["r"].append(r)
-            out["seconds_per_swarm"].append(best_time(lambda s=sub, X=X: s.cost(X), repeat=3))
+            out["seconds_per_swarm"].append(best(lambda s=sub, X=X: s.cost(X), 3))
     return out
 
 

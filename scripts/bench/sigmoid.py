@@ -23,11 +23,11 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import argparse  # noqa: E402
 import cProfile  # noqa: E402
 import pstats  # noqa: E402
-import time  # noqa: E402
 from unittest import mock  # noqa: E402
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+from timing import best  # noqa: E402
 
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.placement import domain  # noqa: E402
@@ -42,15 +42,6 @@ def sinh_cosh(center, half, c, d):
 
 
 FORMS = {"tanh/exp": domain.sigmoid_difference, "sinh/cosh": sinh_cosh}
-
-
-def best(f, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def simd() -> str:
