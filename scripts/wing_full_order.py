@@ -32,6 +32,7 @@ report.update(
     {
         "substeps": int(fo["substeps"]),
         "cg_iterations_max": int(full["iterations"].max()),
+        "cg_iterations_total": int(full["iterations"].sum()),
         "runtime_s": full["runtime_s"],
     }
 )

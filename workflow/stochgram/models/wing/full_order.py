@@ -21,7 +21,11 @@ the symmetrically scaled matrix (nodes ordered along the chord, so the band is a
 4 (n_y + 2) wide), for the mean load scalars of the batch, and solves every trajectory's own
 system by conjugate gradients preconditioned with that factor; the trajectories differ by
 the noise and the perturbations only (relative changes of order 1e-3), so a few
-iterations reach the tolerance.
+iterations reach the tolerance. CG starts from w extrapolated along the BDF2 history,
+``w + h (3 v - v_prev) / 2``: on the workflow's check (13 trajectories, 8 substeps) 6471
+iterations in all against 9794 from ``w`` itself, the same stimulus to 1.4e-8 of its
+maximum and Gramians to 7e-6 (the solver's tolerance, far below the reduced model's
+differences of order 1e-3).
 """
 
 from __future__ import annotations
@@ -215,7 +219,11 @@ class FullOrderWing:
                 rhs += self.M @ ((1.0 / b**2 + self.alpha / b) * w_hat + v_hat / b)
                 if self.beta:
                     rhs += (self.beta / b) * (self.K @ w_hat)
-                w_new = self._solve(self._coefficients(s, h), rhs, w)
+                # CG's first guess: w extrapolated to second order along the BDF2
+                # history (v and its last change); 34 % fewer iterations than starting
+                # from w on the workflow's full-order check
+                guess = w + h * (1.5 * v - 0.5 * v_prev)
+                w_new = self._solve(self._coefficients(s, h), rhs, guess)
                 w_prev, v_prev = w, v
                 w, v = w_new, (w_new - w_hat) / b
             state = {"rigid": rigid, "w": w, "v": v, "w_prev": w_prev, "v_prev": v_prev, "s": s}
