@@ -2,13 +2,15 @@
 
 The plate and its mesh are symmetric about y = 0, so the exact stiffness K and mass M
 commute with the reflection R (:func:`stochgram.models.wing.fe.mirror_dofs`):
-``R A R^T = A``. scikit-fem's Bogner-Fox-Schmit element (an ``ElementGlobal``) finds each
-element's basis by inverting a Vandermonde matrix of monomials in global coordinates,
-which loses digits where an element is small against its distance from the origin (the
-root is at x = 0, the tip at x = -L). ``||R A R^T - A|| / ||A||`` (Frobenius) bounds that
-error from below. Printed for each named mesh and its refinements, with where the largest
-entry differences of M sit, and M's asymmetry on the same mesh translated so that the
-origin lies at mid-span (where the graded root elements then lie 25 mm from it).
+``R A R^T = A``; ``||R A R^T - A|| / ||A||`` (Frobenius) bounds the assembly error from
+below. scikit-fem's Bogner-Fox-Schmit element (an ``ElementGlobal``) finds each element's
+basis by inverting a Vandermonde matrix of monomials in global coordinates, which loses
+digits where an element is small against its distance from the origin (the root is at
+x = 0, the tip at x = -L); the library's :class:`stochgram.models.wing.bfs.ElementRectBFS`
+evaluates the same basis as tensor-product Hermite functions in local coordinates. For each
+named mesh and its refinements it prints both elements' asymmetry of a bending form
+(``w_,ij v_,ij``) and of the mass form (``w v``), where scikit-fem's largest mass entry
+difference sits, and the difference of the two assemblies relative to the library's.
 
 Run:  python scripts/bench/wing_fe_symmetry.py [--refine 1 2]
 """
@@ -21,16 +23,17 @@ from dataclasses import replace
 import numpy as np
 import scipy.sparse as sp
 import yaml
-from skfem import Basis, BilinearForm, ElementQuadBFS, MeshQuad, asm
+from skfem import Basis, BilinearForm, ElementQuadBFS, asm
+from skfem.helpers import dd, ddot
 
-from stochgram.models.wing.fe import (
-    Plate,
-    build_plate,
-    chord_coordinates,
-    mirror_dofs,
-    span_coordinates,
-)
+from stochgram.models.wing.bfs import ElementRectBFS
+from stochgram.models.wing.fe import Plate, build_plate, mirror_dofs
 from stochgram.models.wing.setup import setup_from_config
+
+FORMS = {
+    "bending": BilinearForm(lambda u, v, w: ddot(dd(u), dd(v))),
+    "mass": BilinearForm(lambda u, v, w: u * v),
+}
 
 
 def reflection(plate: Plate) -> sp.csr_matrix:
@@ -44,17 +47,10 @@ def asymmetry(A, R) -> float:
     return sp.linalg.norm(R @ A @ R.T - A) / sp.linalg.norm(A)
 
 
-def shifted_mass_asymmetry(p) -> float:
-    """:func:`asymmetry` of the unit-density mass (all DOFs) on the mesh moved by L/2 in x."""
-    xs = span_coordinates(p.span, p.elements_span, p.root_refinement, p.root_zone)
-    mesh = MeshQuad.init_tensor(
-        xs + p.span / 2, chord_coordinates(p.chord, p.elements_chord, p.edge_zone)
-    )
-    basis = Basis(mesh, ElementQuadBFS(), intorder=p.intorder)
-    M = asm(BilinearForm(lambda u, v, w: u * v), basis).tocsr()
-    # a plate of this mesh with every DOF free: mirror_dofs needs only its mesh and basis
-    shifted = Plate(p, mesh, basis, M, M, np.arange(basis.N))
-    return asymmetry(M, reflection(shifted))
+def assembled(plate: Plate, element) -> dict:
+    """The forms of :data:`FORMS` on the plate's mesh and free DOFs, with ``element``."""
+    basis = Basis(plate.mesh, element, intorder=plate.params.intorder)
+    return {name: plate.restrict(asm(form, basis).tocsr()) for name, form in FORMS.items()}
 
 
 def main() -> None:
@@ -73,20 +69,26 @@ def main() -> None:
             )
             fe = build_plate(p)
             R = reflection(fe)
-            K, M = fe.restrict(fe.K), fe.restrict(fe.M)
-            D = abs(R @ M @ R.T - M).tocoo()
+            ours, skfem = assembled(fe, ElementRectBFS()), assembled(fe, ElementQuadBFS())
+            D = abs(R @ skfem["mass"] @ R.T - skfem["mass"]).tocoo()
             nd = fe.basis.nodal_dofs
             node = np.empty(fe.basis.N, dtype=int)
             node[nd.ravel()] = np.tile(np.arange(nd.shape[1]), nd.shape[0])
-            worst = D.row[np.argmax(D.data)]
-            x_worst = fe.mesh.p[0, node[fe.free[worst]]]
-            rel = {"K": asymmetry(K, R), "M": sp.linalg.norm(D) / sp.linalg.norm(M)}
+            x_worst = fe.mesh.p[0, node[fe.free[D.row[np.argmax(D.data)]]]]
             print(
                 f"{mesh} x{f} ({p.elements_span} x {p.elements_chord} elements, "
-                f"{fe.free.size} free DOFs): ||RKR^T - K||/||K|| {rel['K']:.1e}, "
-                f"||RMR^T - M||/||M|| {rel['M']:.1e}, largest M difference at x = "
-                f"{x_worst * 1e3:.1f} mm; origin at mid-span: ||RMR^T - M||/||M|| "
-                f"{shifted_mass_asymmetry(p):.1e}"
+                f"{fe.free.size} free DOFs):"
+            )
+            for label, A in (("ElementRectBFS", ours), ("skfem ElementQuadBFS", skfem)):
+                print(
+                    f"  {label:20s} ||RAR^T - A||/||A||: bending "
+                    f"{asymmetry(A['bending'], R):.1e}, mass {asymmetry(A['mass'], R):.1e}"
+                )
+            diff = {k: sp.linalg.norm(skfem[k] - ours[k]) / sp.linalg.norm(ours[k]) for k in FORMS}
+            print(
+                f"  skfem's largest mass asymmetry at x = {x_worst * 1e3:.1f} mm; "
+                f"||A_skfem - A_rect||/||A_rect||: bending {diff['bending']:.1e}, "
+                f"mass {diff['mass']:.1e}"
             )
 
 

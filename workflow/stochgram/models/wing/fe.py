@@ -1,6 +1,7 @@
 """Finite-element plate of the wing: mesh, assembly, membrane prestress, loads, strain output.
 
-Discretisation: scikit-fem's conforming (C1) Bogner--Fox--Schmit element ``ElementQuadBFS``
+Discretisation: the conforming (C1) Bogner--Fox--Schmit element (scikit-fem's
+``ElementQuadBFS``, evaluated in closed form on rectangles by :class:`.bfs.ElementRectBFS`)
 on a tensor mesh of rectangles over x in [-L, 0] (span, root at x = 0), y in [-c/2, c/2]
 (chord). The spanwise lines are ``elements_span`` uniform elements; the ``root_zone``
 elements next to the root are halved and the root element is then bisected
@@ -30,7 +31,6 @@ from skfem import (
     Basis,
     BilinearForm,
     ElementQuad2,
-    ElementQuadBFS,
     ElementVector,
     LinearForm,
     MeshQuad,
@@ -39,6 +39,7 @@ from skfem import (
 from skfem.helpers import dd, ddot, eye, grad, sym_grad, trace
 
 from ...geometry import mirror_nodes
+from .bfs import ElementRectBFS
 
 __all__ = [
     "LOADS",
@@ -52,7 +53,6 @@ __all__ = [
     "geometric_stiffness",
     "membrane_fields",
     "mirror_dofs",
-    "natural_modes",
     "span_coordinates",
     "transverse_loads",
 ]
@@ -190,7 +190,7 @@ def build_plate(p: PlateParams) -> Plate:
         span_coordinates(p.span, p.elements_span, p.root_refinement, p.root_zone),
         chord_coordinates(p.chord, p.elements_chord, p.edge_zone),
     )
-    basis = Basis(mesh, ElementQuadBFS(), intorder=p.intorder)
+    basis = Basis(mesh, ElementRectBFS(), intorder=p.intorder)
     D, nu, rh = p.flexural_rigidity, p.poisson, p.areal_density
 
     @BilinearForm
@@ -222,29 +222,6 @@ def factorise(A) -> sla.SuperLU:
     )
 
 
-def natural_modes(plate: Plate, k: int, extra=None, solve=None):
-    """Lowest ``k`` circular frequencies (rad/s) and mass-normalised modes (free DOFs).
-
-    ``extra`` is an optional sparse matrix added to the stiffness (e.g. a stressed state);
-    ``solve`` an optional solver of the stiffness (a factorisation to reuse).
-    """
-    Kf, Mf = plate.restrict(plate.K), plate.restrict(plate.M)
-    if extra is not None:
-        Kf = Kf + extra
-    # a fixed start vector: ARPACK's default one is random, which makes the modes (and all
-    # results) differ in the last digits from run to run
-    v0 = np.cos(np.arange(Kf.shape[0]) * 0.7) + 1.0
-    solve = factorise(Kf).solve if solve is None else solve
-    opinv = sla.LinearOperator(Kf.shape, matvec=solve, dtype=float)
-    lam, X = sla.eigsh(Kf.tocsc(), k=k, M=Mf, sigma=0.0, which="LM", v0=v0, OPinv=opinv)
-    order = np.argsort(lam)
-    lam, X = lam[order], X[:, order]
-    X /= np.sqrt(np.einsum("ij,ij->j", X, Mf @ X))
-    # fix the sign of each mode: its largest entry is positive
-    X *= np.sign(X[np.argmax(np.abs(X), axis=0), np.arange(X.shape[1])])
-    return np.sqrt(np.clip(lam, 0.0, None)), X
-
-
 def _corner_average(plate: Plate, values: np.ndarray) -> np.ndarray:
     """Average element-corner values (elements, 4[, ...]) at the mesh nodes."""
     t = plate.mesh.t  # (4, elements): corner k of element e is node t[k, e]
@@ -259,7 +236,7 @@ def bending_strain_operator(plate: Plate) -> sp.csr_matrix:
 
     Element values at the corners are averaged at each node.
     """
-    cb = Basis(plate.mesh, ElementQuadBFS(), quadrature=(_CORNERS, np.full(4, 0.25)))
+    cb = Basis(plate.mesh, ElementRectBFS(), quadrature=(_CORNERS, np.full(4, 0.25)))
     t = plate.mesh.t
     counts = np.bincount(t.ravel(), minlength=plate.mesh.p.shape[1])
     h = plate.params.thickness

@@ -15,9 +15,9 @@ from .fe import (
     build_plate,
     geometric_stiffness,
     membrane_fields,
-    natural_modes,
     transverse_loads,
 )
+from .modes import natural_modes
 from .reduction import BasisParams, reduction_basis
 
 __all__ = ["WingModel", "build_wing_model"]

@@ -29,7 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .fe import Plate, factorise, mirror_dofs, natural_modes
+from .fe import Plate, mirror_dofs
+from .modes import MirrorFactor, MirrorSplit, natural_modes
 
 __all__ = ["BasisParams", "reduction_basis"]
 log = logging.getLogger(__name__)
@@ -84,6 +85,7 @@ def reduction_basis(plate: Plate, params: BasisParams, KG: list, Fx, Fy) -> np.n
         Transverse load vectors on the free DOFs.
     """
     Mf, Kf = plate.restrict(plate.M), plate.restrict(plate.K)
+    split = MirrorSplit(plate)
     vecs = []
     for sigma in params.tension_levels:
         log.info(
@@ -91,14 +93,14 @@ def reduction_basis(plate: Plate, params: BasisParams, KG: list, Fx, Fy) -> np.n
         )
         extra = sigma * (KG[0] - Mf) if sigma else None
         A = Kf + extra if extra is not None else Kf
-        lu = factorise(A)
-        _, X = natural_modes(plate, params.modes_per_level, extra, solve=lu.solve)
+        factor = MirrorFactor(split, A)
+        _, X = natural_modes(plate, params.modes_per_level, extra, factor=factor)
         vecs.append(X)
         if params.static_vectors:
-            block = _m_normalised(lu.solve(np.column_stack([Fx, Fy])), Mf)
+            block = _m_normalised(factor.solve(np.column_stack([Fx, Fy])), Mf)
             vecs.append(block)
             for _ in range(params.krylov_order):
-                block = _m_normalised(lu.solve(np.hstack([G @ block for G in KG])), Mf)
+                block = _m_normalised(factor.solve(np.hstack([G @ block for G in KG])), Mf)
                 vecs.append(block)
     V = np.hstack(vecs)
     perm, sign = mirror_dofs(plate)

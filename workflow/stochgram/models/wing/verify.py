@@ -10,7 +10,8 @@ import xarray as xr
 from scipy.stats import spearmanr
 
 from ...geometry import mirror_nodes, tensor_grid
-from .fe import PlateParams, build_plate, geometric_stiffness, membrane_fields, natural_modes
+from .fe import PlateParams, build_plate, geometric_stiffness, membrane_fields
+from .modes import natural_modes
 
 __all__ = [
     "REFERENCE_LAMBDA",
