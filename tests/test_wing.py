@@ -232,6 +232,26 @@ def test_full_order_time_stepping_converges_at_second_order():
     assert 3.5 < e1 / e2 < 6.5, (e1, e2)
 
 
+def test_full_order_extrapolated_guess_saves_iterations_and_not_accuracy():
+    """CG from w extrapolated along the BDF2 history reaches the same strain (to 1e-6 of its
+    largest value: the solves stop at rtol 1e-12 of |w|, and the strain differentiates w
+    twice) in fewer iterations than CG from the last step's w."""
+    from stochgram.models.wing.full_order import FullOrderWing
+
+    s = setup_from_config(short_window_cfg())
+    sim = s.simulation
+    strain, iterations = {}, {}
+    for extrapolate in (True, False):
+        wing = FullOrderWing(s, 4, extrapolate=extrapolate)
+        _, strain[extrapolate], _ = wing.run(
+            wing.rest(1), sim.index(0.04), sim.index(0.07), sim.dt
+        )
+        iterations[extrapolate] = sum(wing.iterations)
+    scale = np.abs(strain[False]).max()
+    assert np.abs(strain[True] - strain[False]).max() < 1e-6 * scale
+    assert iterations[True] < 0.9 * iterations[False], iterations
+
+
 def test_model_dataset_round_trip(small):
     _, model, _ = small
     back = WingModel.from_dataset(model.to_dataset())

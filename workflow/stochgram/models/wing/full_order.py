@@ -23,9 +23,9 @@ system by conjugate gradients preconditioned with that factor; the trajectories 
 the noise and the perturbations only (relative changes of order 1e-3), so a few
 iterations reach the tolerance. CG starts from w extrapolated along the BDF2 history,
 ``w + h (3 v - v_prev) / 2``: on the workflow's check (13 trajectories, 8 substeps) 6471
-iterations in all against 9794 from ``w`` itself, the same stimulus to 1.4e-8 of its
-maximum and Gramians to 7e-6 (the solver's tolerance, far below the reduced model's
-differences of order 1e-3).
+iterations in all against 9794 from ``w`` itself, the same stimuli to 1.4e-8 of their
+maximum and Gramians to 6.6e-6 (the solver's tolerance, far below the reduced model's
+differences of order 1e-3; ``python scripts/bench/full_order_guess.py``).
 """
 
 from __future__ import annotations
@@ -77,11 +77,21 @@ class FullOrderWing:
     rtol : float
         Convergence of the per-trajectory solves: the preconditioned residual (an estimate
         of the error of w) relative to ``|w|``.
+    extrapolate : bool
+        CG's first guess: w extrapolated along the BDF2 history (default), or the last
+        step's w (as 0.3.4; ``python scripts/bench/full_order_guess.py`` compares them).
     """
 
-    def __init__(self, setup: WingSetup, substeps: int = 4, rtol: float = 1e-12):
+    def __init__(
+        self,
+        setup: WingSetup,
+        substeps: int = 4,
+        rtol: float = 1e-12,
+        extrapolate: bool = True,
+    ):
         self.kin: Kinematics = setup.kinematics
         self.substeps, self.rtol = int(substeps), float(rtol)
+        self.extrapolate = bool(extrapolate)
         fe = build_plate(setup.plate)
         resultants, self.membrane_strain = membrane_fields(fe)
         if setup.strain == "bending":
@@ -220,9 +230,8 @@ class FullOrderWing:
                 if self.beta:
                     rhs += (self.beta / b) * (self.K @ w_hat)
                 # CG's first guess: w extrapolated to second order along the BDF2
-                # history (v and its last change); 34 % fewer iterations than starting
-                # from w on the workflow's full-order check
-                guess = w + h * (1.5 * v - 0.5 * v_prev)
+                # history (v and its last change)
+                guess = w + h * (1.5 * v - 0.5 * v_prev) if self.extrapolate else w
                 w_new = self._solve(self._coefficients(s, h), rhs, guess)
                 w_prev, v_prev = w, v
                 w, v = w_new, (w_new - w_hat) / b
@@ -251,10 +260,17 @@ class FullOrderWing:
 
 
 def full_order_ensemble(
-    setup: WingSetup, nominal: NominalRun, *, builds: int, seed, substeps: int = 4
+    setup: WingSetup,
+    nominal: NominalRun,
+    *,
+    builds: int,
+    seed,
+    substeps: int = 4,
+    extrapolate: bool = True,
 ) -> dict:
     """Full-order stimuli and per-node Gramians of the nominal run, the noise-free build
-    and builds ``0 .. builds - 1`` (noise from t0, the reduced model's noise streams).
+    and builds ``0 .. builds - 1`` (noise from t0, the reduced model's noise streams);
+    ``extrapolate`` as in :class:`FullOrderWing`.
 
     Returns
     -------
@@ -267,7 +283,7 @@ def full_order_ensemble(
     if sim.noise_start != "perturbation":
         raise ValueError("the full-order check supports noise_start = 'perturbation' only")
     start = _time.perf_counter()
-    wing = FullOrderWing(setup, substeps=substeps)
+    wing = FullOrderWing(setup, substeps=substeps, extrapolate=extrapolate)
     k_ramp, k0 = sim.index(setup.kinematics.ramp_start), sim.index(sim.t0)
     k1 = sim.index(sim.t0 + sim.t1)
     J = int(round(enc.N / sim.dt))
