@@ -47,100 +47,100 @@ group-components:
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 4 s, 173 MB (largest of 1)
+  estimation_figures:  # measured 5 s, 174 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 18 s, 384 MB (largest of 1)
-    mem_mb: 800
+  estimation_truth:  # measured 16 s, 735 MB (largest of 1)
+    mem_mb: 1500
     runtime: 5
-  estimation_uav:  # measured 18 s, 87 MB (largest of 1)
+  estimation_uav:  # measured 14 s, 87 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 7 s, 902 MB (largest of 1)
-    mem_mb: 1900
+  estimation_wing:  # measured 8 s, 1027 MB (largest of 1)
+    mem_mb: 2100
     runtime: 5
-  noise_study_uav:  # measured 30 s, 269 MB (largest of 2)
+  noise_study_uav:  # measured 33 s, 270 MB (largest of 2)
     mem_mb: 600
     runtime: 5
   noise_study_uav_summary:  # measured 5 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 18 s, 1635 MB (largest of 1)
-    mem_mb: 3300
+  noise_study_wing:  # measured 17 s, 1864 MB (largest of 1)
+    mem_mb: 3800
     runtime: 5
-  placement_case:  # measured 20 s, 409 MB (largest of 40)
+  placement_case:  # measured 21 s, 412 MB (largest of 40)
     mem_mb: 900
     runtime: 5
-  placement_certificates:  # measured 1 s, 86 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 80 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 9 s, 921 MB (largest of 20)
+  placement_evaluate:  # measured 10 s, 931 MB (largest of 20)
     mem_mb: 1900
     runtime: 5
-  placement_figures:  # measured 4 s, 192 MB (largest of 1)
+  placement_figures:  # measured 6 s, 196 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 4 s, 178 MB (largest of 1)
+  placement_gap_figure:  # measured 5 s, 179 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 2 s, 377 MB (largest of 20)
+  placement_layouts:  # measured 2 s, 395 MB (largest of 20)
     mem_mb: 800
     runtime: 5
-  placement_node_gramians:  # measured 3 s, 782 MB (largest of 2)
+  placement_node_gramians:  # measured 3 s, 793 MB (largest of 2)
     mem_mb: 1600
     runtime: 5
-  placement_qr_basis:  # measured 7 s, 1317 MB (largest of 1)
-    mem_mb: 2700
+  placement_qr_basis:  # measured 6 s, 1255 MB (largest of 1)
+    mem_mb: 2600
     runtime: 5
-  placement_summary:  # measured 1 s, 93 MB (largest of 1)
+  placement_summary:  # measured 2 s, 119 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 82 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 102 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_deterministic:  # measured 4 s, 220 MB (largest of 1)
+  uav_deterministic:  # measured 3 s, 235 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 3 s, 172 MB (largest of 1)
+  uav_figure:  # measured 4 s, 174 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_gramians:  # measured 4 s, 238 MB (largest of 5)
+  uav_gramians:  # measured 5 s, 246 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 10 s, 556 MB (largest of 11)
-    mem_mb: 1200
+  wing_chunk:  # measured 11 s, 653 MB (largest of 11)
+    mem_mb: 1400
     runtime: 5
-  wing_deterministic:  # measured 5 s, 187 MB (largest of 1)
+  wing_deterministic:  # measured 3 s, 213 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_figures:  # measured 7 s, 383 MB (largest of 1)
+  wing_figures:  # measured 7 s, 384 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 158 s, 508 MB (largest of 1)
+  wing_full_order:  # measured 111 s, 514 MB (largest of 1)
     mem_mb: 1100
-    runtime: 8
-  wing_maps:  # measured 1 s, 83 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_merge:  # measured 2 s, 633 MB (largest of 4)
-    mem_mb: 1300
-    runtime: 5
-  wing_mesh_convergence:  # measured 4 s, 220 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_mesh_variant:  # measured 104 s, 1002 MB (largest of 5)
-    mem_mb: 2100
     runtime: 6
-  wing_model:  # measured 24 s, 376 MB (largest of 1)
-    mem_mb: 800
+  wing_maps:  # measured 1 s, 235 MB (largest of 1)
+    mem_mb: 500
     runtime: 5
-  wing_model_figures:  # measured 6 s, 250 MB (largest of 1)
+  wing_merge:  # measured 2 s, 710 MB (largest of 4)
+    mem_mb: 1500
+    runtime: 5
+  wing_mesh_convergence:  # measured 5 s, 220 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_mesh_variant:  # measured 59 s, 2577 MB (largest of 5)
+    mem_mb: 5200
+    runtime: 5
+  wing_model:  # measured 15 s, 850 MB (largest of 1)
+    mem_mb: 1700
+    runtime: 5
+  wing_model_figures:  # measured 8 s, 253 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_nominal:  # measured 4 s, 204 MB (largest of 1)
+  wing_nominal:  # measured 6 s, 192 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 10 s, 575 MB (largest of 1)
+  wing_verification:  # measured 8 s, 561 MB (largest of 1)
     mem_mb: 1200
     runtime: 5
 # END set-resources
