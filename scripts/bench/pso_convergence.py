@@ -11,6 +11,7 @@ CPU time of each part. The PSO budget in config/config.yaml (``runs``, ``patienc
 from this table and from the histories of a full sweep (``pso_history`` in the case files).
 
 Run:  python scripts/bench/pso_convergence.py [results/wing/ensemble.nc] [--cases 2:0,12:0.1]
+      python scripts/bench/pso_convergence.py --histories results/placement  (replay only)
 """
 
 import os
@@ -21,6 +22,7 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import argparse  # noqa: E402
 import json  # noqa: E402
 import time  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
@@ -118,12 +120,47 @@ def case(problem, r, seed, cfg):
     return out
 
 
+def sweep_patience(directory: str, patience=(10, 20, 30, 40, 50)) -> None:
+    """Early stopping replayed on a finished sweep's PSO histories (``pso_history`` of
+    ``<directory>/train/r*_w*.json``): per patience, the share of the sweep's PSO iterations
+    it would save and the cases whose PSO result it would make worse, by how much."""
+    cases = [
+        json.loads(p.read_text()) for p in sorted(Path(directory, "train").glob("r*_w*.json"))
+    ]
+    total = sum(len(c["pso_history"]) - 1 for c in cases)
+    print(f"{len(cases)} cases of {directory}, {total} PSO iterations in all")
+    for P in patience:
+        saved, worse = 0, []
+        for c in cases:
+            h = c["pso_history"]
+            stop, cost = early_stop(h, P)
+            saved += len(h) - 1 - stop
+            if cost > h[-1]:
+                worse.append((c["r"], c["w_nu"], (cost - h[-1]) / h[-1]))
+        top = max((x[2] for x in worse), default=0.0)
+        print(
+            f"  patience {P:3d}: saves {saved / total:5.1%} of the iterations; worse PSO result "
+            f"in {len(worse)} cases, by up to {top:.1e} relative"
+            + "".join(f"\n      r = {r}, w_nu = {w:g}: {d:+.1e}" for r, w, d in worse)
+        )
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("ensemble", nargs="?", default="results/wing/ensemble.nc")
     ap.add_argument("--cases", default="1:0,3:0,12:0,20:0,1:0.1,3:0.1,12:0.1,20:0.1")
     ap.add_argument("--json", default=None, help="also write the table to this file")
+    ap.add_argument(
+        "--histories",
+        default=None,
+        metavar="DIR",
+        help="only replay early stopping on the PSO histories of a finished sweep "
+        "(e.g. results/placement) instead of running cases",
+    )
     a = ap.parse_args()
+    if a.histories:
+        sweep_patience(a.histories)
+        return
     cfg = yaml.safe_load(open("config/config.yaml"))
     ens = read_netcdf(a.ensemble, variables=["xi_center", "xi_halfdiff"])
     rows = []
