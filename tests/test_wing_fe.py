@@ -94,8 +94,8 @@ def test_split_modes_are_the_unsplit_problems(chord, monkeypatch):
     K, M = plate.restrict(plate.K), plate.restrict(plate.M)
     k = 14
     calls = []
-    half_modes = modes._half_modes
-    monkeypatch.setattr(modes, "_half_modes", lambda *a: calls.append(a[3]) or half_modes(*a))
+    solve = modes.shift_invert_modes
+    monkeypatch.setattr(modes, "shift_invert_modes", lambda *a: calls.append(a[3]) or solve(*a))
     omega, X = natural_modes(plate, k)
     lu = factorise(K)
     op = sla.LinearOperator(K.shape, matvec=lu.solve, dtype=float)

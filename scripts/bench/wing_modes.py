@@ -20,7 +20,6 @@ import argparse  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
-import scipy.sparse.linalg as sla  # noqa: E402
 import yaml  # noqa: E402
 
 from stochgram.models.wing.fe import (  # noqa: E402
@@ -30,19 +29,18 @@ from stochgram.models.wing.fe import (  # noqa: E402
     membrane_fields,
 )
 from stochgram.models.wing.mesh_study import refined  # noqa: E402
-from stochgram.models.wing.modes import natural_modes  # noqa: E402
+from stochgram.models.wing.modes import (  # noqa: E402
+    natural_modes,
+    shift_invert_modes,
+    start_vector,
+)
 from stochgram.models.wing.setup import setup_from_config  # noqa: E402
 from stochgram.pipeline.config import validate_config  # noqa: E402
 
 
 def unsplit(K, M, k):
     """Lowest k eigenpairs of (K, M) from one shift-invert ARPACK solve of the whole plate."""
-    lu = factorise(K)
-    op = sla.LinearOperator(K.shape, matvec=lu.solve, dtype=float)
-    v0 = np.cos(np.arange(K.shape[0]) * 0.7) + 1.0  # as natural_modes
-    lam, X = sla.eigsh(K, k=k, M=M, sigma=0.0, which="LM", v0=v0, OPinv=op)
-    order = np.argsort(lam)
-    return lam[order], X[:, order]
+    return shift_invert_modes(K, M, factorise(K), k, start_vector(K.shape[0]))
 
 
 def residual(A, M, lam, X) -> float:

@@ -20,7 +20,7 @@ import scipy.sparse.linalg as sla
 
 from .fe import Plate, factorise, mirror_dofs
 
-__all__ = ["MirrorFactor", "MirrorSplit", "natural_modes"]
+__all__ = ["MirrorFactor", "MirrorSplit", "natural_modes", "shift_invert_modes", "start_vector"]
 
 #: Largest coupling ||P_s^T A P_a|| / ||A|| (Frobenius) accepted as mirror-symmetric.
 COUPLING_TOL = 1e-10
@@ -35,6 +35,9 @@ class MirrorSplit:
         Orthonormal columns P_s, P_a: a pair of mirror DOFs (i, j) gives
         ``(e_i +- sign_j e_j) / sqrt(2)``, a DOF on the mid-line (j = i) belongs to the
         subspace of its sign (w, w_x: symmetric; w_y, w_xy: antisymmetric).
+    masses : list of two sparse matrices
+        The plate's mass matrix in each half (:meth:`halves`), shared by every eigenproblem
+        of the plate.
     """
 
     def __init__(self, plate: Plate):
@@ -55,6 +58,7 @@ class MirrorSplit:
         if sum(P.shape[1] for P in bases) != perm.size:
             raise ValueError("the mirror split does not cover the free DOFs")
         self.bases = tuple(bases)
+        self.masses = self.halves(sp.csr_matrix(plate.restrict(plate.M)))
 
     def halves(self, A) -> list:
         """The blocks ``P_p^T A P_p`` (sparse CSR) of a mirror-symmetric matrix A.
@@ -87,8 +91,15 @@ class MirrorFactor:
         )
 
 
-def _half_modes(A, M, lu, k: int, v0: np.ndarray):
-    """Lowest k eigenpairs of (A, M), shift-invert ARPACK with the factor ``lu``."""
+def start_vector(n: int) -> np.ndarray:
+    """ARPACK's start vector (n,): fixed, since its default one is random, which would make
+    the modes (and all results) differ in the last digits from run to run."""
+    return np.cos(np.arange(n) * 0.7) + 1.0
+
+
+def shift_invert_modes(A, M, lu, k: int, v0: np.ndarray):
+    """Lowest k eigenpairs (ascending) of (A, M) by shift-invert ARPACK about 0, with the
+    factorisation ``lu`` of A (an object with ``solve``) and the start vector ``v0``."""
     opinv = sla.LinearOperator(A.shape, matvec=lu.solve, dtype=float)
     lam, X = sla.eigsh(A, k=k, M=M, sigma=0.0, which="LM", v0=v0, OPinv=opinv)
     order = np.argsort(lam)
@@ -113,20 +124,17 @@ def natural_modes(
     Each half is asked for about k/2 modes plus a margin; if a half's highest computed
     eigenvalue lies below the k-th lowest of both (it may hold more of the lowest k), that
     half is solved again with more. The result is the lowest k of the union, as the
-    unsplit problem's (eigenvalues equal to about 1e-13).
+    unsplit problem's (eigenvalues equal to its own to 3e-8 on the least well-conditioned
+    modes of the x2 mesh, with the same residuals; ``python scripts/bench/wing_modes.py``).
     """
-    Kf, Mf = plate.restrict(plate.K), plate.restrict(plate.M)
-    if extra is not None:
-        Kf = Kf + extra
-    n = Kf.shape[0]
+    n = plate.free.size
     if not 1 <= k < n:
         raise ValueError(f"need 1 <= k < {n} modes, got {k}")
-    factor = MirrorFactor(MirrorSplit(plate), Kf) if factor is None else factor
-    split = factor.split
-    masses = split.halves(sp.csr_matrix(Mf))
-    # a fixed start vector: ARPACK's default one is random, which makes the modes (and all
-    # results) differ in the last digits from run to run
-    v0 = np.cos(np.arange(n) * 0.7) + 1.0
+    if factor is None:
+        Kf = plate.restrict(plate.K)
+        factor = MirrorFactor(MirrorSplit(plate), Kf if extra is None else Kf + extra)
+    split, Mf = factor.split, plate.restrict(plate.M)
+    v0 = start_vector(n)
     sizes = [P.shape[1] for P in split.bases]
     want = [min(m - 1, (k + 1) // 2 + max(2, k // 16)) for m in sizes]
     found = [None, None]
@@ -134,8 +142,8 @@ def natural_modes(
         for p in range(2):
             if found[p] is None or found[p][0].size < want[p]:
                 P = split.bases[p]
-                found[p] = _half_modes(
-                    factor.blocks[p], masses[p], factor.lus[p], want[p], P.T @ v0
+                found[p] = shift_invert_modes(
+                    factor.blocks[p], split.masses[p], factor.lus[p], want[p], P.T @ v0
                 )
         lam_all = np.sort(np.concatenate([f[0] for f in found]))
         kth = lam_all[k - 1]
