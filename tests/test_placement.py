@@ -286,19 +286,56 @@ def test_sigmoid_difference_is_the_difference_of_the_firing_probabilities(rng):
     # absolute 1e-14 (a few ulp of probabilities <= 1)
     plain = p_fire(center + half, c, d) - p_fire(center - half, c, d)
     np.testing.assert_allclose(D, plain, rtol=0, atol=1e-14)
-    # float32, as in the objective: relative 1e-5 (float32 round-off of about 10 operations;
-    # measured at most 1.6e-6 on the wing ensemble by scripts/bench/sigmoid.py)
-    D32 = sigmoid_difference(center.astype(np.float32), half.astype(np.float32), c, d)
-    assert D32.dtype == np.float32
-    ref = sigmoid_difference(
-        center.astype(np.float32).astype(float), half.astype(np.float32).astype(float), c, d
-    )
-    np.testing.assert_allclose(D32, ref, rtol=1e-5, atol=0)
+    assert D.dtype == np.float64
     # odd in h exactly, zero at h = 0, and finite (tending to 0) far from d
     np.testing.assert_array_equal(sigmoid_difference(center, -half, c, d), -D)
     assert np.all(sigmoid_difference(center, 0.0 * half, c, d) == 0.0)
     far = sigmoid_difference(np.array([-1e3, 1e3], dtype=np.float32), np.float32(0.1), c, d)
     assert np.all(np.isfinite(far)) and np.all(far == 0.0)
+
+
+def test_compiled_exp_is_within_two_ulp_of_float32_and_zero_below_its_range():
+    """The kernel's exp and expm1 of x <= 0 (point_kernel.exp_split) against NumPy's in
+    float64, in units of float32 spacing: measured 1.006 and 0.85 ulp; 2 ulp allows the one
+    rounding of each of the last two operations."""
+    from stochgram.models.wing.placement.point_kernel import exp_split
+
+    rng = np.random.default_rng(3)
+    x = -np.concatenate([np.geomspace(1e-30, 87.0, 200_000), rng.random(100_000) * 20.0])
+    x = x.astype(np.float32)
+    e, m = exp_split(x)
+    assert e.dtype == m.dtype == np.float32
+    x64 = x.astype(float)
+    for got, ref in ((e, np.exp(x64)), (m, np.expm1(x64))):
+        ulp = np.abs(np.spacing(ref.astype(np.float32))).astype(float)
+        assert np.max(np.abs(got - ref) / ulp) <= 2.0
+    e, m = exp_split(np.array([-87.5, -1e4, -np.inf], dtype=np.float32))
+    np.testing.assert_array_equal(e, 0.0)
+    np.testing.assert_array_equal(m, -1.0)
+    with pytest.raises(ValueError, match="<= 0"):
+        exp_split([0.5])
+
+
+def test_compiled_gramians_equal_the_gramians_of_the_float64_differences(rng):
+    """point_gramians (compiled, float32 differences) against gramian_from_differences of
+    the float64 differences at the same points: 1e-5 of each Gramian's largest entry (float32
+    round-off of about 20 operations; measured 5e-7 on the wing ensemble), symmetric, and
+    each point's Gramian independent of the other points in its batch, bit for bit."""
+    from stochgram.gramian import gramian_from_differences
+
+    q = synthetic([(3, 2), (6, 1)])
+    half = 0.02 * rng.standard_normal(q.half.shape)
+    center = 0.5 + 0.3 * rng.standard_normal(q.half.shape)
+    p = PlacementProblem(q.xs, q.ys, center, half, c=10.0, d=0.5, eps=0.01, dt=0.01)
+    lb, ub = p.bounds
+    pts = lb + rng.random((50, 2)) * (ub - lb)
+    W = p.point_gramians(pts)
+    T = p.center.shape[-1]
+    ref = gramian_from_differences(p.differences(pts)[..., None], np.full(T, p.dt), p.eps)
+    scale = np.abs(ref).max(axis=(-1, -2), keepdims=True)
+    assert np.max(np.abs(W - ref) / scale) < 1e-5
+    np.testing.assert_array_equal(W, np.swapaxes(W, -1, -2))
+    np.testing.assert_array_equal(p.point_gramians(pts[7:9]), W[7:9])
 
 
 def test_stored_node_gramians_are_the_computed_ones_and_must_match_the_ensemble(tmp_path):

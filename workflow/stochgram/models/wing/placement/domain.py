@@ -22,28 +22,22 @@ from ....noise import noise_floor
 from ....placement.continuous import Domain
 from ....placement.objectives import Objective
 from ....placement.select import Candidates
+from .point_kernel import firing_difference, sensor_gramians
 
 __all__ = ["PlacementProblem", "sigmoid_difference"]
 
 
-def sigmoid_difference(center, half, c, d):
-    """``P(c (z + h)) - P(c (z - h)) = sinh(c h) / (cosh(c z) + cosh(c h))``, ``z = center - d``.
-
-    The difference of the two firing probabilities of the +/- simulations without the
-    cancellation of subtracting them; computed in the dtype of ``center`` and ``half``, as
-    ``tanh(a) / (1 + cosh(b) / cosh(a))`` (a = c h, b = c z) with
-    ``cosh(b) / cosh(a) = exp(|b| - |a|) (1 + exp(-2|b|)) / (1 + exp(-2|a|))``: every term
-    is positive (no cancellation), and where exp(|b| - |a|) overflows the ratio is inf and
-    the difference its limit 0. Why not sinh and cosh themselves: NumPy vectorises tanh and
-    exp at every x86-64 SIMD level, but sinh and cosh only with AVX-512; without it they cost
-    4 times as much (``python scripts/bench/sigmoid.py``).
+def sigmoid_difference(center, half, c: float, d: float) -> np.ndarray:
+    """``P(center + half) - P(center - half)`` of the encoder ``P(x) = 1 / (1 + exp(-c (x -
+    d)))``, float64: the difference of the firing probabilities of the +/- simulations
+    without the cancellation of subtracting them (:func:`.point_kernel.firing_difference`
+    of ``exp(-|c (center - d)|)`` and ``expm1(-|c half|)``, with the sign of ``half``).
+    :meth:`PlacementProblem.point_gramians` computes the same in float32, compiled.
     """
-    a = c * half
-    A, B = np.abs(a), np.abs(c * (center - d))
-    one = np.ones((), dtype=A.dtype)
-    with np.errstate(over="ignore"):
-        ratio = np.exp(B - A) * (one + np.exp(-2 * B)) / (one + np.exp(-2 * A))
-    return np.tanh(a) / (one + ratio)
+    a = c * np.asarray(half, dtype=float)
+    with np.errstate(under="ignore"):
+        E = np.exp(-np.abs(c * (np.asarray(center, dtype=float) - d)))
+    return np.copysign(firing_difference(E, np.expm1(-np.abs(a))), a)
 
 
 @dataclass
@@ -135,8 +129,11 @@ class PlacementProblem:
         return np.column_stack([X.ravel(), Y.ravel()])
 
     def __post_init__(self):
+        self.center, self.half = (
+            np.ascontiguousarray(a, dtype=np.float32) for a in (self.center, self.half)
+        )
         ny, nx = self.center.shape[:2]
-        # (p, F) rows of the centre and the half-difference: views of contiguous grids
+        # (p, F) rows of the centre and the half-difference: views of the grids
         self._flat = tuple(a.reshape(ny * nx, -1) for a in (self.center, self.half))
 
     def _weights(self, pts: np.ndarray):
@@ -158,25 +155,18 @@ class PlacementProblem:
             out += w[:, c, None] * flat[idx[:, c]]
         return out
 
-    def point_gramians(self, pts: np.ndarray, batch: int = 32) -> np.ndarray:
-        """Per-build Gramians (N, K, 2, 2) of sensors at points (N, 2) (m).
+    def point_gramians(self, pts: np.ndarray) -> np.ndarray:
+        """Per-build Gramians (N, K, 2, 2) of sensors at points (N, 2) (m), in s.
 
-        The output differences come from :func:`sigmoid_difference` (in float32). Points are
-        processed in batches that keep the gathered stimuli in cache.
+        Compiled (:func:`.point_kernel.sensor_gramians`): the :meth:`stimulus` (float32),
+        its firing differences in float32 and their products summed in float64; the
+        Gramians of :meth:`differences` (float64) to float32 round-off (tested).
         """
         pts = np.asarray(pts, dtype=float).reshape(-1, 2)
         idx, w = self._weights(pts)
-        K, _, T = self.center.shape[2:]
+        out = np.empty((pts.shape[0], self.builds, 2, 2))
         c, d = np.float32(self.c), np.float32(self.d)
-        weights = np.full(T, self.dt)
-        out = np.empty((pts.shape[0], K, 2, 2))
-        for s in range(0, pts.shape[0], batch):
-            ii, ww = idx[s : s + batch], w[s : s + batch]
-            D = sigmoid_difference(
-                self._interp(self._flat[0], ii, ww), self._interp(self._flat[1], ii, ww), c, d
-            ).astype(np.float64)
-            D = D.reshape(-1, K, 2, T, 1)  # one output per point
-            out[s : s + batch] = gramian_from_differences(D, weights, self.eps)
+        sensor_gramians(*self._flat, idx, w, c, d, self.dt / (4.0 * self.eps**2), out)
         return out
 
     def point_noise_floor(self, pts: np.ndarray) -> np.ndarray:
@@ -190,20 +180,14 @@ class PlacementProblem:
 
     def differences(self, pts: np.ndarray) -> np.ndarray:
         """Output differences ``P^{+i} - P^{-i}`` (N, K, 2, T) of sensors at points (N, 2)."""
-        center, half = self.stimulus(pts)
-        return sigmoid_difference(
-            center.astype(np.float64), half.astype(np.float64), self.c, self.d
-        )
+        return sigmoid_difference(*self.stimulus(pts), self.c, self.d)
 
     def node_differences(self) -> np.ndarray:
         """:meth:`differences` at the nodes (p, K, 2, T), in :meth:`nodes` order, read off
         the grid (interpolating at a node returns its value exactly)."""
         shape = (-1, *self.center.shape[2:])
         return sigmoid_difference(
-            self.center.reshape(shape).astype(np.float64),
-            self.half.reshape(shape).astype(np.float64),
-            self.c,
-            self.d,
+            self.center.reshape(shape), self.half.reshape(shape), self.c, self.d
         )
 
     def domain(self) -> Domain:
