@@ -338,6 +338,22 @@ def test_compiled_gramians_equal_the_gramians_of_the_float64_differences(rng):
     np.testing.assert_array_equal(p.point_gramians(pts[7:9]), W[7:9])
 
 
+def test_compiled_and_numpy_sensor_gramians_are_the_same_bits(rng):
+    """The compiled loop and NumPy perform the same IEEE operations in the same order: equal
+    bit for bit (also exp_split against the loop's exp through a point at one node), on a
+    stimulus that spans the sigmoid, the underflow of exp and both signs of h."""
+    q = synthetic([(3, 2)])
+    half = 0.05 * rng.standard_normal(q.half.shape)
+    center = 0.5 + 3.0 * rng.standard_normal(q.half.shape)
+    center.flat[:50] = 40.0  # |c (z - d)| > 87: exp underflows to 0
+    p = PlacementProblem(q.xs, q.ys, center, half, c=10.0, d=0.5, eps=0.01, dt=0.01)
+    lb, ub = p.bounds
+    pts = np.vstack([lb + rng.random((40, 2)) * (ub - lb), p.nodes()[:5]])
+    compiled = p.point_gramians(pts, compiled=True)
+    np.testing.assert_array_equal(compiled, p.point_gramians(pts, compiled=False))
+    assert np.all(np.isfinite(compiled))
+
+
 def test_stored_node_gramians_are_the_computed_ones_and_must_match_the_ensemble(tmp_path):
     """The workflow computes the node Gramians once (placement_node_gramians) and the cases
     and the evaluation read them: the NetCDF round trip is exact, and Gramians of another

@@ -1,14 +1,19 @@
-"""Benchmark: the sigmoid difference of the placement objective, tanh/exp vs sinh/cosh.
+"""Benchmark: the placement objective's sensor Gramians, compiled kernel vs NumPy.
 
-``sigmoid_difference`` computes ``P(c (z + h)) - P(c (z - h))`` as
-``tanh(a) / (1 + cosh(b) / cosh(a))`` with the ratio of the cosh from three exp; until 0.3.1
-it was ``sinh(a) / (cosh(b) + cosh(a))``. NumPy vectorises sinh and cosh only with AVX-512
-(SVML); tanh and exp at every x86-64 SIMD level. This prints the CPU's SIMD extensions, the
-cost per element of each function in float32 and float64, the time of ``point_gramians``
-(the objective's inner loop) with each form on a wing ensemble, and each form's error in
-float32 against the float64 value of the same float32 inputs. With ``--case R W`` it also
-runs the placement case (r, w_nu) of the default config with each form under cProfile and
-prints its time and the share of the sigmoid, the interpolation and the Gramian sums.
+Since 0.3.6 ``PlacementProblem.point_gramians`` runs the compiled
+``point_kernel.sensor_gramians``: interpolation, firing difference and Gramian sums in one
+pass, with its own vectorised float32 ``exp``/``expm1``. Until 0.3.5 it was NumPy in
+float32: the interpolation, ``tanh(a) / (1 + cosh(b) / cosh(a))`` with the cosh ratio from
+three ``exp`` (NumPy vectorises tanh and exp at every x86-64 SIMD level, sinh and cosh only
+with AVX-512), then ``gramian_from_differences`` in float64. That path is kept here
+(:func:`numpy_float32`) as the reference of the speed-up.
+
+Prints the CPU's SIMD extensions, NumPy's cost per element of the functions involved, the
+time per sample (point x build x state x time step) of each path on a wing ensemble and
+their ratio, and each path's error against the float64 Gramians of the same float32
+stimulus (``gramian_from_differences`` of ``PlacementProblem.differences``), relative to
+each Gramian's largest entry. With ``--case R W`` it also times the placement case
+(r, w_nu) of the default config under cProfile and prints the share of the kernel.
 
 Run:  python scripts/bench/sigmoid.py [results/wing/ensemble.nc] [--points 480] [--case 20 0]
 """
@@ -23,25 +28,43 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import argparse  # noqa: E402
 import cProfile  # noqa: E402
 import pstats  # noqa: E402
-from unittest import mock  # noqa: E402
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 from timing import best  # noqa: E402
 
+from stochgram.gramian import gramian_from_differences  # noqa: E402
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.placement import domain  # noqa: E402
+from stochgram.models.wing.placement.point_kernel import interpolate_rows  # noqa: E402
 from stochgram.models.wing.placement.sweep import run_case  # noqa: E402
 from stochgram.seeds import job_seed  # noqa: E402
 
 
-def sinh_cosh(center, half, c, d):
-    """The form of 0.3.1 and before: ``sinh(c h) / (cosh(c (center - d)) + cosh(c h))``."""
-    ch = c * half
-    return np.sinh(ch) / (np.cosh(c * (center - d)) + np.cosh(ch))
+def tanh_exp32(center, half, c, d):
+    """The 0.3.2-0.3.5 form in the inputs' dtype: ``tanh(a) / (1 + cosh(b) / cosh(a))``."""
+    a = c * half
+    A, B = np.abs(a), np.abs(c * (center - d))
+    one = np.ones((), dtype=A.dtype)
+    with np.errstate(over="ignore"):
+        ratio = np.exp(B - A) * (one + np.exp(-2 * B)) / (one + np.exp(-2 * A))
+    return np.tanh(a) / (one + ratio)
 
 
-FORMS = {"tanh/exp": domain.sigmoid_difference, "sinh/cosh": sinh_cosh}
+def numpy_float32(problem, pts, batch: int = 32) -> np.ndarray:
+    """``point_gramians`` of 0.3.5: NumPy in float32 batches, sums in float64."""
+    idx, w = problem._weights(pts)
+    K, _, T = problem.center.shape[2:]
+    c, d = np.float32(problem.c), np.float32(problem.d)
+    weights = np.full(T, problem.dt)
+    out = np.empty((pts.shape[0], K, 2, 2))
+    for s in range(0, pts.shape[0], batch):
+        ii, ww = idx[s : s + batch], w[s : s + batch]
+        center = interpolate_rows(problem._flat[0], ii, ww)
+        half = interpolate_rows(problem._flat[1], ii, ww)
+        D = tanh_exp32(center, half, c, d).astype(np.float64).reshape(-1, K, 2, T, 1)
+        out[s : s + batch] = gramian_from_differences(D, weights, problem.eps)
+    return out
 
 
 def simd() -> str:
@@ -51,40 +74,36 @@ def simd() -> str:
 
 
 def profile_case(problem, r: int, w_nu: float, config: str = "config/config.yaml") -> None:
-    """The placement job's ``run_case`` for (r, w_nu) with each form, under cProfile."""
+    """The placement job's ``run_case`` for (r, w_nu), under cProfile."""
     cfg = yaml.safe_load(open(config))
     p, pso = cfg["placement"], cfg["placement"]["pso"]
-    problem = problem.with_weight(w_nu)
     label = ("placement", f"r={r}", f"w={w_nu:g}")
-    for name, form in FORMS.items():
-        with mock.patch.object(domain, "sigmoid_difference", form):
-            prof = cProfile.Profile()
-            prof.enable()
-            out = run_case(
-                problem,
-                r,
-                seed=job_seed(cfg["seed"], *label),
-                random_seed=job_seed(cfg["seed"], *label, "random"),
-                runs=pso["runs"],
-                particles=pso["particles"],
-                iterations=pso["iterations"],
-                inertia=pso["inertia"],
-                c1=pso["c1"],
-                c2=pso["c2"],
-                vmax=pso["vmax"],
-                patience=pso["patience"],
-                seed_with_grid=pso["seed_with_grid"],
-                seed_with_random=pso["seed_with_random"],
-                refine_maxiter=p["refine"]["maxiter"],
-                random_count=p["baselines"]["random_layouts"],
-            )
-            prof.disable()
-        own = {key[2]: v[2] for key, v in pstats.Stats(prof).stats.items()}  # tottime
-        print(
-            f"case r = {r}, w_nu = {w_nu:g}, {name}: {out['runtime_s']:.1f} s (profiled); "
-            f"sigmoid {own[form.__name__]:.1f} s, interpolation {own['_interp']:.1f} s, "
-            f"Gramian sums {own['gramian_from_differences']:.1f} s; cost {out['cost']:.6g}"
-        )
+    prof = cProfile.Profile()
+    prof.enable()
+    out = run_case(
+        problem.with_weight(w_nu),
+        r,
+        seed=job_seed(cfg["seed"], *label),
+        random_seed=job_seed(cfg["seed"], *label, "random"),
+        runs=pso["runs"],
+        particles=pso["particles"],
+        iterations=pso["iterations"],
+        inertia=pso["inertia"],
+        c1=pso["c1"],
+        c2=pso["c2"],
+        vmax=pso["vmax"],
+        patience=pso["patience"],
+        seed_with_grid=pso["seed_with_grid"],
+        seed_with_random=pso["seed_with_random"],
+        refine_maxiter=p["refine"]["maxiter"],
+        random_count=p["baselines"]["random_layouts"],
+    )
+    prof.disable()
+    own = {key[2]: v[2] for key, v in pstats.Stats(prof).stats.items()}  # tottime
+    print(
+        f"case r = {r}, w_nu = {w_nu:g}: {out['runtime_s']:.1f} s (profiled), of which the "
+        f"kernel {own['sensor_gramians']:.1f} s; cost {out['cost']:.6g}"
+    )
 
 
 def main() -> None:
@@ -95,42 +114,38 @@ def main() -> None:
     ap.add_argument("--case", nargs=2, metavar=("R", "W_NU"), help="also profile this case")
     args = ap.parse_args()
     print(f"CPU SIMD: {simd()}; numpy {np.__version__}")
-    x32 = np.random.default_rng(0).standard_normal(1_000_000).astype(np.float32)
-    for dtype in (np.float32, np.float64):
-        x = x32.astype(dtype)
-        cost = {
-            f: best(lambda f=f, x=x: getattr(np, f)(x), args.repeat) / x.size * 1e9
-            for f in ("sinh", "cosh", "tanh", "exp")
-        }
-        print(
-            f"{np.dtype(dtype).name}: "
-            + ", ".join(f"{k} {v:.1f}" for k, v in cost.items())
-            + " ns per element"
-        )
+    x = -np.abs(np.random.default_rng(0).standard_normal(1_000_000)).astype(np.float32)
+    cost = {
+        f: best(lambda f=f: getattr(np, f)(x), args.repeat) / x.size * 1e9
+        for f in ("tanh", "exp", "expm1")
+    }
+    print("NumPy float32: " + ", ".join(f"{k} {v:.1f}" for k, v in cost.items()) + " ns/element")
     problem = domain.PlacementProblem.from_ensemble(
         read_netcdf(args.ensemble, ["xi_center", "xi_halfdiff"])
     )
     lo, hi = problem.bounds
     pts = lo + (hi - lo) * np.random.default_rng(1).random((args.points, 2))
+    K, _, T = problem.center.shape[2:]
+    samples = pts.shape[0] * K * 2 * T
+    paths = {
+        "compiled": lambda: problem.point_gramians(pts),
+        "NumPy float32 (0.3.5)": lambda: numpy_float32(problem, pts),
+    }
+    ref = gramian_from_differences(
+        problem.differences(pts)[..., None], np.full(T, problem.dt), problem.eps
+    )
+    scale = np.abs(ref).max(axis=(-1, -2), keepdims=True)
     times = {}
-    for name, form in FORMS.items():
-        with mock.patch.object(domain, "sigmoid_difference", form):
-            times[name] = best(lambda: problem.point_gramians(pts), args.repeat)
+    for name, fn in paths.items():
+        times[name] = best(fn, args.repeat, warmup=True)
+        err = np.abs(fn() - ref) / scale
         print(
-            f"point_gramians, {args.points} points, K = {problem.builds}, {name}: "
-            f"{times[name]:.3f} s"
+            f"point_gramians, {args.points} points, K = {K}, {name}: {times[name]:.3f} s, "
+            f"{times[name] / samples * 1e9:.2f} ns/sample; error vs float64 median "
+            f"{np.median(err):.2e}, max {err.max():.2e}"
         )
-    print(f"ratio sinh/cosh : tanh/exp = {times['sinh/cosh'] / times['tanh/exp']:.2f}")
-    center, half = problem.stimulus(pts)
-    c32, d32 = np.float32(problem.c), np.float32(problem.d)
-    ref = domain.sigmoid_difference(center.astype(float), half.astype(float), problem.c, problem.d)
-    nz = ref != 0
-    for name, form in FORMS.items():
-        rel = np.abs(form(center, half, c32, d32).astype(float) - ref)[nz] / np.abs(ref[nz])
-        print(
-            f"float32 {name}: relative error median {np.median(rel):.2e}, "
-            f"99th percentile {np.percentile(rel, 99):.2e}, max {rel.max():.2e}"
-        )
+    ratio = times["NumPy float32 (0.3.5)"] / times["compiled"]
+    print(f"ratio NumPy float32 : compiled = {ratio:.2f}")
     if args.case:
         profile_case(problem, int(args.case[0]), float(args.case[1]))
 

@@ -22,7 +22,7 @@ from ....noise import noise_floor
 from ....placement.continuous import Domain
 from ....placement.objectives import Objective
 from ....placement.select import Candidates
-from .point_kernel import firing_difference, sensor_gramians
+from .point_kernel import firing_difference, interpolate_rows, sensor_gramians
 
 __all__ = ["PlacementProblem", "sigmoid_difference"]
 
@@ -60,6 +60,10 @@ class PlacementProblem:
         Smallest allowed sensor spacing (m).
     penalty : float
         Cost of a layout that violates ``d_allowed`` (the paper's sigma).
+    compiled : bool or None
+        :meth:`point_gramians` by the compiled loop (True, where numba is installed), by
+        NumPy (False) or by the size of each call (None); the same bits either way. The
+        sweep's optimisers ask for many small batches: True.
     """
 
     xs: np.ndarray
@@ -73,6 +77,7 @@ class PlacementProblem:
     w_nu: float = 0.0
     d_allowed: float = 1e-3
     penalty: float = 1e5
+    compiled: bool | None = None
 
     @classmethod
     def from_ensemble(cls, ds: xr.Dataset, **kw) -> PlacementProblem:
@@ -144,30 +149,24 @@ class PlacementProblem:
     def stimulus(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Interpolated centre and half-difference (N, K, 2, T) at points (N, 2) (float32)."""
         idx, w = self._weights(np.asarray(pts, dtype=float).reshape(-1, 2))
-        out = [self._interp(self._flat[g], idx, w) for g in range(2)]
+        out = [interpolate_rows(self._flat[g], idx, w) for g in range(2)]
         shape = (idx.shape[0], *self.center.shape[2:])
         return out[0].reshape(shape), out[1].reshape(shape)
 
-    @staticmethod
-    def _interp(flat: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
-        out = w[:, 0, None] * flat[idx[:, 0]]
-        for c in range(1, 4):
-            out += w[:, c, None] * flat[idx[:, c]]
-        return out
-
-    def point_gramians(self, pts: np.ndarray) -> np.ndarray:
+    def point_gramians(self, pts: np.ndarray, compiled: bool | None = None) -> np.ndarray:
         """Per-build Gramians (N, K, 2, 2) of sensors at points (N, 2) (m), in s.
 
-        Compiled (:func:`.point_kernel.sensor_gramians`): the :meth:`stimulus` (float32),
-        its firing differences in float32 and their products summed in float64; the
-        Gramians of :meth:`differences` (float64) to float32 round-off (tested).
+        :func:`.point_kernel.sensor_gramians`: the :meth:`stimulus` (float32), its firing
+        differences in float32 and their products summed in float64; the Gramians of
+        :meth:`differences` (float64) to float32 round-off. ``compiled`` (default: the
+        attribute) chooses the compiled loop or NumPy, which give the same bits.
         """
+        compiled = self.compiled if compiled is None else compiled
         pts = np.asarray(pts, dtype=float).reshape(-1, 2)
         idx, w = self._weights(pts)
-        out = np.empty((pts.shape[0], self.builds, 2, 2))
         c, d = np.float32(self.c), np.float32(self.d)
-        sensor_gramians(*self._flat, idx, w, c, d, self.dt / (4.0 * self.eps**2), out)
-        return out
+        scale = self.dt / (4.0 * self.eps**2)
+        return sensor_gramians(*self._flat, idx, w, c, d, scale, self.builds, compiled)
 
     def point_noise_floor(self, pts: np.ndarray) -> np.ndarray:
         """Noise floor (N, 2) of the Gramians of sensors at points (N, 2), estimated from the

@@ -1,45 +1,43 @@
-"""Compiled sensor Gramians on the wing (numba): interpolation, firing difference and
-Gramian sums in one pass.
+"""Sensor Gramians on the wing: interpolation, firing difference and Gramian sums.
 
 The placement objective spends its time here: every layout of every PSO iteration asks for
 the Gramians of its sensors, each from ``K x 2 x T`` firing differences of an interpolated
-stimulus. :func:`sensor_gramians` computes them without temporaries: the stimulus
-interpolated bilinearly (float32, as stored), the difference of the firing probabilities
-of the +/- simulations by :func:`firing_difference` (float32) and the sums of its
-products (float64): the numbers of :func:`stochgram.gramian.gramian_from_differences` of
+stimulus. :func:`sensor_gramians` computes them: the stimulus interpolated bilinearly
+(float32, as stored), the difference of the firing probabilities of the +/- simulations
+(:func:`firing_difference`, float32) and the sums of its products (float64), i.e.
+:func:`stochgram.gramian.gramian_from_differences` of
 :meth:`.domain.PlacementProblem.differences` to float32 round-off.
 
 The difference needs ``exp`` and ``expm1`` of nonpositive arguments. They are evaluated
-here (:func:`_exp_parts`: a reduction by ln 2, a degree-7 Taylor polynomial and the power
-of two written into the exponent bits), within 2 ulp of float32
-(``tests/test_placement.py``), in a form the compiler vectorises where calls of libm
-would not be. With no multiply-add contraction
-(numba's default) the results do not depend on the CPU's instruction set. Compiled once
-and cached on disk; ``python scripts/bench/sigmoid.py`` prints the times and the errors.
+here (:func:`exp_reduce`: a reduction by ln 2 and a degree-7 Taylor polynomial; the power
+of two written into the exponent bits), within 2 ulp of float32 (``tests/test_placement.py``).
+
+Two implementations of the same IEEE operations in the same order, hence the same bits
+(tested): NumPy, and one compiled loop (numba, cached on disk) that keeps everything in
+cache and that the compiler vectorises, where NumPy's passes and calls of libm would not
+be (``python scripts/bench/sigmoid.py``). :func:`exp_reduce` and :func:`firing_difference`
+are plain arithmetic shared by both. numba is optional; like
+:func:`stochgram.measures.eigenvalues`, the compiled loop is used where numba is already
+loaded or the call is large enough to pay for loading it (:data:`JIT_SAMPLES`). With no
+multiply-add contraction (NumPy's and numba's default) the results do not depend on the
+CPU's instruction set.
 """
 
-import numba
+import sys
+
 import numpy as np
 
-__all__ = ["exp_split", "firing_difference", "sensor_gramians"]
+__all__ = [
+    "JIT_SAMPLES",
+    "exp_reduce",
+    "exp_split",
+    "firing_difference",
+    "interpolate_rows",
+    "sensor_gramians",
+]
 
 _ONE, _TWO = np.float32(1.0), np.float32(2.0)
-
-
-def firing_difference(E, q):
-    """``|P(b + a) - P(b - a)| = sinh|a| / (cosh b + cosh a)`` of the logistic function P
-    from ``E = exp(-|b|)`` and ``q = expm1(-|a|)``: ``-2 E q (2 + q) / (2 (1 + E^2) (1 + q)
-    + E ((2 + q)^2 + q^2))``, every term of one sign (no cancellation); 0 where E is.
-
-    Plain arithmetic in the inputs' dtype: NumPy arrays (:func:`.domain.sigmoid_difference`)
-    or compiled scalars (:func:`sensor_gramians`).
-    """
-    p = _TWO + q
-    return -_TWO * E * q * p / (_TWO * (_ONE + E * E) * (_ONE + q) + E * (p * p + q * q))
-
-
-_difference = numba.njit(inline="always", error_model="numpy")(firing_difference)
-
+_ZERO = np.float32(0.0)
 # float32 exp: x = k ln 2 + r, |r| <= ln(2) / 2, exp(x) = 2^k (1 + expm1(r))
 _LN2_HI = np.float32(0.693145751953125)  # ln 2 to 16 bits: k ln2_hi is exact for |k| < 2^8
 _LN2_LO = np.float32(1.428606765330187e-06)  # ln 2 - ln2_hi
@@ -48,77 +46,149 @@ _SHIFT = np.float32(12582912.0)  # 1.5 * 2^23: (x + shift) - shift rounds x to a
 _LOWEST = np.float32(-87.0)  # exp(-87) = 1.6e-38 is still normal; below it exp is taken as 0
 _C7, _C6, _C5, _C4, _C3, _C2 = (np.float32(1.0 / f) for f in (5040, 720, 120, 24, 6, 2))
 _BIAS, _MANTISSA = np.int32(127), np.int32(23)
-_ZERO = np.float32(0.0)
+
+JIT_SAMPLES = 1 << 24
+"""Samples (points x builds x 2 x T) from which :func:`sensor_gramians` loads numba itself
+(about 0.6 s with its first call; NumPy takes that for some 2e7 samples); below, it uses
+the compiled loop only if numba is loaded."""
 
 
-@numba.njit(inline="always", error_model="numpy")
-def _exp_parts(x, q, bits):  # pragma: no cover - compiled
-    """For float32 x <= 0: ``x = k ln 2 + r``, ``q = expm1(r)`` (Taylor to r^7, remainder
-    below 1.5e-8 |r|) and the bits of the float32 ``s = 2^k``, so that ``exp(x) = s + s q``
-    and ``expm1(x) = s q + (s - 1)`` (:func:`_exp`, :func:`_expm1`). Writing the exponent
-    bits (not a table of 2^k) lets the loop vectorise."""
-    for j in range(x.size):
-        y = max(x[j], _LOWEST)
-        k = (y * _LOG2E + _SHIFT) - _SHIFT
-        r = (y - k * _LN2_HI) - k * _LN2_LO
-        q[j] = r + r * (r * (_C2 + r * (_C3 + r * (_C4 + r * (_C5 + r * (_C6 + r * _C7))))))
-        bits[j] = (np.int32(k) + _BIAS) << _MANTISSA
+def firing_difference(E, q):
+    """``|P(b + a) - P(b - a)| = sinh|a| / (cosh b + cosh a)`` of the logistic function P
+    from ``E = exp(-|b|)`` and ``q = expm1(-|a|)``: ``-2 E q (2 + q) / (2 (1 + E^2) (1 + q)
+    + E ((2 + q)^2 + q^2))``, every term of one sign (no cancellation); 0 where E is.
+
+    Plain arithmetic in the inputs' dtype (arrays, or scalars in compiled code).
+    """
+    p = _TWO + q
+    return -_TWO * E * q * p / (_TWO * (_ONE + E * E) * (_ONE + q) + E * (p * p + q * q))
 
 
-@numba.njit(inline="always", error_model="numpy")
-def _exp(x, s, q):  # pragma: no cover - compiled
-    """exp(x) from :func:`_exp_parts` (one rounding after an exact scaling; 0 below -87)."""
-    return s + s * q if x >= _LOWEST else _ZERO
+def exp_reduce(x):
+    """``(k, q)`` of float32 x <= 0: ``x = k ln 2 + r`` (x clamped at -87) and ``q =
+    expm1(r)`` to r^7 (remainder below 1.5e-8 |r|), so that with ``s = 2^k``: ``exp(x) = s
+    + s q`` and ``expm1(x) = s q + (s - 1)``, each one rounding after exact scalings.
+
+    Plain arithmetic (arrays, or scalars in compiled code).
+    """
+    y = np.maximum(x, _LOWEST)
+    k = (y * _LOG2E + _SHIFT) - _SHIFT
+    r = (y - k * _LN2_HI) - k * _LN2_LO
+    return k, r + r * (r * (_C2 + r * (_C3 + r * (_C4 + r * (_C5 + r * (_C6 + r * _C7))))))
 
 
-@numba.njit(inline="always", error_model="numpy")
-def _expm1(s, q):  # pragma: no cover - compiled
-    """expm1(x) from :func:`_exp_parts` (``s - 1`` is exact; for k = 0 it is 0)."""
-    return s * q + (s - _ONE)
-
-
-@numba.njit(cache=True, error_model="numpy")
-def _exp_split_array(x, e, m):  # pragma: no cover - compiled
-    q, bits = np.empty_like(x), np.empty(x.size, dtype=np.int32)
-    s = bits.view(np.float32)
-    _exp_parts(x, q, bits)
-    for j in range(x.size):
-        e[j] = _exp(x[j], s[j], q[j])
-        m[j] = _expm1(s[j], q[j])
+def _exp_expm1(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(exp(x), expm1(x))`` of a float32 array x <= 0 (exp 0 below -87), by NumPy."""
+    k, q = exp_reduce(x)
+    s = ((k.astype(np.int32) + _BIAS) << _MANTISSA).view(np.float32)
+    return np.where(x >= _LOWEST, s + s * q, _ZERO), s * q + (s - _ONE)
 
 
 def exp_split(x) -> tuple[np.ndarray, np.ndarray]:
-    """``(exp(x), expm1(x))`` of x <= 0 as :func:`sensor_gramians` computes them (float32)."""
-    x = np.ascontiguousarray(x, dtype=np.float32).ravel()
+    """``(exp(x), expm1(x))`` of x <= 0 (float32) as :func:`sensor_gramians` computes them."""
+    x = np.ascontiguousarray(x, dtype=np.float32)
     if np.any(x > 0):
         raise ValueError("exp_split takes arguments <= 0")
-    e, m = np.empty_like(x), np.empty_like(x)
-    _exp_split_array(x, e, m)
-    return e, m
+    return _exp_expm1(x)
 
 
-@numba.njit(cache=True, error_model="numpy")
-def sensor_gramians(fc, fh, idx, w, c, d, scale, out):  # pragma: no cover - compiled
-    """Fill ``out`` (N, K, 2, 2) float64 with the Gramians of sensors at N points.
+def sensor_gramians(fc, fh, idx, w, c, d, scale: float, builds: int, compiled=None):
+    """Gramians (N, K, 2, 2) of sensors at N points (float64).
 
-    ``fc, fh`` (p, K * 2 * T) float32: the stimulus centre and half-difference per node,
-    ordered (build, state, time); ``idx, w`` (N, 4) int64 and float32: the points' corner
-    nodes and bilinear weights (:func:`stochgram.geometry.bilinear_weights`); ``c, d``
-    float32: the encoder's slope and half-maximum; ``scale = dt / (4 eps^2)`` (float64).
+    Parameters
+    ----------
+    fc, fh : (p, K * 2 * T) float32 ndarray
+        Stimulus centre and half-difference per node, ordered (build, state, time).
+    idx, w : (N, 4) ndarray
+        The points' corner nodes (int64) and bilinear weights (float32),
+        :func:`stochgram.geometry.bilinear_weights`.
+    c, d : numpy.float32
+        The encoder's slope and half-maximum.
+    scale : float
+        ``dt / (4 eps^2)``: the quadrature weight over the perturbation squared.
+    builds : int
+        K.
+    compiled : bool, optional
+        The compiled loop (True; NumPy where numba is not installed) or NumPy (False);
+        None: by size (:data:`JIT_SAMPLES`). Either gives the same bits.
     """
+    out = np.empty((idx.shape[0], builds, 2, 2))
+    if compiled is None:
+        compiled = "numba" in sys.modules or out.shape[0] * fc.shape[1] >= JIT_SAMPLES
+    loop = _compiled_loop() if compiled else None
+    if loop is not None:
+        loop(fc, fh, idx, w, c, d, scale, out)
+    else:
+        _numpy_gramians(fc, fh, idx, w, c, d, scale, out)
+    return out
+
+
+def _numpy_gramians(fc, fh, idx, w, c, d, scale, out, batch: int = 32) -> None:
+    """:func:`sensor_gramians` by NumPy, ``batch`` points at a time."""
+    K = out.shape[1]
+    for s in range(0, idx.shape[0], batch):
+        ii, ww = idx[s : s + batch], w[s : s + batch]
+        h, z = (interpolate_rows(f, ii, ww) for f in (fh, fc))
+        a = c * h
+        E = _exp_expm1(-np.abs(c * (z - d)))[0]
+        v = firing_difference(E, _exp_expm1(-np.abs(a))[1])
+        D = np.where(a >= _ZERO, v, -v).astype(np.float64).reshape(ii.shape[0], K, 2, -1)
+        g = np.zeros((3, ii.shape[0], K))
+        for t in range(D.shape[-1]):  # summed in time order, as the compiled loop
+            x0, x1 = D[..., 0, t], D[..., 1, t]
+            g[0] += x0 * x0
+            g[1] += x0 * x1
+            g[2] += x1 * x1
+        out[s : s + batch, :, 0, 0] = scale * g[0]
+        out[s : s + batch, :, 0, 1] = scale * g[1]
+        out[s : s + batch, :, 1, 0] = scale * g[1]
+        out[s : s + batch, :, 1, 1] = scale * g[2]
+
+
+def interpolate_rows(flat: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Rows ``sum_c w[:, c] flat[idx[:, c]]``, added in corner order (float32)."""
+    out = w[:, 0, None] * flat[idx[:, 0]]
+    for c in range(1, 4):
+        out += w[:, c, None] * flat[idx[:, c]]
+    return out
+
+
+_LOOP: list = []  # [the compiled loop, or None without numba], built on first use
+_jit_exp_reduce = _jit_firing_difference = None  # their compiled forms, set with the loop
+
+
+def _compiled_loop():
+    """:func:`_loop` compiled by numba (cached on disk), or None without numba."""
+    global _jit_exp_reduce, _jit_firing_difference
+    if not _LOOP:
+        try:
+            import numba
+        except ImportError:  # pragma: no cover - depends on the environment
+            _LOOP.append(None)
+        else:
+            inline = numba.njit(inline="always", error_model="numpy")
+            _jit_exp_reduce, _jit_firing_difference = inline(exp_reduce), inline(firing_difference)
+            _LOOP.append(numba.njit(cache=True, error_model="numpy")(_loop))
+    return _LOOP[0]
+
+
+def _loop(fc, fh, idx, w, c, d, scale, out):  # pragma: no cover - runs compiled
+    """:func:`_numpy_gramians` one (point, build) at a time: the same operations in the
+    same order. The exponent bits go through int32 buffers viewed as float32 (a scalar
+    reinterpretation would stop the vectorisation)."""
     N, K = out.shape[0], out.shape[1]
     M = fc.shape[1] // K  # 2 T: both states of one build
     T = M // 2
-    D = np.empty(M, dtype=np.float32)  # c h (for its sign), then the firing difference
+    D = np.empty(M, dtype=np.float32)  # c h, then the firing difference
     nb, na = np.empty(M, dtype=np.float32), np.empty(M, dtype=np.float32)  # -|b|, -|a|
     qb, qa = np.empty(M, dtype=np.float32), np.empty(M, dtype=np.float32)
-    bb, ba = np.empty(M, dtype=np.int32), np.empty(M, dtype=np.int32)
-    sb, sa = bb.view(np.float32), ba.view(np.float32)
+    kb, ka = np.empty(M, dtype=np.int32), np.empty(M, dtype=np.int32)
+    sb, sa = kb.view(np.float32), ka.view(np.float32)
     for n in range(N):
         i0, i1, i2, i3 = idx[n, 0], idx[n, 1], idx[n, 2], idx[n, 3]
         w0, w1, w2, w3 = w[n, 0], w[n, 1], w[n, 2], w[n, 3]
         for k in range(K):
-            s = slice(k * M, (k + 1) * M)  # the rows of one build: unit-stride loops vectorise
+            s = slice(k * M, (k + 1) * M)  # the rows of one build: unit-stride loops
             c0, c1, c2, c3 = fc[i0, s], fc[i1, s], fc[i2, s], fc[i3, s]
             h0, h1, h2, h3 = fh[i0, s], fh[i1, s], fh[i2, s], fh[i3, s]
             for j in range(M):
@@ -126,10 +196,14 @@ def sensor_gramians(fc, fh, idx, w, c, d, scale, out):  # pragma: no cover - com
                 z = ((w0 * c0[j] + w1 * c1[j]) + w2 * c2[j]) + w3 * c3[j]
                 na[j] = -abs(D[j])
                 nb[j] = -abs(c * (z - d))
-            _exp_parts(nb, qb, bb)
-            _exp_parts(na, qa, ba)
             for j in range(M):
-                v = _difference(_exp(nb[j], sb[j], qb[j]), _expm1(sa[j], qa[j]))
+                e, qb[j] = _jit_exp_reduce(nb[j])
+                kb[j] = (np.int32(e) + _BIAS) << _MANTISSA
+                e, qa[j] = _jit_exp_reduce(na[j])
+                ka[j] = (np.int32(e) + _BIAS) << _MANTISSA
+            for j in range(M):
+                E = sb[j] + sb[j] * qb[j] if nb[j] >= _LOWEST else _ZERO
+                v = _jit_firing_difference(E, sa[j] * qa[j] + (sa[j] - _ONE))
                 D[j] = v if D[j] >= _ZERO else -v
             g00, g01, g11 = 0.0, 0.0, 0.0
             for t in range(T):

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import logging
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -69,6 +70,7 @@ def run_case(
     (:meth:`PlacementProblem.node_gramians`).
     """
     check_feasible(problem, r)
+    problem = replace(problem, compiled=True)  # many small batches of point Gramians
     start = time.perf_counter()
     Wn = problem.node_gramians() if Wn is None else Wn
     base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
