@@ -76,7 +76,7 @@ def pymoo_pso(problem, seed):
 def main(path="results/wing/ensemble.nc"):
     ens = read_netcdf(path, variables=["xi_center", "xi_halfdiff"])
     for w in (0.0, 0.1):
-        problem = PlacementProblem.from_ensemble(ens, w_nu=w)
+        problem = PlacementProblem.from_ensemble(ens, w_nu=w, compiled=True)
         if w == 0.0:
             throughput(problem)
         for name, fn in (("ours", ours), ("pymoo", pymoo_pso)):

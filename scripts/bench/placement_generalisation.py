@@ -60,8 +60,8 @@ def main(results: str = "results", *rs: str) -> None:
     res = Path(results)
     ds = read_netcdf(res / "wing/ensemble.nc", VARIABLES)
     K = ds.sizes["build"]
-    fit = PlacementProblem.from_ensemble(ds.isel(build=slice(0, K // 2)))
-    val = PlacementProblem.from_ensemble(ds.isel(build=slice(K // 2, K)))
+    fit = PlacementProblem.from_ensemble(ds.isel(build=slice(0, K // 2)), compiled=True)
+    val = PlacementProblem.from_ensemble(ds.isel(build=slice(K // 2, K)), compiled=True)
     test = PlacementProblem.from_ensemble(read_netcdf(res / "wing/ensemble_test.nc", VARIABLES))
     print(
         f"training builds {K} (validation split {K // 2} + {K - K // 2}), test builds "

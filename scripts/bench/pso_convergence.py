@@ -171,6 +171,7 @@ def main():
             w_nu=float(w),
             d_allowed=cfg["placement"]["d_allowed"],
             penalty=cfg["placement"]["penalty"],
+            compiled=True,
         )
         row = case(problem, int(r), cfg["seed"], cfg)
         rows.append(row)

@@ -3,8 +3,8 @@
 Measures on one core, from a finished run's results (``snakemake -j2`` first):
 - the UAV Gramian ensemble of one noise level against its builds K;
 - one wing chunk (the stochastic FE builds) against its builds;
-- the placement objective (one swarm of 40 layouts) against K (the first K training builds)
-  and against r;
+- the placement objective (one swarm of 40 layouts) against K (the first K of the 100 test
+  builds, for timing only; the exponent taken between K = 40 and 100) and against r;
 and fits each as ``a K^b``. It then scales the run's own per-rule job seconds (the wall
 time of its single-threaded jobs, ``results/benchmarks`` as ``workflow_cost.py`` sums them;
 exact, where Snakemake's sampled ``cpu_time`` undercounts jobs longer than 15 s) to a 10x
@@ -85,13 +85,15 @@ def wing_scaling(cfg: dict, results: Path) -> dict:
 
 
 def objective_scaling(results: Path) -> dict:
-    ens = read_netcdf(results / "wing/ensemble.nc", variables=["xi_center", "xi_halfdiff"])
-    full = PlacementProblem.from_ensemble(ens, w_nu=0.1)
+    """Seconds per swarm of 40 layouts against K, on the first K builds of the 100 test
+    builds (timing only; the same stimulus layout as the training ensemble)."""
+    ens = read_netcdf(results / "wing/ensemble_test.nc", variables=["xi_center", "xi_halfdiff"])
+    full = PlacementProblem.from_ensemble(ens, w_nu=0.1, compiled=True)
     rng = np.random.default_rng(0)
     lb, ub = full.bounds
     out = {"K": [], "r": [], "seconds_per_swarm": []}
-    for K in (10, 20, 40):
-        sub = PlacementProblem.from_ensemble(ens.isel(build=slice(0, K)), w_nu=0.1)
+    for K in (10, 20, 40, 100):
+        sub = PlacementProblem.from_ensemble(ens.isel(build=slice(0, K)), w_nu=0.1, compiled=True)
         for r in (4, 12, 20):
             X = lb + (ub - lb) * rng.random((40, r, 2))
             out["K"].append(K)
@@ -115,7 +117,9 @@ def main() -> None:
     a_u, b_u = fit_power(res["uav"]["K"], res["uav"]["seconds"])
     a_w, b_w = fit_power(res["wing_chunk"]["K"], res["wing_chunk"]["seconds"])
     o = res["objective"]
-    at12 = [i for i, r in enumerate(o["r"]) if r == 12]
+    # the exponent between the workflow's K = 40 and 100, where the per-call overheads no
+    # longer hide the linear growth: the one the 10x estimate extrapolates with
+    at12 = [i for i, r in enumerate(o["r"]) if r == 12 and o["K"][i] >= 40]
     _, b_oK = fit_power([o["K"][i] for i in at12], [o["seconds_per_swarm"][i] for i in at12])
     at40 = [i for i, K in enumerate(o["K"]) if K == 40]
     _, b_or = fit_power([o["r"][i] for i in at40], [o["seconds_per_swarm"][i] for i in at40])

@@ -12,8 +12,9 @@ Prints the CPU's SIMD extensions, NumPy's cost per element of the functions invo
 time per sample (point x build x state x time step) of each path on a wing ensemble and
 their ratio, and each path's error against the float64 Gramians of the same float32
 stimulus (``gramian_from_differences`` of ``PlacementProblem.differences``), relative to
-each Gramian's largest entry. With ``--case R W`` it also times the placement case
-(r, w_nu) of the default config under cProfile and prints the share of the kernel.
+each Gramian's largest entry; and whether the compiled loop and its NumPy twin agree bit for
+bit. With ``--case R W`` it also times the placement case (r, w_nu) of the default config
+under cProfile and prints the share of the compiled loop.
 
 Run:  python scripts/bench/sigmoid.py [results/wing/ensemble.nc] [--points 480] [--case 20 0]
 """
@@ -102,7 +103,7 @@ def profile_case(problem, r: int, w_nu: float, config: str = "config/config.yaml
     own = {key[2]: v[2] for key, v in pstats.Stats(prof).stats.items()}  # tottime
     print(
         f"case r = {r}, w_nu = {w_nu:g}: {out['runtime_s']:.1f} s (profiled), of which the "
-        f"kernel {own['sensor_gramians']:.1f} s; cost {out['cost']:.6g}"
+        f"compiled loop {own['_loop']:.1f} s; cost {out['cost']:.6g}"
     )
 
 
@@ -128,7 +129,8 @@ def main() -> None:
     K, _, T = problem.center.shape[2:]
     samples = pts.shape[0] * K * 2 * T
     paths = {
-        "compiled": lambda: problem.point_gramians(pts),
+        "compiled": lambda: problem.point_gramians(pts, compiled=True),
+        "NumPy, the same operations": lambda: problem.point_gramians(pts, compiled=False),
         "NumPy float32 (0.3.5)": lambda: numpy_float32(problem, pts),
     }
     ref = gramian_from_differences(
@@ -144,8 +146,10 @@ def main() -> None:
             f"{times[name] / samples * 1e9:.2f} ns/sample; error vs float64 median "
             f"{np.median(err):.2e}, max {err.max():.2e}"
         )
-    ratio = times["NumPy float32 (0.3.5)"] / times["compiled"]
-    print(f"ratio NumPy float32 : compiled = {ratio:.2f}")
+    same = np.array_equal(paths["compiled"](), paths["NumPy, the same operations"]())
+    print(f"compiled and NumPy (the same operations) equal bit for bit: {same}")
+    for name in ("NumPy, the same operations", "NumPy float32 (0.3.5)"):
+        print(f"ratio {name} : compiled = {times[name] / times['compiled']:.2f}")
     if args.case:
         profile_case(problem, int(args.case[0]), float(args.case[1]))
 
