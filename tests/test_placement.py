@@ -181,8 +181,15 @@ def test_node_gramians_reproduce_the_wing_ensemble():
     # the files are node-major; a build-major dataset (older files) gives the same problem
     assert ds["xi_center"].dims[0] == "node"
     q = PlacementProblem.from_ensemble(ds.transpose("build", "state", "time", "node", ...))
-    np.testing.assert_array_equal(q.center, p.center)
-    np.testing.assert_array_equal(q.half, p.half)
+    for a, b in zip(q.grids(), p.grids(), strict=True):
+        np.testing.assert_array_equal(a, b)
+    # the node-major rows used in place and the same data as grids: the same Gramians
+    g = PlacementProblem(p.xs, p.ys, *p.grids(), p.c, p.d, p.eps, p.dt)
+    pts = p.nodes()[::7] + 1e-4
+    np.testing.assert_array_equal(g.point_gramians(pts), p.point_gramians(pts))
+    np.testing.assert_array_equal(g.node_differences(), p.node_differences())
+    with pytest.raises(ValueError, match="must be grids"):  # node rows without their order
+        PlacementProblem(p.xs, p.ys, p.center, p.half, p.c, p.d, p.eps, p.dt)
 
 
 def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():

@@ -58,8 +58,8 @@ def main() -> None:
             PlacementProblem.from_ensemble(node),
             PlacementProblem.from_ensemble(build),
         )
-        same = np.array_equal(p_node.center, p_build.center) and np.array_equal(
-            p_node.half, p_build.half
+        same = all(
+            np.array_equal(a, b) for a, b in zip(p_node.grids(), p_build.grids(), strict=True)
         )
         if not same:
             raise SystemExit(f"{path}: the two layouts give different problems")

@@ -55,7 +55,7 @@ def tanh_exp32(center, half, c, d):
 def numpy_float32(problem, pts, batch: int = 32) -> np.ndarray:
     """``point_gramians`` of 0.3.5: NumPy in float32 batches, sums in float64."""
     idx, w = problem._weights(pts)
-    K, _, T = problem.center.shape[2:]
+    K, _, T = problem.sample_shape
     c, d = np.float32(problem.c), np.float32(problem.d)
     weights = np.full(T, problem.dt)
     out = np.empty((pts.shape[0], K, 2, 2))
@@ -126,7 +126,7 @@ def main() -> None:
     )
     lo, hi = problem.bounds
     pts = lo + (hi - lo) * np.random.default_rng(1).random((args.points, 2))
-    K, _, T = problem.center.shape[2:]
+    K, _, T = problem.sample_shape
     samples = pts.shape[0] * K * 2 * T
     paths = {
         "compiled": lambda: problem.point_gramians(pts, compiled=True),

@@ -83,7 +83,7 @@ def grid(
 def qr_modes(problem: PlacementProblem, r: int, modes: int = 20) -> int:
     """Modes of the SVD basis that :func:`qr_ranking` uses for r sensors: ``max(modes, r)``,
     at most the snapshot matrix's rank bound (samples x nodes)."""
-    samples = int(np.prod(problem.center.shape[2:]))
+    samples = int(np.prod(problem.sample_shape))
     return min(max(modes, r), samples, problem.nodes().shape[0])
 
 

@@ -64,6 +64,10 @@ class PlacementProblem:
         :meth:`point_gramians` by the compiled loop (True, where numba is installed), by
         NumPy (False) or by the size of each call (None); the same bits either way. The
         sweep's optimisers ask for many small batches: True.
+    node : (ny * nx,) int ndarray or None
+        None: ``center`` and ``half`` are the grids above. Else they are node-major rows
+        (p, K, 2, T), as the ensemble files store them, and ``node[j * nx + i]`` is the row
+        of the node at ``(xs[i], ys[j])`` (:meth:`from_ensemble`: no copy into grid order).
     """
 
     xs: np.ndarray
@@ -78,30 +82,32 @@ class PlacementProblem:
     d_allowed: float = 1e-3
     penalty: float = 1e5
     compiled: bool | None = None
+    node: np.ndarray | None = None
 
     @classmethod
     def from_ensemble(cls, ds: xr.Dataset, **kw) -> PlacementProblem:
         """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)."""
         x, y = ds["x"].values, ds["y"].values
         xs, ys, node = grid_order(x, y, "the ensemble's nodes")
-        shape = (ys.size, xs.size, ds.sizes["build"], 2, ds.sizes["time"])
-        grids = []
-        for name in ("xi_center", "xi_halfdiff"):
-            # the files are node-major (no copy here); a row per node, gathered in one pass
-            rows = ds[name].transpose("node", "build", "state", "time").values
-            rows = rows.reshape(x.size, -1)
-            grids.append(rows[node].astype(np.float32, copy=False).reshape(shape))
+        # the files are node-major: rows per node, used in place
+        rows = [
+            ds[name]
+            .transpose("node", "build", "state", "time")
+            .values.astype(np.float32, copy=False)
+            for name in ("xi_center", "xi_halfdiff")
+        ]
         a = ds.attrs
         return cls(
             xs,
             ys,
-            grids[0],
-            grids[1],
+            rows[0],
+            rows[1],
             float(a["encoder_c"]),
             float(a["encoder_d"]),
             float(a["eps"]),
             float(a["dt"]),
             **kw,
+            node=node,
         )
 
     @property
@@ -126,7 +132,17 @@ class PlacementProblem:
 
     @property
     def builds(self) -> int:
-        return self.center.shape[2]
+        return self.sample_shape[0]
+
+    @property
+    def sample_shape(self) -> tuple[int, int, int]:
+        """(K, 2, T): builds, states of interest and time samples of a sensor's stimulus."""
+        return self.center.shape[-3:]
+
+    def grids(self) -> tuple[np.ndarray, np.ndarray]:
+        """The centre and half-difference as grids (ny, nx, K, 2, T) (copies if node-major)."""
+        shape = (self.ys.size, self.xs.size, *self.sample_shape)
+        return tuple(f[self._row].reshape(shape) for f in self._flat)
 
     def nodes(self) -> np.ndarray:
         """Coordinates (p, 2) of the FE nodes, row-major over (y, x)."""
@@ -137,20 +153,33 @@ class PlacementProblem:
         self.center, self.half = (
             np.ascontiguousarray(a, dtype=np.float32) for a in (self.center, self.half)
         )
-        ny, nx = self.center.shape[:2]
-        # (p, F) rows of the centre and the half-difference: views of the grids
-        self._flat = tuple(a.reshape(ny * nx, -1) for a in (self.center, self.half))
+        ny, nx = self.ys.size, self.xs.size
+        p = ny * nx
+        lead = (ny, nx) if self.node is None else (p,)
+        if self.center.shape != self.half.shape or self.center.shape[:-3] != lead:
+            form = "grids (ny, nx, K, 2, T)" if self.node is None else "node rows (p, K, 2, T)"
+            raise ValueError(
+                f"center {self.center.shape} and half {self.half.shape} must be {form} "
+                f"with (ny, nx) = {(ny, nx)}"
+            )
+        if self.center.shape[-2] != 2:
+            raise ValueError(f"center has {self.center.shape[-2]} states, not 2")
+        # (p, F) rows of the centre and the half-difference (views), and the row of each
+        # grid position's node
+        self._flat = tuple(a.reshape(p, -1) for a in (self.center, self.half))
+        self._row = np.arange(p) if self.node is None else np.asarray(self.node).reshape(p)
 
     def _weights(self, pts: np.ndarray):
-        """Node indices (N, 4) and bilinear weights (N, 4, float32) of points (N, 2)."""
+        """Rows (N, 4) of the corner nodes and bilinear weights (N, 4, float32) of points
+        (N, 2)."""
         idx, w = bilinear_weights(self.xs, self.ys, pts)
-        return idx, w.astype(np.float32)
+        return self._row[idx], w.astype(np.float32)
 
     def stimulus(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Interpolated centre and half-difference (N, K, 2, T) at points (N, 2) (float32)."""
         idx, w = self._weights(np.asarray(pts, dtype=float).reshape(-1, 2))
         out = [interpolate_rows(self._flat[g], idx, w) for g in range(2)]
-        shape = (idx.shape[0], *self.center.shape[2:])
+        shape = (idx.shape[0], *self.sample_shape)
         return out[0].reshape(shape), out[1].reshape(shape)
 
     def point_gramians(self, pts: np.ndarray, compiled: bool | None = None) -> np.ndarray:
@@ -184,10 +213,9 @@ class PlacementProblem:
     def node_differences(self) -> np.ndarray:
         """:meth:`differences` at the nodes (p, K, 2, T), in :meth:`nodes` order, read off
         the grid (interpolating at a node returns its value exactly)."""
-        shape = (-1, *self.center.shape[2:])
-        return sigmoid_difference(
-            self.center.reshape(shape), self.half.reshape(shape), self.c, self.d
-        )
+        shape = (-1, *self.sample_shape)
+        center, half = (f[self._row].reshape(shape) for f in self._flat)
+        return sigmoid_difference(center, half, self.c, self.d)
 
     def domain(self) -> Domain:
         """The wing as a continuous domain of :mod:`stochgram.placement.continuous`: the
