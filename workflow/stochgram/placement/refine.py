@@ -18,7 +18,6 @@ from __future__ import annotations
 from typing import Protocol
 
 import numpy as np
-from scipy.optimize import Bounds, NonlinearConstraint, minimize
 
 from ..geometry import far_enough, min_distance, pairwise_distances
 
@@ -68,6 +67,9 @@ def refine(
         ``layout`` (r, d), ``cost``, ``start_cost``, ``improved`` (bool), ``status``,
         ``message``, ``iterations``, ``evaluations``.
     """
+    # imported here: SciPy's optimize takes 0.4 s to import, for the jobs that never refine
+    from scipy.optimize import Bounds, NonlinearConstraint, minimize
+
     layout = np.asarray(layout, dtype=float)
     r, dim = layout.shape
     lb, ub = problem.bounds
