@@ -50,52 +50,52 @@ set-resources:
   estimation_figures:  # measured 5 s, 174 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 16 s, 735 MB (largest of 1)
-    mem_mb: 1500
+  estimation_truth:  # measured 17 s, 486 MB (largest of 1)
+    mem_mb: 1000
     runtime: 5
-  estimation_uav:  # measured 14 s, 87 MB (largest of 1)
+  estimation_uav:  # measured 13 s, 87 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 8 s, 1027 MB (largest of 1)
-    mem_mb: 2100
+  estimation_wing:  # measured 8 s, 904 MB (largest of 1)
+    mem_mb: 1900
     runtime: 5
-  noise_study_uav:  # measured 33 s, 270 MB (largest of 2)
+  noise_study_uav:  # measured 31 s, 270 MB (largest of 2)
     mem_mb: 600
     runtime: 5
   noise_study_uav_summary:  # measured 5 s, 186 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 17 s, 1864 MB (largest of 1)
-    mem_mb: 3800
+  noise_study_wing:  # measured 19 s, 1749 MB (largest of 1)
+    mem_mb: 3500
     runtime: 5
-  placement_case:  # measured 21 s, 412 MB (largest of 40)
-    mem_mb: 900
+  placement_case:  # measured 7 s, 387 MB (largest of 40)
+    mem_mb: 800
     runtime: 5
-  placement_certificates:  # measured 1 s, 80 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 73 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 10 s, 931 MB (largest of 20)
-    mem_mb: 1900
+  placement_evaluate:  # measured 9 s, 780 MB (largest of 20)
+    mem_mb: 1600
     runtime: 5
-  placement_figures:  # measured 6 s, 196 MB (largest of 1)
+  placement_figures:  # measured 5 s, 196 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   placement_gap_figure:  # measured 5 s, 179 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 2 s, 395 MB (largest of 20)
-    mem_mb: 800
+  placement_layouts:  # measured 2 s, 270 MB (largest of 20)
+    mem_mb: 600
     runtime: 5
-  placement_node_gramians:  # measured 3 s, 793 MB (largest of 2)
-    mem_mb: 1600
+  placement_node_gramians:  # measured 5 s, 585 MB (largest of 2)
+    mem_mb: 1200
     runtime: 5
-  placement_qr_basis:  # measured 6 s, 1255 MB (largest of 1)
-    mem_mb: 2600
+  placement_qr_basis:  # measured 5 s, 1171 MB (largest of 1)
+    mem_mb: 2400
     runtime: 5
-  placement_summary:  # measured 2 s, 119 MB (largest of 1)
+  placement_summary:  # measured 1 s, 119 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 102 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 80 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_deterministic:  # measured 3 s, 235 MB (largest of 1)
@@ -107,40 +107,40 @@ set-resources:
   uav_gramians:  # measured 5 s, 246 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 11 s, 653 MB (largest of 11)
-    mem_mb: 1400
+  wing_chunk:  # measured 10 s, 582 MB (largest of 11)
+    mem_mb: 1200
     runtime: 5
-  wing_deterministic:  # measured 3 s, 213 MB (largest of 1)
+  wing_deterministic:  # measured 3 s, 212 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   wing_figures:  # measured 7 s, 384 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 111 s, 514 MB (largest of 1)
+  wing_full_order:  # measured 120 s, 512 MB (largest of 1)
     mem_mb: 1100
-    runtime: 6
-  wing_maps:  # measured 1 s, 235 MB (largest of 1)
+    runtime: 7
+  wing_maps:  # measured 1 s, 69 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_merge:  # measured 2 s, 710 MB (largest of 4)
-    mem_mb: 1500
+  wing_merge:  # measured 2 s, 492 MB (largest of 4)
+    mem_mb: 1000
     runtime: 5
-  wing_mesh_convergence:  # measured 5 s, 220 MB (largest of 1)
+  wing_mesh_convergence:  # measured 4 s, 221 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_mesh_variant:  # measured 59 s, 2577 MB (largest of 5)
-    mem_mb: 5200
+  wing_mesh_variant:  # measured 68 s, 1141 MB (largest of 5)
+    mem_mb: 2300
     runtime: 5
-  wing_model:  # measured 15 s, 850 MB (largest of 1)
+  wing_model:  # measured 18 s, 844 MB (largest of 1)
     mem_mb: 1700
     runtime: 5
-  wing_model_figures:  # measured 8 s, 253 MB (largest of 1)
+  wing_model_figures:  # measured 5 s, 254 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_nominal:  # measured 6 s, 192 MB (largest of 1)
+  wing_nominal:  # measured 4 s, 207 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 8 s, 561 MB (largest of 1)
+  wing_verification:  # measured 7 s, 552 MB (largest of 1)
     mem_mb: 1200
     runtime: 5
 # END set-resources
