@@ -72,11 +72,17 @@ def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> d
 
 
 def grid(
-    problem: PlacementProblem, r: int, Wn: np.ndarray | None = None, max_passes: int = 20
+    problem: PlacementProblem,
+    r: int,
+    Wn: np.ndarray | None = None,
+    max_passes: int = 20,
+    start: list[int] | None = None,
 ) -> dict:
-    """Discrete form: greedy start, then swap a sensor for a better node until none helps
-    (node Gramians ``Wn`` as in :func:`greedy`)."""
-    chosen, _ = swap_search(problem.candidates(Wn), r, problem.objective, max_passes=max_passes)
+    """Discrete form: greedy start (or the nodes ``start``, e.g. :func:`greedy`'s already
+    found), then swap a sensor for a better node until none helps (node Gramians ``Wn`` as
+    in :func:`greedy`)."""
+    c = problem.candidates(Wn)
+    chosen, _ = swap_search(c, r, problem.objective, start=start, max_passes=max_passes)
     return node_layout(problem, chosen, Wn)
 
 

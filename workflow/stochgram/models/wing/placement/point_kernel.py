@@ -23,6 +23,8 @@ multiply-add contraction (NumPy's and numba's default) the results do not depend
 CPU's instruction set.
 """
 
+from __future__ import annotations
+
 import sys
 
 import numpy as np
@@ -92,7 +94,17 @@ def exp_split(x) -> tuple[np.ndarray, np.ndarray]:
     return _exp_expm1(x)
 
 
-def sensor_gramians(fc, fh, idx, w, c, d, scale: float, builds: int, compiled=None):
+def sensor_gramians(
+    fc: np.ndarray,
+    fh: np.ndarray,
+    idx: np.ndarray,
+    w: np.ndarray,
+    c: np.float32,
+    d: np.float32,
+    scale: float,
+    builds: int,
+    compiled: bool | None = None,
+) -> np.ndarray:
     """Gramians (N, K, 2, 2) of sensors at N points (float64).
 
     Parameters
@@ -103,12 +115,14 @@ def sensor_gramians(fc, fh, idx, w, c, d, scale: float, builds: int, compiled=No
         The points' corner nodes (int64) and bilinear weights (float32),
         :func:`stochgram.geometry.bilinear_weights`.
     c, d : numpy.float32
-        The encoder's slope and half-maximum.
+        The encoder's slope (1 / unit of the stimulus) and half-maximum (unit of the
+        stimulus).
     scale : float
-        ``dt / (4 eps^2)``: the quadrature weight over the perturbation squared.
+        ``dt / (4 eps^2)``: the quadrature weight over the perturbation squared
+        (s / (rad/s)^2 on the wing).
     builds : int
         K.
-    compiled : bool, optional
+    compiled : bool or None
         The compiled loop (True; NumPy where numba is not installed) or NumPy (False);
         None: by size (:data:`JIT_SAMPLES`). Either gives the same bits.
     """

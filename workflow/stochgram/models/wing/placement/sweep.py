@@ -73,7 +73,8 @@ def run_case(
     problem = replace(problem, compiled=True)  # many small batches of point Gramians
     start = time.perf_counter()
     Wn = problem.node_gramians() if Wn is None else Wn
-    base = {"greedy": greedy(problem, r, Wn), "grid": grid(problem, r, Wn)}
+    first = greedy(problem, r, Wn)  # also the grid search's start
+    base = {"greedy": first, "grid": grid(problem, r, Wn, start=first["nodes"])}
     rngs = [np.random.default_rng(s) for s in seed.spawn(runs)]  # PSO run k: child k
     base["random"] = random_layouts(problem, r, random_count, np.random.default_rng(random_seed))
     log.info(
