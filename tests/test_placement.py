@@ -119,6 +119,11 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
     g = greedy(p, 2)
     assert sorted(map(tuple, g["layout"].astype(int))) == [(1, 3), (7, 1)]
     assert grid(p, 2)["cost"] <= g["cost"] + 1e-12
+    # started from the greedy layout already found (as the sweep does): the same search
+    q = synthetic([(1, 3), (7, 1), (4, 2)])
+    for r in (2, 4):
+        a, b = grid(q, r, start=greedy(q, r)["nodes"]), grid(q, r)
+        assert a["nodes"] == b["nodes"] and a["cost"] == b["cost"]
 
 
 def test_refinement_never_returns_a_worse_layout_and_respects_constraints(rng):
