@@ -415,3 +415,26 @@ def test_gqr_pivots_are_the_designs_of_every_r():
             r=p.d_allowed * (1.0 - SPACING_RTOL),
         )
         assert gqr.get_sensors()[:r].tolist() == pivots[:r].tolist()
+
+
+def test_case_options_from_the_config_give_every_option_of_run_case():
+    """The workflow's job and the benches build run_case's options from the config with
+    case_options: it must supply every option, and nothing run_case does not take."""
+    import inspect
+    from pathlib import Path
+
+    import yaml
+
+    from stochgram.models.wing.placement.sweep import case_options, case_seeds
+
+    cfg = yaml.safe_load(open(Path(__file__).parents[1] / "config/config.yaml"))
+    p = cfg["placement"]
+    opts = case_options(p["pso"], p["refine"], p["baselines"]["random_layouts"])
+    params = inspect.signature(run_case).parameters
+    wanted = {k for k, v in params.items() if v.kind is v.KEYWORD_ONLY and v.default is v.empty}
+    assert set(opts) == wanted - {"seed", "random_seed"}
+    a, b = case_seeds(cfg["seed"], 12, 0.1)
+    assert a.spawn_key != b.spawn_key or a.entropy != b.entropy
+    assert case_seeds(cfg["seed"], 12, 0.1)[0].generate_state(4).tolist() == (
+        a.generate_state(4).tolist()
+    )

@@ -30,9 +30,9 @@ import yaml  # noqa: E402
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.placement.baselines import grid  # noqa: E402
 from stochgram.models.wing.placement.domain import PlacementProblem  # noqa: E402
+from stochgram.models.wing.placement.sweep import case_seeds  # noqa: E402
 from stochgram.placement.pso import pso  # noqa: E402
 from stochgram.placement.refine import refine  # noqa: E402
-from stochgram.seeds import job_seed  # noqa: E402
 
 RUNS = 3  # the former default: run 0 seeded with the grid layout, two from random swarms
 ITERATIONS = (0, 10, 25, 50, 100)  # PSO iterations of the seeded run before refinement
@@ -70,7 +70,7 @@ def case(problem, r, seed, cfg):
     t = time.process_time()
     init = grid(problem, r, problem.node_gramians())["layout"]
     t_grid = time.process_time() - t
-    rngs = job_seed(seed, "placement", f"r={r}", f"w={problem.w_nu:g}").spawn(RUNS)
+    rngs = case_seeds(seed, r, problem.w_nu)[0].spawn(RUNS)
     runs, t = [], time.process_time()
     for k in range(RUNS):
         runs.append(

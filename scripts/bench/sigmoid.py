@@ -38,8 +38,7 @@ from stochgram.gramian import gramian_from_differences  # noqa: E402
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.placement import domain  # noqa: E402
 from stochgram.models.wing.placement.point_kernel import interpolate_rows  # noqa: E402
-from stochgram.models.wing.placement.sweep import run_case  # noqa: E402
-from stochgram.seeds import job_seed  # noqa: E402
+from stochgram.models.wing.placement.sweep import case_options, case_seeds, run_case  # noqa: E402
 
 
 def tanh_exp32(center, half, c, d):
@@ -77,28 +76,12 @@ def simd() -> str:
 def profile_case(problem, r: int, w_nu: float, config: str = "config/config.yaml") -> None:
     """The placement job's ``run_case`` for (r, w_nu), under cProfile."""
     cfg = yaml.safe_load(open(config))
-    p, pso = cfg["placement"], cfg["placement"]["pso"]
-    label = ("placement", f"r={r}", f"w={w_nu:g}")
+    p = cfg["placement"]
+    seed, random_seed = case_seeds(cfg["seed"], r, w_nu)
+    options = case_options(p["pso"], p["refine"], p["baselines"]["random_layouts"])
     prof = cProfile.Profile()
     prof.enable()
-    out = run_case(
-        problem.with_weight(w_nu),
-        r,
-        seed=job_seed(cfg["seed"], *label),
-        random_seed=job_seed(cfg["seed"], *label, "random"),
-        runs=pso["runs"],
-        particles=pso["particles"],
-        iterations=pso["iterations"],
-        inertia=pso["inertia"],
-        c1=pso["c1"],
-        c2=pso["c2"],
-        vmax=pso["vmax"],
-        patience=pso["patience"],
-        seed_with_grid=pso["seed_with_grid"],
-        seed_with_random=pso["seed_with_random"],
-        refine_maxiter=p["refine"]["maxiter"],
-        random_count=p["baselines"]["random_layouts"],
-    )
+    out = run_case(problem.with_weight(w_nu), r, seed=seed, random_seed=random_seed, **options)
     prof.disable()
     own = {key[2]: v[2] for key, v in pstats.Stats(prof).stats.items()}  # tottime
     print(

@@ -214,7 +214,7 @@ class PlacementProblem:
         """:meth:`differences` at the nodes (p, K, 2, T), in :meth:`nodes` order, read off
         the grid (interpolating at a node returns its value exactly)."""
         shape = (-1, *self.sample_shape)
-        center, half = (f[self._row].reshape(shape) for f in self._flat)
+        center, half = (g.reshape(shape) for g in self.grids())
         return sigmoid_difference(center, half, self.c, self.d)
 
     def domain(self) -> Domain:

@@ -13,10 +13,11 @@ import numpy as np
 
 from ....geometry import max_sensors
 from ....placement.continuous import pso_ipm
+from ....seeds import job_seed
 from .baselines import greedy, grid, random_layouts
 from .domain import PlacementProblem
 
-__all__ = ["add_baseline", "check_feasible", "run_case"]
+__all__ = ["add_baseline", "case_options", "case_seeds", "check_feasible", "run_case"]
 
 log = logging.getLogger(__name__)
 
@@ -37,6 +38,24 @@ def check_feasible(problem: PlacementProblem, r: int) -> None:
         )
     if r > problem.nodes().shape[0]:
         raise ValueError(f"r = {r} exceeds the {problem.nodes().shape[0]} candidate nodes")
+
+
+def case_seeds(seed, r: int, w_nu: float) -> tuple[np.random.SeedSequence, ...]:
+    """The seeds of case (r, w_nu) from the config's ``seed``: the PSO runs' and the random
+    baseline's (:func:`stochgram.seeds.job_seed` labels), as the workflow draws them."""
+    label = ("placement", f"r={r}", f"w={w_nu:g}")
+    return job_seed(seed, *label), job_seed(seed, *label, "random")
+
+
+def case_options(pso: dict, refine: dict, random_layouts: int) -> dict:
+    """:func:`run_case`'s options from the config's ``placement.pso`` and
+    ``placement.refine`` sections and its number of random layouts."""
+    keys = ("runs", "particles", "iterations", "inertia", "c1", "c2", "vmax", "patience")
+    return {
+        **{k: pso[k] for k in (*keys, "seed_with_grid", "seed_with_random")},
+        "refine_maxiter": refine["maxiter"],
+        "random_count": random_layouts,
+    }
 
 
 def run_case(
@@ -70,7 +89,8 @@ def run_case(
     (:meth:`PlacementProblem.node_gramians`).
     """
     check_feasible(problem, r)
-    problem = replace(problem, compiled=True)  # many small batches of point Gramians
+    if problem.compiled is None:  # many small batches of point Gramians: the compiled loop
+        problem = replace(problem, compiled=True)
     start = time.perf_counter()
     Wn = problem.node_gramians() if Wn is None else Wn
     first = greedy(problem, r, Wn)  # also the grid search's start
