@@ -110,6 +110,24 @@ def normal_draw_ns(block_values: int = 64 * 6 * 2, repeat: int = 20000) -> float
     return best / (repeat * block_values) * 1e9
 
 
+def compiled_draw_ns(block_values: int = 64 * 6 * 2, streams: int = 100, repeat: int = 300):
+    """Nanoseconds per standard normal from :func:`stochgram.compiled_normals.filler` (the
+    same numbers as :func:`normal_draw_ns`'s), one call per block of ``streams`` builds as
+    the compiled path draws them, best of 3."""
+    from stochgram.compiled_normals import filler
+
+    fill = filler([np.random.default_rng(i) for i in range(streams)])
+    z = np.empty((streams, block_values))
+    fill(z)
+    best = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for _ in range(repeat):
+            fill(z)
+        best = min(best, time.perf_counter() - t0)
+    return best / (repeat * z.size) * 1e9
+
+
 def peak_memory_mib(t1: float) -> float:
     """Peak RSS (MiB) of a fresh process computing one level's 100-build ensemble."""
     # VmHWM (peak resident set) is reset by exec, unlike ru_maxrss, which a child
@@ -141,6 +159,10 @@ def main() -> None:
     res["normal_draw_ns_per_value"] = ns
     # 2 noise components per trajectory-step (x_E, y_N): the rate the draws alone allow
     res["noise_draws_bound_traj_steps_per_s"] = 1e9 / (2 * ns)
+    res["compiled_normal_draw_ns_per_value"] = compiled_draw_ns()
+    res["compiled_draws_bound_traj_steps_per_s"] = 1e9 / (
+        2 * res["compiled_normal_draw_ns_per_value"]
+    )
     res["compiled_first_call_seconds"] = compile_seconds()
     res["compiled_equals_plain_bitwise"] = float(identical())
     res["simulate_traj_steps_per_s_batch600"] = simulate_rate(100, 15000, 600)

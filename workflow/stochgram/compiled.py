@@ -40,6 +40,7 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
+from . import compiled_normals
 from .simulate import NoiseSource, _check_f, array_input, diffusion_factor
 
 __all__ = [
@@ -50,6 +51,7 @@ __all__ = [
     "fused",
     "gramian_differences",
     "output",
+    "sincos",
 ]
 
 _KERNELS: dict = {}
@@ -122,6 +124,63 @@ def dynamics(f1) -> CompiledDynamics:
 def output(h1, p: int) -> CompiledOutput:
     """Wrap a jitted one-trajectory output ``h1(x, y)`` (writes ``y`` of length ``p``)."""
     return CompiledOutput(h1, p)
+
+
+def sincos():
+    """A jitted ``sincos(x, out, i, j)`` that writes ``sin x`` to ``out[i]`` and ``cos x`` to
+    ``out[j]`` (a float64 array), for models that need both of one angle.
+
+    The C library's ``sincos`` (one argument reduction for both; on an AMD EPYC 11.6 ns
+    against 18.7 for ``math.sin`` and ``math.cos``), used only where it gives the same bits
+    as ``math.sin`` and ``math.cos`` on a sample of arguments; otherwise those two. Either
+    way the values are those of ``math.sin`` and ``math.cos``. It writes into an array the
+    caller has (a model's ``dx``, say) because an array allocated per call would cost more
+    than the two functions.
+    """
+    if "sincos" not in _KERNELS:
+        _KERNELS["sincos"] = _make_sincos(_numba())
+    return _KERNELS["sincos"]
+
+
+def _make_sincos(numba):
+    import ctypes
+    import ctypes.util
+    import math
+
+    @numba.njit(cache=False)
+    def separate(x, out, i, j):
+        out[i] = math.sin(x)
+        out[j] = math.cos(x)
+
+    name = ctypes.util.find_library("m")
+    libm = ctypes.CDLL(name) if name else None
+    c_sincos = getattr(libm, "sincos", None) or getattr(libm, "__sincos", None)
+    if c_sincos is None:
+        return separate
+    c_sincos.restype = None
+    c_sincos.argtypes = [ctypes.c_double, ctypes.c_void_p, ctypes.c_void_p]
+
+    @numba.njit(cache=False)
+    def joint(x, out, i, j):
+        if i < 0 or j < 0 or i >= out.size or j >= out.size:
+            raise IndexError("sincos: index out of range")
+        address = out.ctypes.data
+        c_sincos(x, address + 8 * i, address + 8 * j)
+
+    @numba.njit(cache=False)
+    def same(xs):
+        a, b = np.empty(2), np.empty(2)
+        for x in xs:
+            joint(x, a, 0, 1)
+            separate(x, b, 0, 1)
+            if a[0] != b[0] or a[1] != b[1]:
+                return False
+        return True
+
+    sample = np.concatenate(
+        [np.linspace(-7.0, 7.0, 4001), np.random.default_rng(0).uniform(-1e6, 1e6, 4000)]
+    )
+    return joint if same(sample) else separate
 
 
 def _kernel(name: str, make: Callable, fn):
@@ -235,6 +294,7 @@ def euler_differences(
     else:
         rows = np.arange(x.shape[-1], dtype=np.int64)[noise.rows]
     y = np.empty((K, J, block, h.p))
+    dW_buffer = None if noise is None else np.empty(K * block * substeps * J * rows.size)
     for k0 in range(0, t.size, block):
         count = min(block, t.size - k0)
         first = max(k0, 1)  # sample 0 is the initial state: no step, no noise
@@ -243,7 +303,7 @@ def euler_differences(
             dW = empty
         else:
             hs = np.repeat(np.diff(t[first - 1 : k0 + count]) / substeps, substeps)
-            dW = noise.take(hs).reshape(K, steps, -1, rows.size)
+            dW = noise.take(hs, out=dW_buffer).reshape(K, steps, -1, rows.size)
         kern(x, t, k0, count, substeps, U, dW, rows, y)
         yc = y[:, :, :count]
         with np.errstate(invalid="ignore"):  # inf - inf: the caller names the build
@@ -264,12 +324,13 @@ def fused(f, h, method: str, u) -> bool:
 def gramian_differences(f, h, plan, X0, u, G, Q, rngs, substeps: int, block: int, noise: str):
     """The compiled counterpart of the stepping in :func:`stochgram.gramian.output_differences`:
     the same checks and noise source (blocks of ``NOISE_BLOCK`` steps per stream, as
-    ``iterate``)."""
+    ``iterate``), its normals drawn by :mod:`stochgram.compiled_normals` (NumPy's numbers)."""
     t = plan.t
     u = array_input(u, t)
     _check_f(f, X0, None if u is None else u[0], t[0])
     factor = diffusion_factor(Q, G, X0.shape[-1])
     source = None
     if factor is not None:
-        source = NoiseSource(factor, X0.shape[:-1], rngs, common=noise == "common")
+        fill = compiled_normals.filler(rngs)
+        source = NoiseSource(factor, X0.shape[:-1], rngs, common=noise == "common", fill=fill)
     return euler_differences(f, h, X0, t, u=u, substeps=substeps, noise=source, block=block)

@@ -142,6 +142,11 @@ class NoiseSource:
     common : bool
         One noise path per stream, shared by every trajectory of the stream (common random
         numbers); otherwise every trajectory has its own path.
+    fill : callable, optional
+        ``fill(z)`` sets ``z[i]`` to the next standard normals of ``rngs[i]`` for every
+        ``i``, as ``rngs[i].standard_normal(out=z[i])`` would (for example
+        :func:`stochgram.compiled_normals.filler`, the same numbers drawn faster). Default:
+        NumPy, stream by stream.
     """
 
     def __init__(
@@ -151,6 +156,7 @@ class NoiseSource:
         rngs: Sequence[np.random.Generator],
         block: int = NOISE_BLOCK,
         common: bool = False,
+        fill: Callable[[np.ndarray], None] | None = None,
     ):
         if len(batch) == 0:
             batch = (1,)
@@ -177,14 +183,21 @@ class NoiseSource:
         self._scale = np.diag(fT).copy() if self._diag else np.ones(fT.shape[1])
         self._buf = self._z if self._diag else np.empty((*self._z.shape[:-1], fT.shape[1]))
         self._pos = self.block
+        self._fill = fill
 
     def _refill(self, h: float):
-        for i, g in enumerate(self.rngs):
-            g.standard_normal(out=self._z[i])
+        if self._fill is not None:
+            self._fill(self._z)
+        else:
+            for i, g in enumerate(self.rngs):
+                g.standard_normal(out=self._z[i])
         if not self._diag:
             np.matmul(self._z, self.factor_T, out=self._buf)
         # Pre-scale the block for this step length; other step lengths rescale on the fly.
-        self._buf *= self._scale * np.sqrt(h)
+        # The per-component factors tiled along a stream's whole row: the same products as
+        # broadcasting them, without an inner loop of length n_active.
+        rows = self._buf.reshape(self._buf.shape[0], -1)
+        rows *= np.tile(self._scale * np.sqrt(h), rows.shape[1] // self._scale.size)
         self._h = h
         self._pos = 0
 
@@ -196,24 +209,38 @@ class NoiseSource:
         self._pos += 1
         return out if h == self._h else out * np.sqrt(h / self._h)
 
-    def take(self, hs: np.ndarray) -> np.ndarray:
+    def take(self, hs: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """The increments of ``len(hs)`` consecutive steps of lengths ``hs`` at once.
 
         Returns shape ``(streams, len(hs), *inner, n_active)``: exactly what that many
         calls of the instance would return, in the same order (so a compiled stepper
-        sees the same noise as the plain one).
+        sees the same noise as the plain one). ``out``, an array of at least that many
+        elements, receives them (a caller that takes block after block reuses one buffer
+        instead of faulting in fresh pages for each).
         """
         hs = np.asarray(hs, dtype=float)
-        out = np.empty((self._buf.shape[0], hs.size, *self._buf.shape[2:]))
+        shape = (self._buf.shape[0], hs.size, *self._buf.shape[2:])
+        if out is None:
+            out = np.empty(shape)
+        else:
+            if out.size < np.prod(shape) or not out.flags.c_contiguous:
+                raise ValueError(f"out needs room for {shape} (C-contiguous), got {out.shape}")
+            out = out.reshape(-1)[: np.prod(shape)].reshape(shape)
+        # Streams' rows, flat: a step is ``per`` consecutive values of a row.
+        per = int(np.prod(shape[2:]))
+        src, dst = self._buf.reshape(shape[0], -1), out.reshape(shape[0], -1)
         i = 0
         while i < hs.size:
             if self._pos == self.block:
                 self._refill(float(hs[i]))
             n = min(self.block - self._pos, hs.size - i)
-            seg = self._buf[:, self._pos : self._pos + n]
+            seg = src[:, self._pos * per : (self._pos + n) * per]
             ratio = hs[i : i + n] / self._h
-            scale = np.where(ratio == 1.0, 1.0, np.sqrt(ratio))  # x * 1.0 is exact
-            out[:, i : i + n] = seg * scale.reshape(1, n, *(1,) * (seg.ndim - 2))
+            if np.all(ratio == 1.0):  # x * 1.0 is exact: a copy
+                dst[:, i * per : (i + n) * per] = seg
+            else:
+                scale = np.where(ratio == 1.0, 1.0, np.sqrt(ratio))
+                np.multiply(seg, np.repeat(scale, per), out=dst[:, i * per : (i + n) * per])
             self._pos += n
             i += n
         return out

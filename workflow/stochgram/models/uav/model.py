@@ -81,17 +81,18 @@ def compiled_model(V: float):
     them :func:`stochgram.empirical_gramian` steps whole blocks in compiled code.
     Memoised per airspeed: the first call compiles (a few seconds).
     """
-    import math
 
     from ... import compiled
 
     numba = compiled._numba()
     V = _airspeed(V)
+    sincos = compiled.sincos()
 
     @numba.njit
     def f1(x, u, t, dx):
-        dx[0] = math.cos(x[2]) * V + x[3]
-        dx[1] = math.sin(x[2]) * V + x[4]
+        sincos(x[2], dx, 1, 0)  # dx[1] = sin(theta), dx[0] = cos(theta)
+        dx[0] = dx[0] * V + x[3]
+        dx[1] = dx[1] * V + x[4]
         dx[2] = u[0] if u.size else 0.0
         dx[3] = 0.0
         dx[4] = 0.0
