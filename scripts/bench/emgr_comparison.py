@@ -10,7 +10,17 @@ Runge-Kutta, rectangle sums, one trajectory per state) and of ours (RK4 with tra
 quadrature, and Euler with rectangle sums as in the stochastic method; the 2n trajectories
 stepped together), and the time ratios, at equal dt and at equal or better accuracy.
 
-Run:  python scripts/bench/emgr_comparison.py /path/to/emgr.py [--states 16]
+With ``--uav`` it compares instead the throughput on the UAV model (5 states, the
+positions measured, the paper's initial state, dt = 0.01 s): emgr's observability Gramian
+(its trajectories counted by wrapping its integrator; SSP2 with three drift evaluations per
+step) against one noise level's stochastic ensemble of ours (100 builds of the 6
+trajectories of the three states of interest, Euler--Maruyama, one drift evaluation per
+step), plain and compiled, in trajectory-steps per CPU second. Only the costs compare:
+emgr centres each trajectory's output on a constant (steady state, last or mean value),
+not on the nominal trajectory, so on the moving UAV its Gramian is dominated by the nominal
+output and is not the Gramian of ``y^{+i} - y^{-i}``.
+
+Run:  python scripts/bench/emgr_comparison.py /path/to/emgr.py [--states 16] [--uav]
 """
 
 import os
@@ -63,15 +73,68 @@ def timed(fn):
     return np.asarray(W), best
 
 
+def uav_comparison(mod, horizon: float = 30.0) -> None:
+    """Trajectory-steps per CPU second on the UAV: emgr against our plain and compiled
+    ensembles (best of REPEATS each)."""
+    from stochgram.models.uav import model as uav
+
+    x0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
+    dt, V = 0.01, 10.0
+    drift = uav.dynamics(V)
+    trajectories = [0]
+    integrate = mod.ODE
+
+    def counted(*args):
+        trajectories[0] += 1
+        return integrate(*args)
+
+    mod.ODE = counted
+    xs = uav.initial_state(x0)[:, None]
+    _, cpu = timed(
+        lambda: mod.emgr(
+            lambda x, u, _p, _t: drift(x[:, 0])[:, None],
+            lambda x, u, _p, _t: x[:2].view(_Flat),
+            (1, 5, 2),
+            (dt, horizon),
+            "o",
+            xs=xs,
+            xm=1e-3,
+        )
+    )
+    mod.ODE = integrate
+    steps = int(np.floor(horizon / dt)) + 1
+    per_run = trajectories[0] // REPEATS
+    rates = {"emgr (SSP2, deterministic)": per_run * steps / cpu}
+    print(f"UAV, horizon {horizon:g} s, dt = {dt:g} s: emgr integrates {per_run} trajectories")
+    kw = dict(airspeed=V, eps=1e-3, dt=dt, x0=x0, states_of_interest=["theta", "W_x", "W_y"])
+    uav.gramian_ensemble(0.1, builds=2, t1=1.0, seed=1, compiled=True, **kw)  # compile
+    for name, compiled in (("ours, plain", False), ("ours, compiled", True)):
+        _, cpu = timed(
+            lambda c=compiled: uav.gramian_ensemble(
+                0.1, builds=100, t1=horizon, seed=1, compiled=c, **kw
+            )
+        )
+        rates[f"{name} (Euler-Maruyama, 100 builds)"] = 100 * 6 * steps / cpu
+    for name, rate in rates.items():
+        print(f"  {name:42s} {rate:10.3g} trajectory-steps/s")
+    e = rates["emgr (SSP2, deterministic)"]
+    for name, rate in list(rates.items())[1:]:
+        print(f"{name} / emgr: {rate / e:.0f}x the trajectory-steps per CPU second")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("emgr", help="path of emgr.py (emgr's Python port)")
     ap.add_argument("--states", type=int, default=16)
     ap.add_argument("--outputs", type=int, default=2)
+    ap.add_argument("--uav", action="store_true", help="the UAV throughput comparison")
     a = ap.parse_args()
     spec = importlib.util.spec_from_file_location("emgr", a.emgr)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
+    if a.uav:
+        uav_comparison(mod)
+        return
     n, p = a.states, a.outputs
     A, C = system(n, p)
     ref = exact(A, C)
