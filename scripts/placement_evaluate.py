@@ -3,7 +3,7 @@ their certified gaps on both ensembles."""
 
 import json
 
-from stochgram.io import atomic_path, read_netcdf, write_json
+from stochgram.io import atomic_path, write_json
 from stochgram.models.wing.placement.certify import certificates
 from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.models.wing.placement.score import score_case
@@ -11,18 +11,16 @@ from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 r = int(snakemake.wildcards.r)
-variables = ["xi_center", "xi_halfdiff"]
+# memory-mapped: scoring r sensors reads only the rows of their nodes
 problems = {
-    name: PlacementProblem.from_ensemble(
-        read_netcdf(path, variables), d_allowed=snakemake.params.d_allowed
-    )
+    name: PlacementProblem.from_file(path, d_allowed=snakemake.params.d_allowed)
     for name, path in (
         ("train", snakemake.input.ensemble),
         ("test", snakemake.input.ensemble_test),
     )
 }
 node_gramians = {
-    name: problems[name].stored_node_gramians(read_netcdf(path, ["W"])["W"])
+    name: problems[name].read_node_gramians(path)
     for name, path in (("train", snakemake.input.nodes), ("test", snakemake.input.nodes_test))
 }
 cases = {}

@@ -4,7 +4,7 @@ the stored GQR pivots, so PySensors is not imported)."""
 
 import json
 
-from stochgram.io import read_netcdf, write_json
+from stochgram.io import read_arrays, write_json
 from stochgram.models.wing.placement.baselines import node_layout, qr_ranking
 from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.models.wing.placement.sweep import add_baseline
@@ -12,14 +12,9 @@ from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 r = int(snakemake.wildcards.r)
-train = PlacementProblem.from_ensemble(
-    read_netcdf(snakemake.input.ensemble, ["xi_center", "xi_halfdiff"]),
-    d_allowed=snakemake.params.d_allowed,
-)
-qr = read_netcdf(snakemake.input.basis, ["basis", "pivots"])
-nodes = qr_ranking(train, r, snakemake.params.qr_modes, qr["basis"].values, qr["pivots"].values)[
-    "nodes"
-]
+train = PlacementProblem.from_file(snakemake.input.ensemble, d_allowed=snakemake.params.d_allowed)
+qr = read_arrays(snakemake.input.basis, ["basis", "pivots"], mmap=False).data
+nodes = qr_ranking(train, r, snakemake.params.qr_modes, qr["basis"], qr["pivots"])["nodes"]
 cases = {}
 for src in snakemake.input.cases:
     case = json.loads(open(src).read())

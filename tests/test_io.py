@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from stochgram.io import atomic_path, read_netcdf, write_json, write_netcdf
+from stochgram.io import atomic_path, read_arrays, read_netcdf, write_json, write_netcdf
 
 
 def sample():
@@ -80,6 +80,48 @@ def test_corrupt_and_truncated_files_are_named(tmp_path):
         read_netcdf(path, variables=["nope"])
     with pytest.raises(FileNotFoundError):
         read_netcdf(tmp_path / "missing.nc")
+
+
+@pytest.mark.parametrize("compress", [False, True])
+def test_read_arrays_gives_the_stored_values_mapped_where_plain(tmp_path, compress):
+    """The arrays are read_netcdf's values (bit for bit), memory-mapped read-only when the
+    file stores them plain, read when compressed; the global attributes are the same."""
+    ds = sample().to_dataset()
+    ds["big"] = (("build", "t"), np.random.default_rng(0).normal(size=(3, 50)).astype("f4"))
+    path = tmp_path / "w.nc"
+    write_netcdf(ds, path, attrs={"seed": 5, "dt": 0.01}, compress=compress)
+    ref = read_netcdf(path)
+    a = read_arrays(path, ["W", "big", "row"])
+    for name in ("W", "big"):
+        np.testing.assert_array_equal(a.data[name], ref[name].values)
+        assert a.data[name].dtype == ref[name].dtype
+        assert a.dims[name] == ref[name].dims
+        assert isinstance(a.data[name].base, np.memmap) is (not compress)
+    assert list(a.data["row"]) == ["a", "b"]
+    assert a.attrs["seed"] == ref.attrs["seed"] and a.attrs["dt"] == ref.attrs["dt"]
+    np.testing.assert_array_equal(
+        a.ordered("W", ("col", "build", "row")), ref["W"].transpose("col", "build", "row").values
+    )
+    with pytest.raises(ValueError, match="not"):
+        a.ordered("W", ("build", "row"))
+    if not compress:
+        with pytest.raises(ValueError, match="read-only"):
+            a.data["big"][0, 0] = 1.0
+    read = read_arrays(path, ["big"], mmap=False).data["big"]
+    assert not isinstance(read.base, np.memmap)
+    np.testing.assert_array_equal(read, ref["big"].values)
+
+
+def test_read_arrays_names_bad_files_and_variables(tmp_path):
+    path = tmp_path / "w.nc"
+    write_netcdf(sample(), path, compress=False)
+    (tmp_path / "trunc.nc").write_bytes(path.read_bytes()[:200])
+    with pytest.raises(ValueError, match="trunc.nc is not a readable NetCDF"):
+        read_arrays(tmp_path / "trunc.nc", ["W"])
+    with pytest.raises(ValueError, match=r"lacks the variable\(s\) \['nope'\]"):
+        read_arrays(path, ["W", "nope"])
+    with pytest.raises(FileNotFoundError):
+        read_arrays(tmp_path / "missing.nc", ["W"])
 
 
 def test_json_handles_numpy(tmp_path):

@@ -166,7 +166,7 @@ def test_pso_is_deterministic_and_solves_a_quadratic():
     assert np.all(np.diff(a.history) <= 0)
 
 
-def test_node_gramians_reproduce_the_wing_ensemble():
+def test_node_gramians_reproduce_the_wing_ensemble(tmp_path):
     from test_wing import small_cfg
 
     from stochgram.models.wing.model import build_wing_model
@@ -188,6 +188,18 @@ def test_node_gramians_reproduce_the_wing_ensemble():
     q = PlacementProblem.from_ensemble(ds.transpose("build", "state", "time", "node", ...))
     for a, b in zip(q.grids(), p.grids(), strict=True):
         np.testing.assert_array_equal(a, b)
+    # read from the file, memory-mapped without xarray: the same problem
+    from stochgram.io import write_netcdf
+
+    write_netcdf(ds, tmp_path / "ensemble.nc", compress=False)
+    m = PlacementProblem.from_file(tmp_path / "ensemble.nc", w_nu=0.1)
+    base = m.center
+    while base is not None and not isinstance(base, np.memmap):
+        base = base.base
+    assert base is not None  # a view of the file's mapping, not a copy
+    for a, b in zip(m.grids(), p.grids(), strict=True):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(m.node_gramians(), Wn)
     # the node-major rows used in place and the same data as grids: the same Gramians
     g = PlacementProblem(p.xs, p.ys, *p.grids(), p.c, p.d, p.eps, p.dt)
     pts = p.nodes()[::7] + 1e-4
@@ -378,6 +390,7 @@ def test_stored_node_gramians_are_the_computed_ones_and_must_match_the_ensemble(
     write_netcdf(p.node_gramian_array(), tmp_path / "nodes.nc", compress=False)
     W = read_netcdf(tmp_path / "nodes.nc", ["W"])["W"]
     np.testing.assert_array_equal(p.stored_node_gramians(W), p.node_gramians())
+    np.testing.assert_array_equal(p.read_node_gramians(tmp_path / "nodes.nc"), p.node_gramians())
     with pytest.raises(ValueError, match="other nodes"):
         replace(p, xs=p.xs + 0.5).stored_node_gramians(W)
     with pytest.raises(ValueError, match="shape"):

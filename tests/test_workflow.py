@@ -136,7 +136,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_figures": 1,
         "wing_model_figures": 1,
         "placement_node_gramians": 2,  # training and test ensembles
-        "placement_case": 40,
+        "placement_case": 20,  # one job per r, every w_nu
         "placement_qr_basis": 1,
         "placement_layouts": 20,
         "placement_evaluate": 20,
@@ -222,7 +222,7 @@ SWEEP = {
     "estimation_wing": 1,
     "estimation_figures": 1,
 }
-PLACEMENT_ALL = {"placement_case": 4, **SWEEP}
+PLACEMENT_ALL = {"placement_case": 2, **SWEEP}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_nominal": 1,
@@ -332,7 +332,7 @@ def edited_config(root: Path, edit) -> str:
             lambda c: c["placement"]["sensors"].append(2),
             {
                 "all": 1,
-                "placement_case": 2,
+                "placement_case": 1,  # the new r's cases, both weights
                 "placement_layouts": 1,
                 "placement_evaluate": 1,
                 "placement_summary": 1,
@@ -345,6 +345,7 @@ def edited_config(root: Path, edit) -> str:
         ),
         (
             lambda c: c["placement"]["w_nu"].append(1.0),
+            # each r's job reruns for its new case (the old ones come out the same)
             {"all": 1, "placement_case": 2, "noise_study_wing": 1, **SWEEP},
         ),
         (lambda c: c["placement"]["pso"].update(iterations=6), {"all": 1, **PLACEMENT_ALL}),

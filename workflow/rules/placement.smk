@@ -32,16 +32,22 @@ rule placement_node_gramians:
 
 
 rule placement_case:
+    """Optimise the r-sensor cases of every w_nu on the training builds, one job per r.
+
+    The cases of one r share a process: its start (imports, numba's first call, about 2 s)
+    costs more than a small case. Each case keeps its own seeds, so adding a weight reruns
+    each r's job with the same results for the weights it had.
+    """
     input:
         ensemble="results/wing/ensemble.nc",
         nodes="results/placement/nodes/ensemble.nc",
         lib=lib("placement_case.py"),
     output:
-        "results/placement/train/r{r}_w{w}.json",
+        placement_cases(r=["{r}"], stage="train"),
     log:
-        "results/logs/placement/r{r}_w{w}.log",
+        "results/logs/placement/r{r}.log",
     benchmark:
-        "results/benchmarks/placement_case/r{r}_w{w}.tsv"
+        "results/benchmarks/placement_case/r{r}.tsv"
     priority: layout_case_priority
     params:
         placement=PLACEMENT_JOB,

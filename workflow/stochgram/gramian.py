@@ -22,14 +22,17 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable, Iterator, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from . import compiled
 from .noise import noise_floor
 from .perturbations import Perturbations, perturbations, perturbed_initial_states
 from .simulate import Dynamics, iterate, noise_streams
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 __all__ = [
     "NOISE",
@@ -338,6 +341,8 @@ def empirical_gramian(
     }
     if per_output:
         coords["output"] = np.arange(W.shape[1])
+    import xarray as xr  # here, not at import: jobs that only read arrays skip its 0.5 s
+
     return xr.DataArray(W, dims=dims, coords=coords, attrs=attrs, name="W")
 
 

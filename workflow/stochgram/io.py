@@ -3,6 +3,10 @@
 Every writer first writes a temporary file in the target's directory and then renames
 it onto the target (``os.replace``, atomic on POSIX), so an interrupted job never
 leaves a half-written file under its final name.
+
+:func:`read_netcdf` gives xarray Datasets; :func:`read_arrays` gives plain NumPy arrays,
+memory-mapped where the file stores them contiguous and uncompressed, for jobs that read
+a few rows of large ensembles or want to skip importing xarray (0.5 s).
 """
 
 from __future__ import annotations
@@ -11,13 +15,25 @@ import contextlib
 import json
 import os
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
-__all__ = ["atomic_path", "read_netcdf", "write_json", "write_netcdf", "write_text"]
+if TYPE_CHECKING:
+    import xarray as xr
+
+__all__ = [
+    "Arrays",
+    "atomic_path",
+    "read_arrays",
+    "read_netcdf",
+    "write_json",
+    "write_netcdf",
+    "write_text",
+]
 
 
 @contextlib.contextmanager
@@ -90,6 +106,8 @@ def write_netcdf(
         compress (the wing's stimulus ensembles: 26 % smaller, but 9 s instead of 0.4 s to
         write and twice the time to read 100 builds).
     """
+    import xarray as xr
+
     if isinstance(obj, xr.DataArray):
         if obj.name is None:
             raise ValueError("a DataArray needs a name to be written to NetCDF")
@@ -124,9 +142,9 @@ def read_netcdf(path: str | os.PathLike, variables: list[str] | None = None) -> 
     ValueError
         If the file is not readable NetCDF (corrupt or truncated) or lacks a variable.
     """
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"no such NetCDF file: {path}")
+    import xarray as xr
+
+    path = _existing(path)
     try:
         with xr.open_dataset(path, engine="netcdf4") as ds:
             ds = ds.load()
@@ -138,6 +156,105 @@ def read_netcdf(path: str | os.PathLike, variables: list[str] | None = None) -> 
     if missing:
         raise ValueError(f"{path} lacks the variable(s) {missing}")
     return ds
+
+
+def _existing(path: str | os.PathLike) -> Path:
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"no such NetCDF file: {path}")
+    return path
+
+
+@dataclass(frozen=True)
+class Arrays:
+    """Variables of a NetCDF file as NumPy arrays (:func:`read_arrays`).
+
+    Attributes
+    ----------
+    data : dict
+        Name to array, as stored (no CF decoding: the float variables' fill value is NaN as
+        written by :func:`write_netcdf`; integer fill values are not masked). Read-only
+        memory maps where the file stores them contiguous and uncompressed.
+    dims : dict
+        Name to its dimension names.
+    attrs : dict
+        The file's global attributes, as netCDF4 reads them (as in :func:`read_netcdf`).
+    """
+
+    data: dict[str, np.ndarray]
+    dims: dict[str, tuple[str, ...]]
+    attrs: dict
+
+    def ordered(self, name: str, dims: Sequence[str]) -> np.ndarray:
+        """Variable ``name`` with its axes in the order ``dims`` (a view, no copy)."""
+        have = self.dims[name]
+        if sorted(have) != sorted(dims):
+            raise ValueError(f"variable {name} has dimensions {have}, not {tuple(dims)}")
+        return self.data[name].transpose([have.index(d) for d in dims])
+
+
+def read_arrays(path: str | os.PathLike, variables: Sequence[str], *, mmap: bool = True) -> Arrays:
+    """Read ``variables`` of a NetCDF-4 file as NumPy arrays.
+
+    Parameters
+    ----------
+    path : path-like
+        File to read.
+    variables : sequence of str
+        Variables to read (coordinates included, e.g. ``"x"``).
+    mmap : bool
+        Map contiguous uncompressed numeric variables read-only instead of reading them:
+        only the pages a job touches are read (the evaluation of r sensors touches 4 r of
+        the 2520 node rows of an ensemble). The file must not be rewritten in place while
+        the arrays live (the workflow replaces files by renaming, which leaves a mapping
+        intact).
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    ValueError
+        If the file is not readable NetCDF-4 or lacks a variable.
+    """
+    import netCDF4
+
+    path = _existing(path)
+    data, dims, mapped = {}, {}, []
+    try:
+        with netCDF4.Dataset(path) as ds:
+            missing = [v for v in variables if v not in ds.variables]
+            if missing:
+                raise KeyError(missing)
+            attrs = {k: ds.getncattr(k) for k in ds.ncattrs()}
+            for name in variables:
+                var = ds[name]
+                dims[name] = tuple(var.dimensions)
+                plain = not any(v for k, v in var.filters().items() if k != "complevel")
+                numeric = np.dtype(var.dtype).kind in "iuf"
+                if mmap and numeric and plain and var.chunking() == "contiguous" and var.size:
+                    mapped.append(name)
+                else:
+                    var.set_auto_mask(False)
+                    data[name] = np.asarray(var[...])
+        if mapped:
+            import h5py
+
+            with h5py.File(path, "r") as f:
+                for name in mapped:
+                    d = f[name]
+                    offset = d.id.get_offset()
+                    if offset is None:  # no storage written: the fill value throughout
+                        data[name] = d[...]
+                    else:
+                        m = np.memmap(path, dtype=d.dtype, mode="r", offset=offset, shape=d.shape)
+                        data[name] = np.asarray(m)  # an ndarray view of the mapping
+    except KeyError as exc:
+        raise ValueError(f"{path} lacks the variable(s) {exc.args[0]}") from None
+    except Exception as exc:  # netCDF4/h5py raise OSError/RuntimeError variants
+        raise ValueError(
+            f"{path} is not a readable NetCDF-4 file (corrupt or truncated?): {exc}"
+        ) from exc
+    return Arrays(data, dims, attrs)
 
 
 def write_text(text: str, path: str | os.PathLike) -> None:

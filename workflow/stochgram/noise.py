@@ -10,7 +10,6 @@ and :func:`bias_corrected` removes it.
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
 
 __all__ = ["bias_corrected", "noise_floor"]
 
@@ -58,6 +57,8 @@ def bias_corrected(W, floor=None):
     :func:`empirical_gramian`. Single corrected builds may be indefinite (their mean is
     unbiased); measures of them are then infinite.
     """
+    import xarray as xr  # here, not at import (the core's array functions do without)
+
     if floor is None:
         if not isinstance(W, xr.DataArray) or "noise_floor" not in W.attrs:
             raise ValueError(

@@ -11,20 +11,29 @@ The discrete form restricts sensors to nodes: ``W_i(gamma) = sum_k gamma_k W_{k,
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from ....geometry import bilinear_weights, grid_order
 from ....gramian import gramian_from_differences
+from ....io import read_arrays
 from ....noise import noise_floor
 from ....placement.continuous import Domain
 from ....placement.objectives import Objective
 from ....placement.select import Candidates
 from .point_kernel import firing_difference, interpolate_rows, sensor_gramians
 
+if TYPE_CHECKING:
+    import xarray as xr
+
 __all__ = ["PlacementProblem", "sigmoid_difference"]
+
+#: The ensemble file's sample variables and their dimensions (node-major rows).
+ENSEMBLE_VARIABLES = ("xi_center", "xi_halfdiff")
+ENSEMBLE_DIMS = ("node", "build", "state", "time")
 
 
 def sigmoid_difference(center, half, c: float, d: float) -> np.ndarray:
@@ -86,17 +95,25 @@ class PlacementProblem:
 
     @classmethod
     def from_ensemble(cls, ds: xr.Dataset, **kw) -> PlacementProblem:
-        """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)."""
-        x, y = ds["x"].values, ds["y"].values
+        """Build from ``results/wing/ensemble.nc`` (``xi_center``, ``xi_halfdiff``, x, y)
+        read as an xarray Dataset (:func:`stochgram.io.read_netcdf`)."""
+        rows = [ds[name].transpose(*ENSEMBLE_DIMS).values for name in ENSEMBLE_VARIABLES]
+        return cls._from_rows(ds["x"].values, ds["y"].values, rows, ds.attrs, **kw)
+
+    @classmethod
+    def from_file(cls, path: str | os.PathLike, **kw) -> PlacementProblem:
+        """Build from an ensemble file directly (:func:`stochgram.io.read_arrays`): the
+        samples memory-mapped, so a job reads only the rows of the nodes it evaluates, and
+        without importing xarray. The same problem as :meth:`from_ensemble` of the file."""
+        a = read_arrays(path, ["x", "y", *ENSEMBLE_VARIABLES])
+        rows = [a.ordered(name, ENSEMBLE_DIMS) for name in ENSEMBLE_VARIABLES]
+        return cls._from_rows(a.data["x"], a.data["y"], rows, a.attrs, **kw)
+
+    @classmethod
+    def _from_rows(cls, x, y, rows, a: dict, **kw) -> PlacementProblem:
         xs, ys, node = grid_order(x, y, "the ensemble's nodes")
         # the files are node-major: rows per node, used in place
-        rows = [
-            ds[name]
-            .transpose("node", "build", "state", "time")
-            .values.astype(np.float32, copy=False)
-            for name in ("xi_center", "xi_halfdiff")
-        ]
-        a = ds.attrs
+        rows = [np.asarray(f).astype(np.float32, copy=False) for f in rows]
         return cls(
             xs,
             ys,
@@ -243,6 +260,8 @@ class PlacementProblem:
     def node_gramian_array(self) -> xr.DataArray:
         """:meth:`node_gramians` with the nodes' coordinates, to be stored and read back
         with :meth:`stored_node_gramians` (dims node, build, row, col)."""
+        import xarray as xr
+
         xy = self.nodes()
         return xr.DataArray(
             self.node_gramians(),
@@ -255,11 +274,22 @@ class PlacementProblem:
     def stored_node_gramians(self, W: xr.DataArray) -> np.ndarray:
         """The node Gramians (p, K, 2, 2) from :meth:`node_gramian_array` of this problem's
         ensemble, checked against its nodes and builds (raises ValueError otherwise)."""
+        return self._checked_node_gramians(W.values, W["x"].values, W["y"].values)
+
+    def read_node_gramians(self, path: str | os.PathLike) -> np.ndarray:
+        """:meth:`stored_node_gramians` of a file written from :meth:`node_gramian_array`,
+        read without xarray."""
+        a = read_arrays(path, ["W", "x", "y"], mmap=False)
+        return self._checked_node_gramians(
+            a.ordered("W", ("node", "build", "row", "col")), a.data["x"], a.data["y"]
+        )
+
+    def _checked_node_gramians(self, W: np.ndarray, x, y) -> np.ndarray:
         xy = self.nodes()
         shape = (xy.shape[0], self.builds, 2, 2)
         if W.shape != shape:
             raise ValueError(f"stored node Gramians have shape {W.shape}, this ensemble {shape}")
-        stored = np.column_stack([W["x"].values, W["y"].values])
+        stored = np.column_stack([x, y])
         if not np.allclose(stored, xy, rtol=0, atol=1e-12):  # m; the same grid, not a near one
             raise ValueError("stored node Gramians belong to other nodes than this ensemble's")
-        return np.asarray(W.values, dtype=float)
+        return np.asarray(W, dtype=float)
