@@ -99,7 +99,9 @@ def filler(rngs: Sequence[np.random.Generator]) -> Callable[[np.ndarray], None] 
     Parameters
     ----------
     rngs : sequence of numpy.random.Generator
-        One generator per index of ``z``'s first axis.
+        One generator per index of ``z``'s first axis. The fill advances their states
+        directly, without the lock NumPy takes: not for generators that other threads draw
+        from at the same time.
 
     Returns
     -------
