@@ -16,8 +16,6 @@ options = case_options(p["pso"], p["refine"], p["random_layouts"])
 for dst in snakemake.output:
     w = float(dst.rsplit("_w", 1)[1].removesuffix(".json"))
     seed, random_seed = case_seeds(snakemake.params.seed, r, w)
-    out = run_case(
-        problem.with_weight(w), r, seed=seed, random_seed=random_seed, Wn=Wn, **options
-    )
+    out = run_case(problem.with_weight(w), r, seed=seed, random_seed=random_seed, Wn=Wn, **options)
     write_json(out, dst)
     log.info("r=%d w_nu=%g: cost %.6g in %.1f s", r, w, out["cost"], out["runtime_s"])

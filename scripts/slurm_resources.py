@@ -16,6 +16,9 @@ from pathlib import Path
 import pandas as pd
 
 MEM_FACTOR, TIME_FACTOR, MIN_MEM_MB, MIN_MINUTES = 2.0, 3.0, 500, 5
+#: Below this peak RSS (MB) the benchmark sampled only the job's shell, not its Python
+#: process (which needs more with NumPy loaded); such rules get the minimum memory.
+PYTHON_FLOOR_MB = 30
 BEGIN, END = "# BEGIN set-resources (scripts/slurm_resources.py)", "# END set-resources"
 
 
@@ -43,8 +46,11 @@ def block(table: pd.DataFrame) -> str:
     for r in table.itertuples():
         mem = max(MIN_MEM_MB, int(math.ceil(MEM_FACTOR * r.max_rss / 100.0) * 100))
         minutes = max(MIN_MINUTES, int(math.ceil(TIME_FACTOR * r.s / 60.0)))
+        what = f"measured {r.s:.0f} s, {r.max_rss:.0f} MB (largest of {r.jobs})"
+        if r.max_rss < PYTHON_FLOOR_MB:  # the job's process ended before the first sample
+            what = f"measured {r.s:.1f} s, memory not sampled (jobs under a second; {r.jobs})"
         lines += [
-            f"  {r.rule}:  # measured {r.s:.0f} s, {r.max_rss:.0f} MB (largest of {r.jobs})",
+            f"  {r.rule}:  # {what}",
             f"    mem_mb: {mem}",
             f"    runtime: {minutes}",
         ]

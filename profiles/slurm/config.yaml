@@ -47,100 +47,100 @@ group-components:
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 5 s, 174 MB (largest of 1)
+  estimation_figures:  # measured 3 s, 136 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 17 s, 486 MB (largest of 1)
-    mem_mb: 1000
+  estimation_truth:  # measured 14 s, 750 MB (largest of 1)
+    mem_mb: 1500
     runtime: 5
-  estimation_uav:  # measured 13 s, 87 MB (largest of 1)
+  estimation_uav:  # measured 12 s, 77 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 8 s, 904 MB (largest of 1)
+  estimation_wing:  # measured 7 s, 904 MB (largest of 1)
     mem_mb: 1900
     runtime: 5
-  noise_study_uav:  # measured 31 s, 270 MB (largest of 2)
+  noise_study_uav:  # measured 22 s, 281 MB (largest of 2)
     mem_mb: 600
     runtime: 5
-  noise_study_uav_summary:  # measured 5 s, 186 MB (largest of 1)
+  noise_study_uav_summary:  # measured 4 s, 152 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 19 s, 1749 MB (largest of 1)
+  noise_study_wing:  # measured 14 s, 1712 MB (largest of 1)
     mem_mb: 3500
     runtime: 5
-  placement_case:  # measured 7 s, 387 MB (largest of 40)
+  placement_case:  # measured 9 s, 371 MB (largest of 20)
     mem_mb: 800
     runtime: 5
-  placement_certificates:  # measured 1 s, 73 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 76 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 9 s, 780 MB (largest of 20)
-    mem_mb: 1600
+  placement_evaluate:  # measured 6 s, 616 MB (largest of 20)
+    mem_mb: 1300
     runtime: 5
-  placement_figures:  # measured 5 s, 196 MB (largest of 1)
+  placement_figures:  # measured 4 s, 163 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 5 s, 179 MB (largest of 1)
+  placement_gap_figure:  # measured 3 s, 135 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 2 s, 270 MB (largest of 20)
-    mem_mb: 600
+  placement_layouts:  # measured 0.4 s, memory not sampled (jobs under a second; 20)
+    mem_mb: 500
     runtime: 5
-  placement_node_gramians:  # measured 5 s, 585 MB (largest of 2)
+  placement_node_gramians:  # measured 4 s, 555 MB (largest of 2)
     mem_mb: 1200
     runtime: 5
-  placement_qr_basis:  # measured 5 s, 1171 MB (largest of 1)
-    mem_mb: 2400
+  placement_qr_basis:  # measured 5 s, 1452 MB (largest of 1)
+    mem_mb: 3000
     runtime: 5
-  placement_summary:  # measured 1 s, 119 MB (largest of 1)
+  placement_summary:  # measured 1 s, 87 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 80 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 82 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_deterministic:  # measured 3 s, 235 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 4 s, 174 MB (largest of 1)
+  uav_figure:  # measured 2 s, 130 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_gramians:  # measured 5 s, 246 MB (largest of 5)
+  uav_gramians:  # measured 4 s, 238 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 10 s, 582 MB (largest of 11)
-    mem_mb: 1200
+  wing_chunk:  # measured 8 s, 636 MB (largest of 11)
+    mem_mb: 1300
     runtime: 5
   wing_deterministic:  # measured 3 s, 212 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_figures:  # measured 7 s, 384 MB (largest of 1)
+  wing_figures:  # measured 7 s, 383 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 120 s, 512 MB (largest of 1)
+  wing_full_order:  # measured 107 s, 514 MB (largest of 1)
     mem_mb: 1100
-    runtime: 7
-  wing_maps:  # measured 1 s, 69 MB (largest of 1)
+    runtime: 6
+  wing_maps:  # measured 1 s, 79 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_merge:  # measured 2 s, 492 MB (largest of 4)
+  wing_merge:  # measured 1 s, 493 MB (largest of 4)
     mem_mb: 1000
     runtime: 5
-  wing_mesh_convergence:  # measured 4 s, 221 MB (largest of 1)
+  wing_mesh_convergence:  # measured 4 s, 220 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_mesh_variant:  # measured 68 s, 1141 MB (largest of 5)
-    mem_mb: 2300
+  wing_mesh_variant:  # measured 50 s, 862 MB (largest of 5)
+    mem_mb: 1800
     runtime: 5
-  wing_model:  # measured 18 s, 844 MB (largest of 1)
+  wing_model:  # measured 10 s, 840 MB (largest of 1)
     mem_mb: 1700
     runtime: 5
-  wing_model_figures:  # measured 5 s, 254 MB (largest of 1)
+  wing_model_figures:  # measured 5 s, 253 MB (largest of 1)
     mem_mb: 600
     runtime: 5
   wing_nominal:  # measured 4 s, 207 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 7 s, 552 MB (largest of 1)
+  wing_verification:  # measured 5 s, 552 MB (largest of 1)
     mem_mb: 1200
     runtime: 5
 # END set-resources

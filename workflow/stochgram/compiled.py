@@ -167,20 +167,16 @@ def _make_sincos(numba):
         address = out.ctypes.data
         c_sincos(x, address + 8 * i, address + 8 * j)
 
-    @numba.njit(cache=False)
-    def same(xs):
-        a, b = np.empty(2), np.empty(2)
-        for x in xs:
-            joint(x, a, 0, 1)
-            separate(x, b, 0, 1)
-            if a[0] != b[0] or a[1] != b[1]:
-                return False
-        return True
+    s, c = ctypes.c_double(), ctypes.c_double()  # the check in Python: nothing to compile
+
+    def same(x: float) -> bool:
+        c_sincos(x, ctypes.byref(s), ctypes.byref(c))
+        return s.value == math.sin(x) and c.value == math.cos(x)
 
     sample = np.concatenate(
         [np.linspace(-7.0, 7.0, 4001), np.random.default_rng(0).uniform(-1e6, 1e6, 4000)]
     )
-    return joint if same(sample) else separate
+    return joint if all(same(float(x)) for x in sample) else separate
 
 
 def _kernel(name: str, make: Callable, fn):

@@ -272,7 +272,6 @@ def empirical_gramian(
     w, eps = plan.weights, plan.eps
     K, m = plan.K, len(plan.idx)
     W = W_mean = None
-    diag_energy, max_y = np.zeros(m), 0.0
     for ks, D in output_differences(
         f,
         h,
@@ -291,9 +290,10 @@ def empirical_gramian(
         inc_mean = gramian_from_differences(D.mean(axis=0), w[ks], eps, per_output=per_output)
         W = inc if W is None else W + inc
         W_mean = inc_mean if W_mean is None else W_mean + inc_mean
-        diag_energy += np.einsum("bitp,t->i", D**2, w[ks]) / K
-        max_y = max(max_y, float(np.abs(D).max()))
-    # Round-off check: RMS output difference per state vs the largest difference.
+    # Round-off check: RMS output difference per state against the output's magnitude. The
+    # builds' mean energy sum_k w_k |D_ik|^2 is 4 eps_i^2 times the mean diagonal of W.
+    diagonal = W.diagonal(axis1=-2, axis2=-1).reshape(K, -1, m)
+    diag_energy = diagonal.sum(axis=(0, 1)) / K * (4.0 * np.asarray(eps) ** 2)
     rms_diff = np.sqrt(np.clip(diag_energy, 0, None) / w.sum())
     small = (rms_diff > 0) & (rms_diff < 1e-8 * _output_scale(h, plan))
     if np.any(small):
