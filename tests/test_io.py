@@ -112,6 +112,16 @@ def test_read_arrays_gives_the_stored_values_mapped_where_plain(tmp_path, compre
     np.testing.assert_array_equal(read, ref["big"].values)
 
 
+def test_read_arrays_reads_netcdf3_without_mapping(tmp_path):
+    path = tmp_path / "w3.nc"
+    W = sample()
+    W.attrs = {"units": W.attrs["units"]}  # NetCDF-3 holds no list attributes
+    W.to_dataset().to_netcdf(path, format="NETCDF3_64BIT")
+    a = read_arrays(path, ["W"])
+    assert not isinstance(a.data["W"].base, np.memmap)
+    np.testing.assert_array_equal(a.data["W"], read_netcdf(path)["W"].values)
+
+
 def test_read_arrays_names_bad_files_and_variables(tmp_path):
     path = tmp_path / "w.nc"
     write_netcdf(sample(), path, compress=False)

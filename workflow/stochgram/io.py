@@ -194,7 +194,7 @@ class Arrays:
 
 
 def read_arrays(path: str | os.PathLike, variables: Sequence[str], *, mmap: bool = True) -> Arrays:
-    """Read ``variables`` of a NetCDF-4 file as NumPy arrays.
+    """Read ``variables`` of a NetCDF file as NumPy arrays (mapped only from NetCDF-4).
 
     Parameters
     ----------
@@ -214,7 +214,7 @@ def read_arrays(path: str | os.PathLike, variables: Sequence[str], *, mmap: bool
     FileNotFoundError
         If the file does not exist.
     ValueError
-        If the file is not readable NetCDF-4 or lacks a variable.
+        If the file is not readable NetCDF or lacks a variable.
     """
     import netCDF4
 
@@ -229,7 +229,10 @@ def read_arrays(path: str | os.PathLike, variables: Sequence[str], *, mmap: bool
             for name in variables:
                 var = ds[name]
                 dims[name] = tuple(var.dimensions)
-                plain = not any(v for k, v in var.filters().items() if k != "complevel")
+                filters = var.filters() or {}  # None in a NetCDF-3 file: read, not mapped
+                plain = ds.data_model.startswith("NETCDF4") and not any(
+                    v for k, v in filters.items() if k != "complevel"
+                )
                 numeric = np.dtype(var.dtype).kind in "iuf"
                 if mmap and numeric and plain and var.chunking() == "contiguous" and var.size:
                     mapped.append(name)
@@ -252,7 +255,7 @@ def read_arrays(path: str | os.PathLike, variables: Sequence[str], *, mmap: bool
         raise ValueError(f"{path} lacks the variable(s) {exc.args[0]}") from None
     except Exception as exc:  # netCDF4/h5py raise OSError/RuntimeError variants
         raise ValueError(
-            f"{path} is not a readable NetCDF-4 file (corrupt or truncated?): {exc}"
+            f"{path} is not a readable NetCDF file (corrupt or truncated?): {exc}"
         ) from exc
     return Arrays(data, dims, attrs)
 
