@@ -2,7 +2,7 @@
 
 from stochgram.io import write_json
 from stochgram.models.wing.placement.domain import PlacementProblem
-from stochgram.models.wing.placement.sweep import case_options, case_seeds, run_case
+from stochgram.models.wing.placement.sweep import case_options, case_seeds, case_weight, run_case
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
@@ -14,7 +14,7 @@ problem = PlacementProblem.from_file(
 Wn = problem.read_node_gramians(snakemake.input.nodes)
 options = case_options(p["pso"], p["refine"], p["random_layouts"])
 for dst in snakemake.output:
-    w = float(dst.rsplit("_w", 1)[1].removesuffix(".json"))
+    w = case_weight(dst)
     seed, random_seed = case_seeds(snakemake.params.seed, r, w)
     out = run_case(problem.with_weight(w), r, seed=seed, random_seed=random_seed, Wn=Wn, **options)
     write_json(out, dst)

@@ -7,6 +7,7 @@ from stochgram.io import atomic_path, write_json
 from stochgram.models.wing.placement.certify import certificates
 from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.models.wing.placement.score import score_case
+from stochgram.models.wing.placement.sweep import case_weight
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
@@ -38,7 +39,7 @@ for src in snakemake.input.cases:
         s["cost_test_se"],
     )
 for dst in snakemake.output.cases:
-    w = float(dst.rsplit("_w", 1)[1].removesuffix(".json"))
+    w = case_weight(dst)
     write_json(cases[w], dst)
 table = certificates(problems, r, list(cases.values()), node_gramians)
 with atomic_path(snakemake.output.certificates) as tmp:

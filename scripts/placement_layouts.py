@@ -7,7 +7,7 @@ import json
 from stochgram.io import read_arrays, write_json
 from stochgram.models.wing.placement.baselines import node_layout, qr_ranking
 from stochgram.models.wing.placement.domain import PlacementProblem
-from stochgram.models.wing.placement.sweep import add_baseline
+from stochgram.models.wing.placement.sweep import add_baseline, case_weight
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
@@ -22,4 +22,4 @@ for src in snakemake.input.cases:
     cases[case["w_nu"]] = add_baseline(case, "pysensors_qr", base)
     log.info("r=%d w_nu=%g pysensors_qr: %.6g (nodes %s)", r, case["w_nu"], base["cost"], nodes)
 for dst in snakemake.output:
-    write_json(cases[float(dst.rsplit("_w", 1)[1].removesuffix(".json"))], dst)
+    write_json(cases[case_weight(dst)], dst)

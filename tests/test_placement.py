@@ -451,3 +451,12 @@ def test_case_options_from_the_config_give_every_option_of_run_case():
     assert case_seeds(cfg["seed"], 12, 0.1)[0].generate_state(4).tolist() == (
         a.generate_state(4).tolist()
     )
+
+
+def test_case_weight_reads_the_workflow_case_names():
+    """The case jobs recover w_nu from their output names, which the workflow writes with
+    ``f"{w:g}"``: the round trip gives the configured weight back."""
+    from stochgram.models.wing.placement.sweep import case_weight
+
+    for w in (0.0, 0.1, 5.0e8, 1e-5):
+        assert case_weight(f"results/placement/train/r12_w{w:g}.json") == w

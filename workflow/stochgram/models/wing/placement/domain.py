@@ -34,6 +34,8 @@ __all__ = ["PlacementProblem", "sigmoid_difference"]
 #: The ensemble file's sample variables and their dimensions (node-major rows).
 ENSEMBLE_VARIABLES = ("xi_center", "xi_halfdiff")
 ENSEMBLE_DIMS = ("node", "build", "state", "time")
+#: The dimensions of the stored node Gramians (:meth:`PlacementProblem.node_gramian_array`).
+NODE_GRAMIAN_DIMS = ("node", "build", "row", "col")
 
 
 def sigmoid_difference(center, half, c: float, d: float) -> np.ndarray:
@@ -112,8 +114,7 @@ class PlacementProblem:
     @classmethod
     def _from_rows(cls, x, y, rows, a: dict, **kw) -> PlacementProblem:
         xs, ys, node = grid_order(x, y, "the ensemble's nodes")
-        # the files are node-major: rows per node, used in place
-        rows = [np.asarray(f).astype(np.float32, copy=False) for f in rows]
+        # the files are node-major: rows per node, used in place (float32 as stored)
         return cls(
             xs,
             ys,
@@ -265,7 +266,7 @@ class PlacementProblem:
         xy = self.nodes()
         return xr.DataArray(
             self.node_gramians(),
-            dims=("node", "build", "row", "col"),
+            dims=NODE_GRAMIAN_DIMS,
             coords={"x": ("node", xy[:, 0]), "y": ("node", xy[:, 1])},
             attrs={"long_name": "Gramian of a sensor at each node", "units": "s"},
             name="W",
@@ -281,7 +282,7 @@ class PlacementProblem:
         read without xarray."""
         a = read_arrays(path, ["W", "x", "y"], mmap=False)
         return self._checked_node_gramians(
-            a.ordered("W", ("node", "build", "row", "col")), a.data["x"], a.data["y"]
+            a.ordered("W", NODE_GRAMIAN_DIMS), a.data["x"], a.data["y"]
         )
 
     def _checked_node_gramians(self, W: np.ndarray, x, y) -> np.ndarray:

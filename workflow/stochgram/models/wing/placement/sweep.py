@@ -17,7 +17,14 @@ from ....seeds import job_seed
 from .baselines import greedy, grid, random_layouts
 from .domain import PlacementProblem
 
-__all__ = ["add_baseline", "case_options", "case_seeds", "check_feasible", "run_case"]
+__all__ = [
+    "add_baseline",
+    "case_options",
+    "case_seeds",
+    "case_weight",
+    "check_feasible",
+    "run_case",
+]
 
 log = logging.getLogger(__name__)
 
@@ -45,6 +52,11 @@ def case_seeds(seed, r: int, w_nu: float) -> tuple[np.random.SeedSequence, ...]:
     baseline's (:func:`stochgram.seeds.job_seed` labels), as the workflow draws them."""
     label = ("placement", f"r={r}", f"w={w_nu:g}")
     return job_seed(seed, *label), job_seed(seed, *label, "random")
+
+
+def case_weight(path) -> float:
+    """w_nu of a case file named as the workflow names them (``.../r{r}_w{w_nu}.json``)."""
+    return float(str(path).rsplit("_w", 1)[1].removesuffix(".json"))
 
 
 def case_options(pso: dict, refine: dict, random_layouts: int) -> dict:
