@@ -1,7 +1,8 @@
 """Benchmark: UAV simulation throughput, batching ratio and peak memory vs horizon.
 
 Prints figures (not a test). Run:  python scripts/bench/uav_throughput.py
-[--compiled-rate: only the compiled path's rate, best of 5, to compare two checkouts]
+[--compiled-rate: only the compiled path's rate, best of 5, to compare two checkouts;
+--profile: where one compiled level's time goes]
 Single core: set OMP_NUM_THREADS=1 etc. (done below before NumPy is imported).
 """
 
@@ -96,36 +97,85 @@ def single_rate(steps: int, trajectories: int) -> float:
     return trajectories * steps / (time.perf_counter() - t0)
 
 
-def normal_draw_ns(block_values: int = 64 * 6 * 2, repeat: int = 20000) -> float:
-    """Nanoseconds per standard normal drawn as :class:`stochgram.simulate.NoiseSource`
-    draws them for one UAV build (a block of 64 steps x 6 trajectories x 2 components, one
-    call per stream), best of 3. Every compiled or plain path consumes these same draws."""
-    g, z = np.random.default_rng(1), np.empty(block_values)
+def ns_per_value(draw, values: int, repeat: int) -> float:
+    """Nanoseconds per value of ``draw()``, which produces ``values`` values; best of 3 runs
+    of ``repeat`` calls."""
+    draw()
     best = np.inf
     for _ in range(3):
         t0 = time.perf_counter()
         for _ in range(repeat):
-            g.standard_normal(out=z)
+            draw()
         best = min(best, time.perf_counter() - t0)
-    return best / (repeat * block_values) * 1e9
+    return best / (repeat * values) * 1e9
 
 
-def compiled_draw_ns(block_values: int = 64 * 6 * 2, streams: int = 100, repeat: int = 300):
+#: One UAV build's block of noise: 64 steps x 6 trajectories x 2 components.
+BLOCK_VALUES = 64 * 6 * 2
+
+
+def normal_draw_ns() -> float:
+    """Nanoseconds per standard normal drawn as :class:`stochgram.simulate.NoiseSource`
+    draws them for one UAV build (a block, one call per stream). Every compiled or plain
+    path consumes these same numbers."""
+    g, z = np.random.default_rng(1), np.empty(BLOCK_VALUES)
+    return ns_per_value(lambda: g.standard_normal(out=z), BLOCK_VALUES, 20000)
+
+
+def uniform_draw_ns() -> float:
+    """Nanoseconds per uniform double from the same generator and block (the cost of the
+    integers a normal needs, and of NumPy's call)."""
+    g, z = np.random.default_rng(1), np.empty(BLOCK_VALUES)
+    return ns_per_value(lambda: g.random(out=z), BLOCK_VALUES, 20000)
+
+
+def compiled_draw_ns(streams: int = 100) -> float:
     """Nanoseconds per standard normal from :func:`stochgram.compiled_normals.filler` (the
     same numbers as :func:`normal_draw_ns`'s), one call per block of ``streams`` builds as
-    the compiled path draws them, best of 3."""
+    the compiled path draws them."""
     from stochgram.compiled_normals import filler
 
     fill = filler([np.random.default_rng(i) for i in range(streams)])
-    z = np.empty((streams, block_values))
-    fill(z)
-    best = np.inf
-    for _ in range(3):
-        t0 = time.perf_counter()
-        for _ in range(repeat):
-            fill(z)
-        best = min(best, time.perf_counter() - t0)
-    return best / (repeat * z.size) * 1e9
+    z = np.empty((streams, BLOCK_VALUES))
+    return ns_per_value(lambda: fill(z), z.size, 300)
+
+
+def trig_ns(n: int = 1_000_000) -> tuple[float, float]:
+    """Nanoseconds per angle of ``math.sin`` and ``math.cos`` and of
+    :func:`stochgram.compiled.sincos` in a compiled loop (headings near pi/6)."""
+    import math
+
+    from stochgram import compiled
+
+    numba, sincos = compiled._numba(), compiled.sincos()
+
+    @numba.njit
+    def separate(x, out):
+        for k in range(x.size):
+            out[k, 0] = math.sin(x[k])
+            out[k, 1] = math.cos(x[k])
+
+    @numba.njit
+    def joint(x, out):
+        for k in range(x.size):
+            sincos(x[k], out[k], 0, 1)
+
+    x = np.pi / 6 + 1e-3 * np.random.default_rng(1).standard_normal(n)
+    out = np.empty((n, 2))
+    return tuple(ns_per_value(lambda f=f: f(x, out), n, 3) for f in (separate, joint))
+
+
+def profile_compiled(top: int = 8) -> None:
+    """cProfile of one compiled level (100 builds, 150 s), the functions by own time."""
+    import cProfile
+    import pstats
+
+    uav.gramian_ensemble(0.1, builds=2, t1=1.0, seed=1, compiled=True, **PARAMS)
+    prof = cProfile.Profile()
+    prof.enable()
+    uav.gramian_ensemble(0.1, builds=100, t1=150.0, seed=1, compiled=True, **PARAMS)
+    prof.disable()
+    pstats.Stats(prof).sort_stats("tottime").print_stats(top)
 
 
 def peak_memory_mib(t1: float) -> float:
@@ -141,6 +191,9 @@ def peak_memory_mib(t1: float) -> float:
 
 
 def main() -> None:
+    if "--profile" in sys.argv:
+        profile_compiled()
+        return
     if "--compiled-rate" in sys.argv:  # for A/B runs of two checkouts (PYTHONPATH=...)
         import stochgram
 
@@ -159,10 +212,12 @@ def main() -> None:
     res["normal_draw_ns_per_value"] = ns
     # 2 noise components per trajectory-step (x_E, y_N): the rate the draws alone allow
     res["noise_draws_bound_traj_steps_per_s"] = 1e9 / (2 * ns)
+    res["uniform_draw_ns_per_value"] = uniform_draw_ns()
     res["compiled_normal_draw_ns_per_value"] = compiled_draw_ns()
     res["compiled_draws_bound_traj_steps_per_s"] = 1e9 / (
         2 * res["compiled_normal_draw_ns_per_value"]
     )
+    res["sin_and_cos_ns_per_angle"], res["sincos_ns_per_angle"] = trig_ns()
     res["compiled_first_call_seconds"] = compile_seconds()
     res["compiled_equals_plain_bitwise"] = float(identical())
     res["simulate_traj_steps_per_s_batch600"] = simulate_rate(100, 15000, 600)

@@ -130,8 +130,9 @@ def sincos():
     """A jitted ``sincos(x, out, i, j)`` that writes ``sin x`` to ``out[i]`` and ``cos x`` to
     ``out[j]`` (a float64 array), for models that need both of one angle.
 
-    The C library's ``sincos`` (one argument reduction for both; on an AMD EPYC 11.6 ns
-    against 18.7 for ``math.sin`` and ``math.cos``), used only where it gives the same bits
+    The C library's ``sincos`` (one argument reduction for both; on an AMD EPYC 12.1 ns
+    against 18.9 for ``math.sin`` and ``math.cos``, ``python
+    scripts/bench/uav_throughput.py``), used only where it gives the same bits
     as ``math.sin`` and ``math.cos`` on a sample of arguments; otherwise those two. Either
     way the values are those of ``math.sin`` and ``math.cos``. It writes into an array the
     caller has (a model's ``dx``, say) because an array allocated per call would cost more
