@@ -92,6 +92,7 @@ placement:
   sensors: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]  # r [-]
   w_nu: [0.0, 0.1]          # weights of ν in j = κ + w_ν ν [units of W]
   d_allowed: 1.0e-3         # smallest sensor spacing [m]
+  sensor_size: 1.0e-3       # side of a sensor's square footprint, which it reads the mean strain of; 0: point sensors [m] (README: finite-size sensors)
   penalty: 1.0e+5           # σ, cost of a layout that violates d_allowed [-]
   layout_r: 12              # r of the layout figure (paper Fig. 5 bottom) [-]
   test_builds: 100          # held-out wing builds (own seed) that score every layout and nothing else [-]
@@ -126,6 +127,19 @@ estimation:
     sigma_y: 0.01           # measurement noise on every P_fire sample [-]
     delta: [0.01, 0.01]     # true perturbation of (φ̇, ω) [rad/s]
     realisations: 200       # simulated measurements (true δ at t0, own process noise) [-]
+  placement:
+    # Placement for estimation (issue 26): layouts chosen by the Fisher information of the
+    # measurement noise (A: tr F^-1, D: -log det F, E: 1/lambda_min F), judged with the
+    # paper's layouts and random ones on held-out simulated data (results/estimation/).
+    horizons: [0.04, 0.08, 0.2, 0.4]  # estimation windows after t0: 1, 2, 5 and 10 wingbeats of 40 ms [s]
+    sigma_y: [0.01, 0.001]  # Gaussian measurement noise on every P_fire sample [-]
+    delta: [1.0, 0.1]       # true perturbation of (φ̇, ω) at t0; large enough to be resolved, and for the linear sensitivity to bias least squares [rad/s]
+    realisations: 100       # held-out realisations (own seed label and process noise) [-]
+    output_models: [probability, spikes]  # probability: P_fire + Gaussian noise; spikes: Bernoulli spikes per bin [-]
+    spike_bin: 5.0e-4       # spike bin width, a multiple of wing.simulation.dt [s]
+    random_layouts: 10      # random layouts per r and population (uniform, root-biased) [-]
+    root_scale: 5.0e-3      # mean distance from the root of the root-biased random sensors [m]
+    certify: [A, D]         # objectives whose convex-relaxation bound and gap are computed [-]
   uav:
     sigma_position: 0.5     # position measurement noise [m]
     dt: 0.1                 # measurement and filter step [s]

@@ -78,6 +78,7 @@ placement:
   sensors: [1, 3]
   w_nu: [0.0, 0.1]
   d_allowed: 1.0e-3
+  sensor_size: 1.0e-3
   penalty: 1.0e+5
   layout_r: 3
   test_builds: 3
@@ -107,6 +108,16 @@ estimation:
     sigma_y: 0.01
     delta: [0.01, 0.01]
     realisations: 8
+  placement:
+    horizons: [0.01, 0.02]
+    sigma_y: [0.01, 0.001]
+    delta: [1.0, 0.1]
+    realisations: 6
+    output_models: [probability, spikes]
+    spike_bin: 1.0e-3
+    random_layouts: 2
+    root_scale: 5.0e-3
+    certify: [A, D]
   uav:
     sigma_position: 0.5
     dt: 0.5

@@ -13,7 +13,9 @@ log = job_logger(snakemake.log[0])
 e = snakemake.params.est
 variables = ["xi_center", "xi_halfdiff"]
 problems = {
-    name: PlacementProblem.from_ensemble(read_netcdf(getattr(snakemake.input, name), variables))
+    name: PlacementProblem.from_ensemble(
+        read_netcdf(getattr(snakemake.input, name), variables), **snakemake.params.sensors
+    )
     for name in ("deterministic", "common", "independent")
 }
 problems["corrected"] = problems["independent"]  # its mean minus its noise floor

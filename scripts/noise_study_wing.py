@@ -10,9 +10,7 @@ from stochgram.plots import save
 log = job_logger(snakemake.log[0])
 variables = ["xi_center", "xi_halfdiff"]
 problems = {
-    name: PlacementProblem.from_ensemble(
-        read_netcdf(path, variables), d_allowed=snakemake.params.d_allowed
-    )
+    name: PlacementProblem.from_ensemble(read_netcdf(path, variables), **snakemake.params.sensors)
     for name, path in snakemake.input.items()
     if name != "lib"
 }

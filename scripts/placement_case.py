@@ -9,7 +9,10 @@ log = job_logger(snakemake.log[0])
 p = snakemake.params.placement
 r = int(snakemake.wildcards.r)
 problem = PlacementProblem.from_file(
-    snakemake.input.ensemble, d_allowed=p["d_allowed"], penalty=p["penalty"]
+    snakemake.input.ensemble,
+    d_allowed=p["d_allowed"],
+    sensor_size=p["sensor_size"],
+    penalty=p["penalty"],
 )
 Wn = problem.read_node_gramians(snakemake.input.nodes)
 options = case_options(p["pso"], p["refine"], p["random_layouts"])

@@ -14,7 +14,7 @@ log = job_logger(snakemake.log[0])
 r = int(snakemake.wildcards.r)
 # memory-mapped: scoring r sensors reads only the rows of their nodes
 problems = {
-    name: PlacementProblem.from_file(path, d_allowed=snakemake.params.d_allowed)
+    name: PlacementProblem.from_file(path, **snakemake.params.sensors)
     for name, path in (
         ("train", snakemake.input.ensemble),
         ("test", snakemake.input.ensemble_test),

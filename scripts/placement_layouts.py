@@ -12,7 +12,7 @@ from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 r = int(snakemake.wildcards.r)
-train = PlacementProblem.from_file(snakemake.input.ensemble, d_allowed=snakemake.params.d_allowed)
+train = PlacementProblem.from_file(snakemake.input.ensemble, **snakemake.params.sensors)
 qr = read_arrays(snakemake.input.basis, ["basis", "pivots"], mmap=False).data
 nodes = qr_ranking(train, r, snakemake.params.qr_modes, qr["basis"], qr["pivots"])["nodes"]
 cases = {}

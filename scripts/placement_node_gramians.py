@@ -7,6 +7,6 @@ from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
 ens = read_netcdf(snakemake.input.ensemble, ["xi_center", "xi_halfdiff"])
-W = PlacementProblem.from_ensemble(ens).node_gramian_array()
+W = PlacementProblem.from_ensemble(ens, **snakemake.params.sensors).node_gramian_array()
 write_netcdf(W, snakemake.output[0], compress=False)
 log.info("%d nodes x %d builds", W.sizes["node"], W.sizes["build"])

@@ -12,7 +12,7 @@ from stochgram.pipeline.logs import job_logger
 log = job_logger(snakemake.log[0])
 train = PlacementProblem.from_ensemble(
     read_netcdf(snakemake.input.ensemble, ["xi_center", "xi_halfdiff"]),
-    d_allowed=snakemake.params.d_allowed,
+    **snakemake.params.sensors,
 )
 modes = snakemake.params.qr_modes
 basis = qr_basis(train, qr_modes(train, 1, modes))  # the basis of every r <= qr_modes
@@ -22,7 +22,7 @@ out = xr.Dataset(
         "basis": (("node", "mode"), basis),
         "pivots": ("pivot", pivots, {"long_name": "node index of each GQR pivot, in order"}),
     },
-    attrs={"qr_modes": modes, "d_allowed": snakemake.params.d_allowed},
+    attrs={"qr_modes": modes, **snakemake.params.sensors},
 )
 write_netcdf(out, snakemake.output[0], compress=False)
 log.info("SVD basis: %d nodes x %d modes; GQR pivots %s", *basis.shape, pivots.tolist())

@@ -29,6 +29,7 @@ ds = mesh_variant(
     builds=int(cfg["mesh_study"]["builds"]),
     seed=job_seed(snakemake.params.seed, "wing"),  # the ensemble's noise streams
     layouts=layouts,
+    sensor_size=snakemake.params.sensors["sensor_size"],
     **given,
 )
 name = mesh + snakemake.wildcards.strain

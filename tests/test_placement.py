@@ -460,3 +460,45 @@ def test_case_weight_reads_the_workflow_case_names():
 
     for w in (0.0, 0.1, 5.0e8, 1e-5):
         assert case_weight(f"results/placement/train/r12_w{w:g}.json") == w
+
+
+def test_patch_sensors_read_the_mean_over_the_patch_with_the_same_bits_compiled(rng):
+    """A patch sensor's stimulus is the mean of the bilinear interpolant over its square
+    (checked against a 201 x 201 midpoint rule of the point readings, 1e-5: the rule's
+    error on a piecewise-bilinear field with 8 x 4 cells is below 1e-6 of its range); its
+    Gramians equal gramian_from_differences of its float64 differences to float32
+    round-off, the compiled loop and NumPy give the same bits, and every candidate's patch
+    lies on the wing."""
+    from dataclasses import replace
+
+    from stochgram.gramian import gramian_from_differences
+
+    q = synthetic([(3, 2), (6, 1)])
+    half = 0.02 * rng.standard_normal(q.half.shape)
+    center = 0.5 + 0.3 * rng.standard_normal(q.half.shape)
+    point = PlacementProblem(q.xs, q.ys, center, half, c=10.0, d=0.5, eps=0.01, dt=0.01)
+    p = replace(point, sensor_size=1.5)
+    lb, ub = p.bounds
+    np.testing.assert_allclose(lb, [0.75, 0.75])
+    np.testing.assert_allclose(ub, [7.25, 3.25])
+    nodes = p.nodes()
+    assert nodes.shape[0] == 7 * 3 and np.all(nodes >= lb) and np.all(nodes <= ub)
+    pts = lb + rng.random((6, 2)) * (ub - lb)
+    u = (np.arange(201) + 0.5) / 201 - 0.5  # midpoints over [-1/2, 1/2]
+    for pt, h in zip(pts, p.stimulus(pts)[1], strict=True):
+        grid = pt + 1.5 * np.stack(np.meshgrid(u, u), -1).reshape(-1, 2)
+        mean = point.stimulus(grid)[1].astype(float).mean(axis=0)
+        np.testing.assert_allclose(h, mean, atol=1e-5 * np.abs(half).max())
+    W = p.point_gramians(pts, compiled=True)
+    np.testing.assert_array_equal(W, p.point_gramians(pts, compiled=False))
+    T = p.center.shape[-1]
+    ref = gramian_from_differences(p.differences(pts)[..., None], np.full(T, p.dt), p.eps)
+    assert np.max(np.abs(W - ref) / np.abs(ref).max(axis=(-1, -2), keepdims=True)) < 1e-5
+    assert p.node_differences().shape[0] == nodes.shape[0]
+
+
+@pytest.mark.parametrize("size", [-1e-3, 4.0, np.nan])
+def test_a_sensor_size_below_zero_or_not_below_the_chord_is_refused(size):
+    q = synthetic([(3, 2)])
+    with pytest.raises(ValueError, match="sensor_size"):
+        PlacementProblem(q.xs, q.ys, q.center, q.half, 10.0, 0.5, 0.01, 0.01, sensor_size=size)

@@ -90,6 +90,34 @@ def check_placement_fits():
 
 
 check_placement_fits()
+
+
+def check_estimation_placement():
+    """Fail before any job on horizons or a spike bin that are no whole number of samples,
+    and on a sensor patch that does not fit on the wing's chord."""
+    e = config["estimation"]["placement"]
+    dt = config["wing"]["simulation"]["dt"]
+    for key, values in (("horizons", e["horizons"]), ("spike_bin", [e["spike_bin"]])):
+        for v in values:
+            if abs(v / dt - round(v / dt)) > 1e-9 * v / dt:
+                raise ValueError(
+                    f"config key 'estimation.placement.{key}': {v} s is not a multiple of "
+                    f"wing.simulation.dt = {dt} s"
+                )
+    size, chord = config["placement"]["sensor_size"], config["wing"]["plate"]["chord"]
+    if not 0 <= size < chord:
+        raise ValueError(
+            f"config key 'placement.sensor_size': {size} m must be >= 0 and smaller than "
+            f"the chord ({chord} m)"
+        )
+
+
+check_estimation_placement()
+# How a sensor reads the wing and how close two may be: every job that builds a placement
+# problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
+SENSORS = canonical(
+    {k: config["placement"][k] for k in ("d_allowed", "sensor_size")}
+)
 UAV_LEVELS = [qlabel(q) for q in config["uav"]["noise_levels"]]
 if len(set(UAV_LEVELS)) != len(UAV_LEVELS):
     raise ValueError(f"config key 'uav.noise_levels' has repeated levels: {UAV_LEVELS}")
@@ -154,6 +182,10 @@ def estimation_outputs():
         "results/estimation/wing.csv",
         "results/estimation/wing_summary.json",
         "results/estimation/uav.csv",
+        "results/estimation/placement_for_estimation.csv",
+        "results/estimation/layouts.json",
+        "results/estimation/claims.json",
+        "results/estimation/correlations.csv",
     ]
 
 
@@ -171,6 +203,8 @@ def figure_outputs():
             "placement_gap",
             "estimation_wing",
             "estimation_uav",
+            "placement_for_estimation",
+            "placement_for_estimation_layouts",
             "noise_study_uav",
             "noise_study_wing",
             f"placement_r{config['placement']['layout_r']}",

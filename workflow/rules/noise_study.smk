@@ -77,6 +77,6 @@ rule noise_study_wing:
     params:
         r=config["placement"]["layout_r"],
         w_nu=config["placement"]["w_nu"],
-        d_allowed=config["placement"]["d_allowed"],
+        sensors=SENSORS,
     script:
         "../../scripts/noise_study_wing.py"

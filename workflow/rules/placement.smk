@@ -6,7 +6,7 @@
 PLACEMENT_JOB = canonical(
     {
         **{
-            k: config["placement"][k] for k in ("d_allowed", "penalty", "pso", "refine")
+            k: config["placement"][k] for k in ("d_allowed", "sensor_size", "penalty", "pso", "refine")
         },
         "random_layouts": config["placement"]["baselines"]["random_layouts"],
     }
@@ -27,6 +27,8 @@ rule placement_node_gramians:
         "results/benchmarks/placement_node_gramians/{ensemble}.tsv"
     wildcard_constraints:
         ensemble="ensemble|ensemble_test",
+    params:
+        sensors=SENSORS,
     script:
         "../../scripts/placement_node_gramians.py"
 
@@ -91,7 +93,7 @@ rule placement_qr_basis:
     benchmark:
         "results/benchmarks/placement_qr_basis/qr_basis.tsv"
     params:
-        d_allowed=config["placement"]["d_allowed"],
+        sensors=SENSORS,
         qr_modes=config["placement"]["baselines"]["qr_modes"],
     script:
         "../../scripts/placement_qr_basis.py"
@@ -115,7 +117,7 @@ rule placement_layouts:
     benchmark:
         "results/benchmarks/placement_layouts/layouts_r{r}.tsv"
     params:
-        d_allowed=config["placement"]["d_allowed"],
+        sensors=SENSORS,
         qr_modes=config["placement"]["baselines"]["qr_modes"],
     script:
         "../../scripts/placement_layouts.py"
@@ -145,7 +147,7 @@ rule placement_evaluate:
     benchmark:
         "results/benchmarks/placement_evaluate/evaluate_r{r}.tsv"
     params:
-        d_allowed=config["placement"]["d_allowed"],
+        sensors=SENSORS,
     script:
         "../../scripts/placement_evaluate.py"
 

@@ -229,6 +229,7 @@ rule wing_mesh_variant:
                 "strain": "bending" if wc.strain else WING["strain"],
             }
         ),
+        sensors=SENSORS,
         seed=config["seed"],
     script:
         "../../scripts/wing_mesh_variant.py"

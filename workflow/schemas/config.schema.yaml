@@ -501,6 +501,11 @@ properties:
         exclusiveMinimum: 0
         description: '[m]'
         default: 0.001
+      sensor_size:
+        type: number
+        minimum: 0
+        description: side of a sensor's square footprint, 0 for point sensors [m]
+        default: 0.001
       penalty:
         type: number
         exclusiveMinimum: 0
@@ -628,6 +633,70 @@ properties:
             type: integer
             minimum: 3
             default: 200
+        default: {}
+      placement:
+        type: object
+        additionalProperties: false
+        description: placement for estimation, judged on held-out simulated data
+        properties:
+          horizons:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+            description: estimation windows after t0 [s]
+            default: [0.04, 0.08, 0.2, 0.4]
+          sigma_y:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+            description: Gaussian measurement noise on every P_fire sample [-]
+            default: [0.01, 0.001]
+          delta:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items:
+              type: number
+            description: true perturbation of (phidot, omega) at t0 [rad/s]
+            default: [1.0, 0.1]
+          realisations:
+            type: integer
+            minimum: 3
+            default: 100
+          output_models:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              enum: [probability, spikes]
+            default: [probability, spikes]
+          spike_bin:
+            type: number
+            exclusiveMinimum: 0
+            description: spike bin width, a multiple of wing.simulation.dt [s]
+            default: 0.0005
+          random_layouts:
+            type: integer
+            minimum: 0
+            description: random layouts per r and population [-]
+            default: 10
+          root_scale:
+            type: number
+            exclusiveMinimum: 0
+            description: mean distance from the root of the root-biased random sensors [m]
+            default: 0.005
+          certify:
+            type: array
+            uniqueItems: true
+            items:
+              enum: [A, D]
+            default: [A, D]
         default: {}
       uav:
         type: object

@@ -20,6 +20,8 @@ __all__ = [
     "max_sensors",
     "min_distance",
     "mirror_nodes",
+    "patch_domain",
+    "patch_weights",
     "pairwise_distances",
     "spacing_mask",
     "tensor_grid",
@@ -65,6 +67,93 @@ def bilinear_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray):
     return idx, w
 
 
+def _axis_weights(g: np.ndarray, lo: np.ndarray, hi: np.ndarray, width: int):
+    """Nodes (N, width) and weights (N, width) of the mean over ``[lo, hi]`` of the
+    piecewise-linear interpolant on the increasing grid ``g``: the integral of each node's
+    hat function over the interval divided by its length (unused slots weigh 0)."""
+    first = np.clip(np.searchsorted(g, lo, side="right") - 1, 0, g.size - 1)
+    k = first[:, None] + np.arange(width)  # candidate nodes, from the left end's cell
+    valid = k < g.size
+    k = np.minimum(k, g.size - 1)
+    left = np.where(k > 0, g[np.maximum(k - 1, 0)], g[k])  # the hat's support [left, right]
+    right = np.where(k < g.size - 1, g[np.minimum(k + 1, g.size - 1)], g[k])
+    x, a, b = g[k], lo[:, None], hi[:, None]
+    # rising half on [left, x]: (t - left) / (x - left); falling half on [x, right]
+    u, v = np.clip(a, left, x), np.clip(b, left, x)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rise = np.where(x > left, ((v - left) ** 2 - (u - left) ** 2) / (2 * (x - left)), 0.0)
+        u, v = np.clip(a, x, right), np.clip(b, x, right)
+        fall = np.where(right > x, ((right - u) ** 2 - (right - v) ** 2) / (2 * (right - x)), 0.0)
+    w = np.where(valid, rise + fall, 0.0) / (b - a)
+    return k, w
+
+
+def patch_domain(xs: np.ndarray, ys: np.ndarray, size: float):
+    """Where square patches of side ``size`` fit on the grid's box, and the nodes there.
+
+    Returns
+    -------
+    lo, hi : (2,) ndarray
+        Corners of the box of patch centres: the grid's box shrunk by ``size / 2``.
+    nodes : (p, 2) ndarray
+        The grid's nodes in that box (to 1e-12), row-major over (y, x).
+    """
+    half = 0.5 * float(size)
+    lo, hi = np.array([xs[0], ys[0]]) + half, np.array([xs[-1], ys[-1]]) - half
+    X, Y = np.meshgrid(xs, ys)
+    xy = np.column_stack([X.ravel(), Y.ravel()])
+    return lo, hi, xy[np.all((xy >= lo - 1e-12) & (xy <= hi + 1e-12), axis=1)]
+
+
+def patch_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray, size: float):
+    """Nodes and weights of the mean over square patches of a bilinear field on a grid.
+
+    The mean of the bilinear interpolant of nodal values over the square of side ``size``
+    centred at each point, clipped to the grid's box (a patch that overhangs an edge reads
+    the part on the grid), is ``sum_c w[:, c] f[idx[:, c]]`` with the exact weights below:
+    the interpolant is a tensor product of hat functions, so each weight is the product of
+    the hats' integrals over the patch's sides. ``size = 0`` is the point value,
+    :func:`bilinear_weights`.
+
+    Parameters
+    ----------
+    xs, ys : ndarray
+        Increasing grid lines (length unit of the caller, m on the wing).
+    pts : (N, 2) array_like
+        Patch centres.
+    size : float
+        Side of the square patch (the unit of xs), >= 0.
+
+    Returns
+    -------
+    idx : (N, M) int ndarray
+        Nodes in the row-major numbering ``j * xs.size + i``; M is the same for every
+        point (the most nodes a patch of this size can touch on this grid), with unused
+        slots pointing at a used node and weighing 0.
+    w : (N, M) ndarray
+        Weights, summing to 1 for each point.
+    """
+    size = float(size)
+    if not (np.isfinite(size) and size >= 0):
+        raise ValueError(f"size must be a finite length >= 0, got {size!r}")
+    if size == 0:
+        return bilinear_weights(xs, ys, pts)
+    pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+    half = 0.5 * size
+    axes = []
+    for g, p in ((xs, pts[:, 0]), (ys, pts[:, 1])):
+        lo, hi = np.clip(p - half, g[0], g[-1]), np.clip(p + half, g[0], g[-1])
+        if np.any(hi <= lo):
+            raise ValueError("a patch lies outside the grid")
+        # an interval of length <= size meets at most the nodes of the densest window + 2
+        width = int(np.max(np.searchsorted(g, g + size, side="right") - np.arange(g.size))) + 2
+        axes.append(_axis_weights(g, lo, hi, min(width, g.size)))
+    (ix, wx), (iy, wy) = axes
+    idx = (iy[:, :, None] * xs.size + ix[:, None, :]).reshape(pts.shape[0], -1)
+    w = (wy[:, :, None] * wx[:, None, :]).reshape(pts.shape[0], -1)
+    return idx, w
+
+
 def grid_order(x: np.ndarray, y: np.ndarray, what: str = "the nodes"):
     """Grid lines and the node at each grid position: ``(xs, ys, node)``.
 
@@ -81,13 +170,16 @@ def grid_order(x: np.ndarray, y: np.ndarray, what: str = "the nodes"):
     return xs, ys, node
 
 
-def interpolate_nodes(x: np.ndarray, y: np.ndarray, values, pts: np.ndarray) -> np.ndarray:
-    """Values (..., nodes) at nodes (x, y) of a tensor grid, interpolated at points (P, 2).
+def interpolate_nodes(
+    x: np.ndarray, y: np.ndarray, values, pts: np.ndarray, size: float = 0.0
+) -> np.ndarray:
+    """Values (..., nodes) at nodes (x, y) of a tensor grid, interpolated at points (P, 2),
+    or averaged over square patches of side ``size`` centred there (:func:`patch_weights`).
 
-    Only the corners of the points' cells are read (no copy of ``values`` in grid order).
+    Only the nodes the readings use are read (no copy of ``values`` in grid order).
     """
     xs, ys, node = grid_order(x, y)
-    idx, w = bilinear_weights(xs, ys, pts)
+    idx, w = patch_weights(xs, ys, pts, size)
     return np.einsum("...pc,pc->...p", np.asarray(values)[..., node[idx]], w)
 
 

@@ -70,7 +70,7 @@ class LayoutEstimation:
 
     def outputs(self, xi_nodes: np.ndarray, pos: np.ndarray) -> np.ndarray:
         """P_fire (..., T r) at the sensors from a nodal stimulus (..., T, nodes)."""
-        xi = interpolate_nodes(self.x, self.y, xi_nodes, pos)  # (..., T, r)
+        xi = interpolate_nodes(self.x, self.y, xi_nodes, pos, self.det.sensor_size)  # (..., T, r)
         return encoder.p_fire(xi, self.c, self.d).reshape(*xi.shape[:-2], -1)
 
     def errors(self, pos: np.ndarray, rng: np.random.Generator) -> dict:

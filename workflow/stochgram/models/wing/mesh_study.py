@@ -3,8 +3,11 @@
 Every mesh is compared on the same common points (by default the nodes of the paper's 1 mm
 grid, which every mesh of the study contains): the nominal stimulus, the mean nu and mean
 kappa maps of an ensemble with the same noise on every mesh, and the cost of given sensor
-layouts. Values at a point come from the stimulus interpolated bilinearly in the point's
-element, as for a sensor of the placement problem.
+layouts. Values at a point come from the stimulus read as a sensor of the placement problem
+reads it: averaged over a patch of side ``sensor_size`` (clipped to the wing at its edges),
+or interpolated bilinearly in the point's element for point sensors (``sensor_size = 0``).
+The layouts' costs are given for both readings (``layout_cost`` and ``layout_cost_point``):
+the point value at the clamped root corners does not converge, the patch mean does.
 """
 
 from __future__ import annotations
@@ -48,6 +51,7 @@ def mesh_variant(
     builds: int,
     seed,
     layouts: dict[str, np.ndarray],
+    sensor_size: float = 0.0,
     model: WingModel | None = None,
     ensemble: xr.Dataset | None = None,
     nominal: xr.Dataset | None = None,
@@ -65,12 +69,15 @@ def mesh_variant(
         Ensemble size K (builds 0..K-1 of ``seed``'s streams).
     layouts : dict
         ``{label: (r, 2) positions in m}``; label ``"w<w_nu>"`` sets the weight of its cost.
+    sensor_size : float
+        Side of the sensors' patches (m); 0 for point sensors.
 
     Returns
     -------
     xarray.Dataset
         ``xi`` (time, point) nominal stimulus, ``nu``/``kappa`` (build, point), ``layout_cost``
-        (layout) and ``layout_build_cost`` (layout, build); attributes: dofs, Ritz vectors,
+        (layout), ``layout_build_cost`` (layout, build) and ``layout_cost_point`` (layout,
+        the same layouts read by point sensors); attributes: dofs, Ritz vectors,
         C_xi, build and run times (s).
     """
     start = time.perf_counter()
@@ -84,14 +91,16 @@ def mesh_variant(
         ensemble = ensemble_dataset(model, setup, nom, builds=builds, seed=seed)
     ensemble = ensemble.isel(build=slice(0, builds))
     pts = common_points(setup.plate.span, setup.plate.chord)
-    problem = PlacementProblem.from_ensemble(ensemble)
+    problem = PlacementProblem.from_ensemble(ensemble, sensor_size=sensor_size)
     W = problem.point_gramians(pts)  # (P, K, 2, 2)
-    xi = interpolate_nodes(model.x, model.y, nom.xi, pts)  # (T, P)
+    xi = interpolate_nodes(model.x, model.y, nom.xi, pts, sensor_size)  # (T, P)
     names = list(layouts)
-    costs = []
+    costs, point = [], []
     for name in names:
         w_nu = float(name[1:]) if name.startswith("w") else 0.0
-        costs.append(replace(problem, w_nu=w_nu).build_costs(np.asarray(layouts[name])))
+        layout = np.asarray(layouts[name])
+        costs.append(replace(problem, w_nu=w_nu).build_costs(layout))
+        point.append(replace(problem, w_nu=w_nu, sensor_size=0.0).build_costs(layout).mean())
     costs = np.array(costs).reshape(len(names), -1)
     return xr.Dataset(
         {
@@ -100,6 +109,7 @@ def mesh_variant(
             "kappa": (("build", "point"), measures.condition_number(W).T),
             "layout_build_cost": (("layout", "build"), costs),
             "layout_cost": (("layout",), costs.mean(axis=1)),
+            "layout_cost_point": (("layout",), np.array(point, dtype=float)),
             "px": (("point",), pts[:, 0], {"units": "m"}),
             "py": (("point",), pts[:, 1], {"units": "m"}),
         },
@@ -108,6 +118,7 @@ def mesh_variant(
             "elements_span": setup.plate.elements_span,
             "elements_chord": setup.plate.elements_chord,
             "root_refinement": setup.plate.root_refinement,
+            "sensor_size": float(sensor_size),
             "nodes": int(model.x.size),
             "ritz_vectors": int(model.dim),
             "C_xi": float(nom.C_xi),
@@ -136,6 +147,13 @@ def compare_meshes(coarse: xr.Dataset, fine: xr.Dataset, root: float = 5e-3) -> 
         "layout_cost_change": {
             str(k): float(
                 coarse["layout_cost"].sel(layout=k) / fine["layout_cost"].sel(layout=k) - 1
+            )
+            for k in coarse["layout"].values
+        },
+        "layout_cost_change_point_sensors": {
+            str(k): float(
+                coarse["layout_cost_point"].sel(layout=k) / fine["layout_cost_point"].sel(layout=k)
+                - 1
             )
             for k in coarse["layout"].values
         },

@@ -1,8 +1,12 @@
 """Sensor-placement objective on the wing (paper Sec. 5), vectorised over layouts.
 
 A sensor at a continuous position p = (x, y) on the wing sees the projected stimulus
-interpolated bilinearly from the four FE nodes of its element (as in the paper), for each
-build and each of the 4 perturbed simulations; its output is ``P_fire`` of that stimulus
+averaged over its footprint, a square patch of side ``sensor_size`` centred at p (the
+exact mean of the bilinear interpolant of the FE nodes,
+:func:`stochgram.geometry.patch_weights`; ``sensor_size = 0`` is the paper's point sensor,
+interpolated from the four nodes of its element), for each build and each of the 4
+perturbed simulations (the stimulus is linear in the strain, so this is the encoder fed
+with the mean strain); its output is ``P_fire`` of that stimulus
 and its Gramian per build ``W_i(p) = dt / (4 eps^2) sum_k Phi_k^T Phi_k`` with
 ``Phi_k = [P^{+1} - P^{-1}, P^{+2} - P^{-2}]``. A layout's Gramian is the sum over its
 sensors, and its cost the ensemble mean ``J = (1/K) sum_i kappa(W_i) + w_nu nu(W_i)``.
@@ -17,7 +21,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ....geometry import bilinear_weights, grid_order
+from ....geometry import grid_order, patch_domain, patch_weights
 from ....gramian import gramian_from_differences
 from ....io import read_arrays
 from ....noise import noise_floor
@@ -71,6 +75,9 @@ class PlacementProblem:
         Smallest allowed sensor spacing (m).
     penalty : float
         Cost of a layout that violates ``d_allowed`` (the paper's sigma).
+    sensor_size : float
+        Side of a sensor's square footprint (m); 0 for point sensors. Sensors, and the
+        candidate nodes, are kept where the whole patch lies on the wing (:attr:`bounds`).
     compiled : bool or None
         :meth:`point_gramians` by the compiled loop (True, where numba is installed), by
         NumPy (False) or by the size of each call (None); the same bits either way. The
@@ -92,6 +99,7 @@ class PlacementProblem:
     w_nu: float = 0.0
     d_allowed: float = 1e-3
     penalty: float = 1e5
+    sensor_size: float = 0.0
     compiled: bool | None = None
     node: np.ndarray | None = None
 
@@ -149,8 +157,9 @@ class PlacementProblem:
 
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Lower and upper corners of the wing (m)."""
-        return np.array([self.xs[0], self.ys[0]]), np.array([self.xs[-1], self.ys[-1]])
+        """Lower and upper corners of the sensors' positions (m): the wing, shrunk by half
+        the sensor size, so that every patch lies on it."""
+        return patch_domain(self.xs, self.ys, self.sensor_size)[:2]
 
     @property
     def builds(self) -> int:
@@ -167,9 +176,9 @@ class PlacementProblem:
         return tuple(f[self._row].reshape(shape) for f in self._flat)
 
     def nodes(self) -> np.ndarray:
-        """Coordinates (p, 2) of the FE nodes, row-major over (y, x)."""
-        X, Y = np.meshgrid(self.xs, self.ys)
-        return np.column_stack([X.ravel(), Y.ravel()])
+        """Coordinates (p, 2) of the candidate nodes, row-major over (y, x): the FE nodes
+        within :attr:`bounds` (all of them for point sensors)."""
+        return patch_domain(self.xs, self.ys, self.sensor_size)[2]
 
     def __post_init__(self):
         self.center, self.half = (
@@ -186,15 +195,22 @@ class PlacementProblem:
             )
         if self.center.shape[-2] != 2:
             raise ValueError(f"center has {self.center.shape[-2]} states, not 2")
+        size = self.sensor_size
+        short = min(self.xs[-1] - self.xs[0], self.ys[-1] - self.ys[0])
+        if not (np.isfinite(size) and 0 <= size < short):
+            raise ValueError(
+                f"sensor_size must be >= 0 m and smaller than the wing's chord ({short:g} m), "
+                f"got {size!r}"
+            )
         # (p, F) rows of the centre and the half-difference (views), and the row of each
         # grid position's node
         self._flat = tuple(a.reshape(p, -1) for a in (self.center, self.half))
         self._row = np.arange(p) if self.node is None else np.asarray(self.node).reshape(p)
 
     def _weights(self, pts: np.ndarray):
-        """Rows (N, 4) of the corner nodes and bilinear weights (N, 4, float32) of points
-        (N, 2)."""
-        idx, w = bilinear_weights(self.xs, self.ys, pts)
+        """Rows (N, C) of the nodes and the weights (N, C, float32) of the readings of
+        sensors at points (N, 2) (:func:`stochgram.geometry.patch_weights`)."""
+        idx, w = patch_weights(self.xs, self.ys, pts, self.sensor_size)
         return self._row[idx], w.astype(np.float32)
 
     def stimulus(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -233,8 +249,10 @@ class PlacementProblem:
         return sigmoid_difference(*self.stimulus(pts), self.c, self.d)
 
     def node_differences(self) -> np.ndarray:
-        """:meth:`differences` at the nodes (p, K, 2, T), in :meth:`nodes` order, read off
-        the grid (interpolating at a node returns its value exactly)."""
+        """:meth:`differences` at the nodes (p, K, 2, T), in :meth:`nodes` order (point
+        sensors: read off the grid, as interpolating at a node returns its value exactly)."""
+        if self.sensor_size > 0:
+            return self.differences(self.nodes())
         shape = (-1, *self.sample_shape)
         center, half = (g.reshape(shape) for g in self.grids())
         return sigmoid_difference(center, half, self.c, self.d)

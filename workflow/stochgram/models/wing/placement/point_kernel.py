@@ -2,8 +2,9 @@
 
 The placement objective spends its time here: every layout of every PSO iteration asks for
 the Gramians of its sensors, each from ``K x 2 x T`` firing differences of an interpolated
-stimulus. :func:`sensor_gramians` computes them: the stimulus interpolated bilinearly
-(float32, as stored), the difference of the firing probabilities of the +/- simulations
+stimulus. :func:`sensor_gramians` computes them: the stimulus read at each sensor, a
+weighted sum of nodal rows (bilinear at a point, the exact mean over a patch; float32, as
+stored), the difference of the firing probabilities of the +/- simulations
 (:func:`firing_difference`, float32) and the sums of its products (float64), i.e.
 :func:`stochgram.gramian.gramian_from_differences` of
 :meth:`.domain.PlacementProblem.differences` to float32 round-off.
@@ -111,9 +112,10 @@ def sensor_gramians(
     ----------
     fc, fh : (p, K * 2 * T) float32 ndarray
         Stimulus centre and half-difference per node, ordered (build, state, time).
-    idx, w : (N, 4) ndarray
-        The points' corner nodes (int64) and bilinear weights (float32),
-        :func:`stochgram.geometry.bilinear_weights`.
+    idx, w : (N, C) ndarray
+        The nodes (int64) and weights (float32) of each sensor's reading:
+        :func:`stochgram.geometry.bilinear_weights` (C = 4) for a point,
+        :func:`stochgram.geometry.patch_weights` for a patch.
     c, d : numpy.float32
         The encoder's slope (1 / unit of the stimulus) and half-maximum (unit of the
         stimulus).
@@ -160,10 +162,12 @@ def _numpy_gramians(fc, fh, idx, w, c, d, scale, out, batch: int = 32) -> None:
 
 
 def interpolate_rows(flat: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """Rows ``sum_c w[:, c] flat[idx[:, c]]``, added in corner order (float32)."""
+    """Rows ``sum_c w[:, c] flat[idx[:, c]]``, added in corner order (float32); corners of
+    weight 0 in every row are skipped (adding them would add +0)."""
     out = w[:, 0, None] * flat[idx[:, 0]]
-    for c in range(1, 4):
-        out += w[:, c, None] * flat[idx[:, c]]
+    for c in range(1, w.shape[1]):
+        if np.any(w[:, c]):
+            out += w[:, c, None] * flat[idx[:, c]]
     return out
 
 
@@ -198,18 +202,27 @@ def _loop(fc, fh, idx, w, c, d, scale, out):  # pragma: no cover - runs compiled
     qb, qa = np.empty(M, dtype=np.float32), np.empty(M, dtype=np.float32)
     kb, ka = np.empty(M, dtype=np.int32), np.empty(M, dtype=np.int32)
     sb, sa = kb.view(np.float32), ka.view(np.float32)
+    C = idx.shape[1]
+    h, z = np.empty(M, dtype=np.float32), np.empty(M, dtype=np.float32)  # interpolated rows
     for n in range(N):
-        i0, i1, i2, i3 = idx[n, 0], idx[n, 1], idx[n, 2], idx[n, 3]
-        w0, w1, w2, w3 = w[n, 0], w[n, 1], w[n, 2], w[n, 3]
         for k in range(K):
             s = slice(k * M, (k + 1) * M)  # the rows of one build: unit-stride loops
-            c0, c1, c2, c3 = fc[i0, s], fc[i1, s], fc[i2, s], fc[i3, s]
-            h0, h1, h2, h3 = fh[i0, s], fh[i1, s], fh[i2, s], fh[i3, s]
+            i0, w0 = idx[n, 0], w[n, 0]
             for j in range(M):
-                D[j] = c * (((w0 * h0[j] + w1 * h1[j]) + w2 * h2[j]) + w3 * h3[j])
-                z = ((w0 * c0[j] + w1 * c1[j]) + w2 * c2[j]) + w3 * c3[j]
+                h[j] = w0 * fh[i0, k * M + j]
+                z[j] = w0 * fc[i0, k * M + j]
+            for cc in range(1, C):  # the other corners, in order (a weight 0 adds +0)
+                ic, wc = idx[n, cc], w[n, cc]
+                if wc == _ZERO:
+                    continue
+                hc, zc = fh[ic, s], fc[ic, s]
+                for j in range(M):
+                    h[j] += wc * hc[j]
+                    z[j] += wc * zc[j]
+            for j in range(M):
+                D[j] = c * h[j]
                 na[j] = -abs(D[j])
-                nb[j] = -abs(c * (z - d))
+                nb[j] = -abs(c * (z[j] - d))
             for j in range(M):
                 e, qb[j] = _jit_exp_reduce(nb[j])
                 kb[j] = (np.int32(e) + _BIAS) << _MANTISSA

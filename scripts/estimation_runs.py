@@ -1,0 +1,28 @@
+"""Rule estimation_runs: the wing over the longest horizon, for the placement-for-estimation
+study (nominal, +/- eps, the true delta noise-free, and the held-out realisations)."""
+
+from stochgram.io import read_netcdf, write_netcdf
+from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.readout import estimation_runs
+from stochgram.models.wing.setup import setup_from_config
+from stochgram.pipeline.logs import job_logger
+from stochgram.seeds import job_seed
+
+log = job_logger(snakemake.log[0])
+e = snakemake.params.est
+setup = setup_from_config(snakemake.params.wing)
+model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
+nominal = read_netcdf(snakemake.input.nominal)
+ds = estimation_runs(
+    model,
+    setup,
+    horizon=max(e["horizons"]),
+    delta=e["delta"],
+    realisations=e["realisations"],
+    C_xi=float(nominal.attrs["C_xi"]),
+    seed=job_seed(snakemake.params.seed, "estimation", "judge"),
+)
+write_netcdf(ds, snakemake.output[0], compress=False)
+log.info(
+    "%d realisations over %g s, delta = %s", e["realisations"], max(e["horizons"]), e["delta"]
+)

@@ -1,0 +1,212 @@
+"""Placement for estimation on the wing: the information a layout carries about (phidot,
+omega), and the layouts that maximise it.
+
+A sensor's output is ``p(delta) = P_fire(xi_nom + G delta)`` (the stimulus is linear in
+delta: ``G = (xi^+ - xi^-) / (2 eps)`` from the noise-free +/- eps runs; how linear is
+measured by :meth:`EstimationProblem.linearity`), read by one of two output models:
+
+- ``probability``: ``y = p + e``, e white Gaussian of standard deviation sigma_y per
+  sample. ``F = sum_k g_k g_k^T / sigma_y^2`` with ``g = (P^+ - P^-) / (2 eps)``: the
+  deterministic empirical Gramian over ``dt sigma_y^2``
+  (:func:`stochgram.fisher.gaussian_information`).
+- ``spikes``: in each bin of width ``spike_bin`` the sensor fires once with probability
+  ``p`` at the bin's first sample, independently (:mod:`stochgram.spikes`);
+  ``F = sum_k g_k g_k^T / (p_k (1 - p_k))``.
+
+Both are additive over sensors, so per-candidate informations (:meth:`candidate_information`)
+select layouts with any method of :mod:`stochgram.placement.select`; every horizon's comes
+from one cumulative sum over time. The information ignores the process noise (the judge's
+data contain it).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from ... import encoder
+from ...checks import integer, positive
+from ...geometry import far_enough, min_distance
+from ...placement.objectives import DESIGNS
+from ...placement.select import select
+from .readout import Readout
+
+__all__ = [
+    "DESIGN_OBJECTIVES",
+    "OUTPUT_MODELS",
+    "EstimationProblem",
+    "design_layouts",
+    "random_population",
+]
+
+OUTPUT_MODELS = ("probability", "spikes")
+#: The optimal designs of the information F (A, D, E), as objectives of the registry.
+DESIGN_OBJECTIVES = DESIGNS
+
+
+class EstimationProblem:
+    """Sensitivities of sensor layouts from :func:`.readout.estimation_runs`.
+
+    Parameters
+    ----------
+    runs : xarray.Dataset
+        :func:`.readout.estimation_runs`.
+    readout : Readout
+        The sensors' footprint; it sets where sensors fit (``lo``, ``hi``: the wing
+        shrunk by half the sensor size, m) and the candidate nodes (``candidates``).
+    spike_bin : float
+        Bin width of the spiking output (s), a multiple of the sample interval.
+    """
+
+    def __init__(self, runs: xr.Dataset, readout: Readout, spike_bin: float):
+        self.readout = readout
+        self.dt, self.eps = float(runs.attrs["dt"]), float(runs.attrs["eps"])
+        self.c, self.d = float(runs.attrs["encoder_c"]), float(runs.attrs["encoder_d"])
+        self.delta = np.asarray(runs.attrs["delta"], dtype=float)
+        self.t0 = float(runs.attrs["t0"])
+        self.nominal = runs["nominal"].values
+        self.plus, self.minus = runs["plus"].values, runs["minus"].values
+        self.shifted = runs["shifted"].values
+        self.lo, self.hi, self.candidates = readout.domain()
+        stride = positive(spike_bin, "spike_bin") / self.dt
+        self.stride = int(round(stride))
+        if self.stride < 1 or abs(stride - self.stride) > 1e-9 * stride:
+            raise ValueError(f"spike_bin = {spike_bin} s is not a multiple of dt = {self.dt} s")
+
+    @property
+    def samples(self) -> int:
+        """Samples of the longest horizon (t0 included)."""
+        return self.nominal.shape[0]
+
+    def horizon_samples(self, horizon: float) -> int:
+        """Samples of the window ``[t0, t0 + horizon]``; refuses a horizon beyond the runs."""
+        n = int(round(positive(horizon, "horizon") / self.dt)) + 1
+        if n > self.samples:
+            longest = (self.samples - 1) * self.dt
+            raise ValueError(f"horizon {horizon} s is longer than the simulation ({longest} s)")
+        return n
+
+    def model(self, pos):
+        """``(xi_nom (T, r), G (2, T, r))``: the nominal stimulus and its delta derivative."""
+        rows = self.readout.rows(pos).T
+        xi0 = self.nominal @ rows
+        return xi0, (self.plus @ rows - self.minus @ rows) / (2 * self.eps)
+
+    def output_sensitivity(self, pos):
+        """``(p_nom (T, r), g (2, T, r))``: the firing probability and its central-difference
+        derivative ``(P^+ - P^-) / (2 eps)`` (the Gramians' differences)."""
+        rows = self.readout.rows(pos).T
+        p0 = encoder.p_fire(self.nominal @ rows, self.c, self.d)
+        g = encoder.p_fire(self.plus @ rows, self.c, self.d) - encoder.p_fire(
+            self.minus @ rows, self.c, self.d
+        )
+        return p0, g / (2 * self.eps)
+
+    def bins(self, n: int) -> np.ndarray:
+        """Sample indices of the spike bins in the first n samples."""
+        return np.arange(0, n, self.stride)
+
+    def candidate_information(self, pos, output: str, horizons) -> np.ndarray:
+        """Per-sensor Fisher information (p, H, 2, 2) about delta of sensors at pos (p, 2),
+        for each horizon (s): 1 / (rad/s)^2, per unit sigma_y^-2 for ``probability``."""
+        if output not in OUTPUT_MODELS:
+            raise ValueError(f"output model must be one of {OUTPUT_MODELS}, got {output!r}")
+        p0, g = self.output_sensitivity(pos)  # (T, p), (2, T, p)
+        weight = np.zeros(p0.shape)
+        if output == "probability":
+            weight[:] = 1.0
+        else:
+            k = self.bins(p0.shape[0])
+            weight[k] = 1.0 / (p0[k] * (1.0 - p0[k]))
+        terms = np.einsum("itp,tp,jtp->tpij", g, weight, g)  # (T, p, 2, 2)
+        cum = np.cumsum(terms, axis=0)
+        n = [self.horizon_samples(h) for h in horizons]
+        return np.stack([cum[k - 1] for k in n], axis=1)
+
+    def expected_spikes(self, pos, horizon: float) -> np.ndarray:
+        """Expected spike count (r,) of each sensor at pos over the horizon (nominal)."""
+        p0, _ = self.output_sensitivity(pos)
+        return p0[self.bins(self.horizon_samples(horizon))].sum(axis=0)
+
+    def linearity(self, pos) -> float:
+        """``max |xi(delta) - xi_nom - G delta| / max |G delta|`` at sensors pos: how far the
+        noise-free stimulus with the true delta departs from the linear model."""
+        rows = self.readout.rows(pos).T
+        xi0, G = self.model(pos)
+        linear = np.einsum("i,itr->tr", self.delta, G)
+        return float(np.abs(self.shifted @ rows - xi0 - linear).max() / np.abs(linear).max())
+
+
+def design_layouts(
+    info: np.ndarray,
+    coords: np.ndarray,
+    r_values,
+    objectives: dict[str, str],
+    min_spacing: float,
+    certify: tuple[str, ...] = (),
+) -> list[dict]:
+    """The layouts of each objective and r from per-candidate informations (p, 2, 2).
+
+    Each objective (a name -> a registry objective of the information, e.g. ``{"A":
+    "trace_inv"}``) is minimised by greedy selection with 1-swaps (``grid``) under the
+    spacing; those named in ``certify`` also get their convex-relaxation bound and gap.
+
+    Returns
+    -------
+    list of dict
+        ``objective``, ``r``, ``nodes``, ``positions`` (m), ``cost``, ``bound``, ``gap``.
+    """
+    out = []
+    for name, objective in objectives.items():
+        for r in r_values:
+            s = select(
+                info[:, None],
+                integer(r, "r", 1),
+                objective=objective,
+                method="grid",
+                coords=coords,
+                min_distance=min_spacing,
+                certify=name in certify,
+                dims=("candidate", "build", "row", "col"),
+            )
+            out.append(
+                {
+                    "objective": name,
+                    "r": int(r),
+                    "nodes": s.outputs,
+                    "positions": s.positions.tolist(),
+                    "cost": s.cost,
+                    "bound": s.bound,
+                    "gap": s.gap,
+                }
+            )
+    return out
+
+
+def random_population(
+    r: int,
+    n: int,
+    bounds,
+    spacing: float,
+    rng: np.random.Generator,
+    root_scale: float | None = None,
+) -> np.ndarray:
+    """n feasible layouts (n, r, 2) drawn at random (rejection of too-close sensors).
+
+    Uniform over the box ``bounds`` (m), or, with ``root_scale`` (m), with the spanwise
+    distance from the root (the box's upper x) exponential of that mean, truncated to the
+    box: the root-biased population, which samples the region the Gramian optima favour.
+    """
+    lo, hi = (np.asarray(b, dtype=float) for b in bounds)
+    out, tries = [], 0
+    while len(out) < n:
+        tries += 1
+        if tries > 10000:
+            raise ValueError(f"cannot draw feasible random layouts of {r} sensors")
+        L = lo + rng.random((256, r, 2)) * (hi - lo)
+        if root_scale is not None:
+            depth = rng.exponential(root_scale, (256, r))
+            L[..., 0] = hi[0] - depth
+            L = L[np.all(L[..., 0] >= lo[0], axis=1)]
+        out.extend(L[far_enough(min_distance(L), spacing)][: n - len(out)])
+    return np.array(out)

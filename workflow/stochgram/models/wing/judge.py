@@ -1,0 +1,136 @@
+"""The held-out judge: how well a layout lets one estimate delta from simulated data.
+
+No optimiser sees these data. The world (:func:`.readout.estimation_runs`): the true delta
+at t0, each realisation with its own process-noise path (own seed label), the encoder; then
+the measurement: Gaussian noise of standard deviation sigma_y on every P_fire sample
+(``probability``) or Bernoulli spikes per bin (``spikes``; :mod:`.design`). The measurement
+noise of a layout is drawn from its own stream (``layout_id`` spawns it), so a layout found
+by two objectives gets the same score, and every layout sees the same process noise (the
+comparisons between layouts are paired over realisations).
+
+Estimators (the process noise is not modelled by either):
+
+- ``ls``: least squares on the linear sensitivity of the outputs, ``(H^T H)^-1 H^T (y -
+  p_nom)`` (``probability`` only);
+- ``ml``: maximum likelihood on the model ``p(delta) = P_fire(xi_nom + G delta)``:
+  Gauss--Newton from the ``ls`` estimate for ``probability``, Fisher scoring
+  (:func:`stochgram.spikes.bernoulli_ml`) from delta = 0 for ``spikes``.
+
+Per state: MSE (rad/s)^2 with its standard error, bias with its standard error and
+``SNR = |delta| / RMSE``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import encoder
+from ...spikes import bernoulli_ml
+from .design import EstimationProblem
+
+__all__ = ["ESTIMATORS", "error_stats", "estimate", "noise_free_error", "paired_ratio"]
+
+ESTIMATORS = {"probability": ("ls", "ml"), "spikes": ("ml",)}
+_P_CLIP = 1e-12  # firing probabilities kept in [clip, 1 - clip] inside the spike likelihood
+
+
+def _gauss_newton(y, xi0, G, c, d, start, iterations: int = 20) -> np.ndarray:
+    """Nonlinear least squares of y (R, T, r) on P_fire(xi0 + G delta), per realisation."""
+    theta = start.copy()
+    Gf = G.reshape(2, -1)  # (2, T r)
+    for _ in range(iterations):
+        xi = xi0.reshape(-1) + theta @ Gf  # (R, T r)
+        p = encoder.p_fire(xi, c, d)
+        J = (c * p * (1 - p))[:, None, :] * Gf  # (R, 2, T r)
+        res = y.reshape(y.shape[0], -1) - p
+        step = np.linalg.solve(J @ np.swapaxes(J, 1, 2), (J @ res[..., None]))[..., 0]
+        theta = theta + step
+        if np.all(np.abs(step) <= 1e-10 * (1 + np.abs(theta))):
+            break
+    return theta
+
+
+def estimate(
+    problem: EstimationProblem,
+    truth: np.ndarray,
+    pos,
+    output: str,
+    horizon: float,
+    rng: np.random.Generator,
+    sigma_y: float | None = None,
+) -> dict[str, np.ndarray]:
+    """Estimates (R, 2) of delta by each estimator of the output model, from the truth's
+    filtered coordinates ``truth`` (R, T, m + 4) read at the sensors pos (r, 2) over the
+    horizon (s); ``sigma_y`` for ``probability``."""
+    n = problem.horizon_samples(horizon)
+    xi0, G = problem.model(pos)
+    xi0, G = xi0[:n], G[:, :n]
+    p_true = encoder.p_fire(problem.readout.stimulus(truth[:, :n], pos), problem.c, problem.d)
+    c, d = problem.c, problem.d
+    if output == "probability":
+        if sigma_y is None or not sigma_y > 0:
+            raise ValueError(f"sigma_y must be > 0 for the probability output, got {sigma_y!r}")
+        y = p_true + sigma_y * rng.standard_normal(p_true.shape)
+        p0, g = problem.output_sensitivity(pos)
+        H = np.moveaxis(g[:, :n], 0, -1).reshape(-1, 2)  # (T r, 2)
+        z = (y - p0[:n]).reshape(y.shape[0], -1)
+        ls = np.linalg.lstsq(H, z.T, rcond=None)[0].T
+        return {"ls": ls, "ml": _gauss_newton(y, xi0, G, c, d, ls)}
+    if output != "spikes":
+        raise ValueError(f"unknown output model {output!r}")
+    k = problem.bins(n)
+    xi0, G = xi0[k], G[:, k]
+    spikes = rng.random(p_true[:, k].shape) < p_true[:, k]
+
+    def probability(theta):
+        p = encoder.p_fire(xi0[None] + np.einsum("ri,itk->rtk", theta, G), c, d)
+        return np.clip(p, _P_CLIP, 1 - _P_CLIP)
+
+    def gradient(theta):
+        p = probability(theta)
+        return (c * p * (1 - p))[:, None] * G[None]
+
+    fit = bernoulli_ml(spikes, probability, gradient, np.zeros(2), max_iter=50)
+    return {"ml": fit["theta"]}
+
+
+def noise_free_error(problem: EstimationProblem, pos, horizon: float) -> dict[str, np.ndarray]:
+    """Errors (2,) of the ``probability`` estimators on the noise-free run with the true
+    delta (no process, no measurement noise): the estimator's own bias, from the linear
+    sensitivity (``ls``) or the linear stimulus inside the encoder (``ml``)."""
+    n = problem.horizon_samples(horizon)
+    xi0, G = problem.model(pos)
+    y = encoder.p_fire(
+        problem.readout.stimulus(problem.shifted[None, :n], pos), problem.c, problem.d
+    )
+    p0, g = problem.output_sensitivity(pos)
+    H = np.moveaxis(g[:, :n], 0, -1).reshape(-1, 2)
+    ls = np.linalg.lstsq(H, (y[0] - p0[:n]).reshape(-1), rcond=None)[0][None]
+    ml = _gauss_newton(y, xi0[:n], G[:, :n], problem.c, problem.d, ls)
+    return {"ls": ls[0] - problem.delta, "ml": ml[0] - problem.delta}
+
+
+def error_stats(est: np.ndarray, delta) -> dict:
+    """MSE, bias, their standard errors and the SNR per state of estimates (R, 2)."""
+    delta = np.asarray(delta, dtype=float)
+    err = est - delta
+    R = err.shape[0]
+    out = {}
+    for i, s in enumerate(("phidot", "omega")):
+        e2 = err[:, i] ** 2
+        mse = float(e2.mean())
+        out[f"mse_{s}"] = mse
+        out[f"mse_{s}_se"] = float(e2.std(ddof=1) / np.sqrt(R))
+        out[f"bias_{s}"] = float(err[:, i].mean())
+        out[f"bias_{s}_se"] = float(err[:, i].std(ddof=1) / np.sqrt(R))
+        out[f"snr_{s}"] = float(abs(delta[i]) / np.sqrt(mse)) if mse > 0 else float("inf")
+    return out
+
+
+def paired_ratio(a, b) -> tuple[float, float]:
+    """``mean(a) / mean(b)`` of paired samples and its standard error (delta method: the
+    SE of ``mean(a - ratio b) / mean(b)``)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    ratio = a.mean() / b.mean()
+    se = (a - ratio * b).std(ddof=1) / np.sqrt(a.size) / b.mean()
+    return float(ratio), float(se)

@@ -1,0 +1,162 @@
+"""Simulated measurements for estimation: the wing's filtered output coordinates, and how a
+layout of finite-size sensors reads them.
+
+The projected stimulus at a node is a fixed linear map of the STA-filtered output
+coordinates ``u = [eta, s1..s4]`` (:func:`.simulate.output_matrix`), and so is the mean over
+a sensor's patch: ``xi = u @ R.T`` with ``R = sum_c w_c O[node_c]`` (the patch weights of
+:func:`stochgram.geometry.patch_weights`). :func:`estimation_runs` stores u, not xi at every
+node: 310 numbers per sample instead of one per node, so a long horizon and many
+realisations stay small, and any layout is read afterwards.
+
+The runs (one job, :func:`estimation_runs`), all from the nominal state at t0 over the
+longest horizon:
+
+- ``nominal``: the unperturbed, noise-free run;
+- ``plus``/``minus``: the noise-free runs with each state of interest offset by +/- eps
+  (the sensitivity, as the deterministic Gramian's simulations);
+- ``shifted``: noise-free with the true delta (how linear the stimulus is in delta);
+- ``truth``: R realisations with the true delta at t0 and each its own process-noise path
+  (from t0, as the Gramians' noise), the world's data before the encoder and the
+  measurement noise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import xarray as xr
+
+from ... import encoder
+from ...geometry import grid_order, patch_domain, patch_weights
+from .model import WingModel
+from .setup import WingSetup
+from .simulate import STATES, histories, nominal_run, output_matrix, perturbation_offsets
+from .study import prepare
+
+__all__ = ["Readout", "estimation_runs"]
+
+
+class Readout:
+    """The stimulus of finite-size sensors from filtered output coordinates.
+
+    Parameters
+    ----------
+    x, y : (nodes,) ndarray
+        Node coordinates (m) of a tensor grid.
+    matrix : (nodes, m + 4) ndarray
+        :func:`.simulate.output_matrix` (strain per output coordinate).
+    sensor_size : float
+        Side of each sensor's square patch (m); 0 for point sensors.
+    """
+
+    def __init__(self, x, y, matrix, sensor_size: float):
+        self.xs, self.ys, self._node = grid_order(np.asarray(x), np.asarray(y))
+        self.matrix = np.asarray(matrix, dtype=float)
+        self.sensor_size = float(sensor_size)
+
+    @classmethod
+    def from_dataset(cls, ds: xr.Dataset, sensor_size: float) -> Readout:
+        """From :func:`estimation_runs`'s dataset."""
+        return cls(ds["x"].values, ds["y"].values, ds["output_matrix"].values, sensor_size)
+
+    def domain(self):
+        """``(lo, hi, nodes)``: where sensors fit on the wing and the candidate nodes
+        (:func:`stochgram.geometry.patch_domain`)."""
+        return patch_domain(self.xs, self.ys, self.sensor_size)
+
+    def rows(self, pos) -> np.ndarray:
+        """Rows (r, m + 4): the stimulus of sensors at pos (r, 2) (m) per output coordinate."""
+        idx, w = patch_weights(self.xs, self.ys, np.asarray(pos, dtype=float), self.sensor_size)
+        return np.einsum("rc,rcj->rj", w, self.matrix[self._node[idx]])
+
+    def stimulus(self, u: np.ndarray, pos) -> np.ndarray:
+        """Stimulus (..., T, r) of sensors at pos from filtered coordinates u (..., T, m + 4)."""
+        return np.asarray(u, dtype=float) @ self.rows(pos).T
+
+
+def _filtered(wing, sim, enc, C_xi: float, J: int, q: np.ndarray) -> np.ndarray:
+    """STA-filtered output coordinates (..., T, m + 4) over the window, scaled by C_xi."""
+    taps = encoder.sta_taps(sim.dt, enc.a, enc.b, enc.omega_sta, enc.N)
+    return encoder.project(q, taps, sim.dt, C_xi, axis=-2)[..., J:, :]
+
+
+def estimation_runs(
+    model: WingModel,
+    setup: WingSetup,
+    *,
+    horizon: float,
+    delta,
+    realisations: int,
+    C_xi: float,
+    seed,
+) -> xr.Dataset:
+    """The runs of the estimation study over ``[t0, t0 + horizon]`` (module docstring).
+
+    Parameters
+    ----------
+    model, setup
+        The wing; its simulation's t1 and t_end are replaced by the horizon.
+    horizon : float
+        The longest horizon (s), a multiple of dt.
+    delta : (2,) array_like
+        True perturbation of (phidot, omega) at t0 (rad/s).
+    realisations : int
+        Truth realisations R.
+    C_xi : float
+        The stimulus scale of the workflow's nominal run (strain s), so that the stimulus
+        is the one the Gramians saw.
+    seed : SeedSequence or int
+        The truth's noise (realisation b: child b).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``nominal``, ``plus``, ``minus`` (state, time, coord), ``shifted`` (time, coord),
+        ``truth`` (realisation, time, coord; float32), ``output_matrix`` (node, coord),
+        ``x``, ``y``; attributes dt, t0, eps, delta, C_xi, horizon_s.
+    """
+    sim0 = setup.simulation
+    sim = replace(sim0, t1=float(horizon), t_end=sim0.t0 + float(horizon))
+    setup = replace(setup, simulation=sim, encoder=replace(setup.encoder, C_xi=float(C_xi)))
+    wing, sim = prepare(model, setup)
+    nom = nominal_run(wing, sim, setup.encoder, setup.strain)
+    J = nom.before.shape[0] - 1
+    delta = np.asarray(delta, dtype=float)
+
+    def run(offsets, **kw):
+        q = histories(wing, sim, nom, offsets, **kw)
+        return _filtered(wing, sim, setup.encoder, nom.C_xi, J, q)
+
+    det = run(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta]))[0]
+    truth = run(delta[None], Q=setup.Q, builds=realisations, seed=seed, noise="common")[:, 0]
+    time = sim.t0 + sim.dt * np.arange(det.shape[1])
+    coord = ("time", "coord")
+    return xr.Dataset(
+        {
+            "nominal": (coord, det[0], {"long_name": "filtered output coordinates, nominal"}),
+            "plus": (("state", *coord), det[1:5:2], {"long_name": "offset +eps per state"}),
+            "minus": (("state", *coord), det[2:5:2], {"long_name": "offset -eps per state"}),
+            "shifted": (coord, det[5], {"long_name": "noise-free run with the true delta"}),
+            "truth": (
+                ("realisation", *coord),
+                truth.astype(np.float32),
+                {"long_name": "true delta at t0, own process noise"},
+            ),
+            "output_matrix": (("node", "coord"), output_matrix(model, setup.strain)),
+            "x": (("node",), model.x, {"units": "m"}),
+            "y": (("node",), model.y, {"units": "m"}),
+        },
+        coords={"time": ("time", time, {"units": "s"}), "state": list(STATES)},
+        attrs={
+            "dt": sim.dt,
+            "t0": sim.t0,
+            "eps": sim.eps,
+            "delta": list(map(float, delta)),
+            "C_xi": float(nom.C_xi),
+            "horizon_s": float(horizon),
+            "substeps": sim.substeps,
+            "encoder_c": setup.encoder.c,
+            "encoder_d": setup.encoder.d,
+        },
+    )
