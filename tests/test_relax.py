@@ -126,3 +126,39 @@ def test_compiled_dinkelbach_matches_numpy(rng, r):
     if r == 1:  # phi is the smallest q / s of a single node
         q = np.cos(theta)[..., None] * u[:, None] + np.sin(theta)[..., None] * v[:, None]
         assert np.all(compiled <= (q / s[:, None]).min(axis=-1))
+
+
+def test_spacing_cliques_tighten_the_bound_and_it_stays_below_every_feasible_layout(rng):
+    """The clique-constrained bound (Candidates.cliques) lies between the plain relaxation's
+    and the best layout that keeps the spacing (exhaustive search), on random 2-D grids of
+    candidates whose informative ones crowd together; on the first it is strictly tighter
+    (a line of candidates 0.4 apart, spacing 1: 2.085 against 2.016, optimum 3.472)."""
+    import itertools
+
+    x = 0.4 * np.arange(12.0)
+    Wn = np.zeros((12, 1, 2, 2))
+    for k in range(12):
+        u = np.array([np.cos(0.3 * k), np.sin(0.3 * k)])
+        Wn[k, 0] = (3.0 if k in (4, 5, 6) else 0.3) * np.outer(u, u) + 0.01 * np.eye(2)
+    cases = [(Wn, x[:, None], 2)]
+    for _ in range(4):
+        X, Y = np.meshgrid(0.5 * np.arange(4.0), 0.5 * np.arange(3.0))
+        coords = np.column_stack([X.ravel(), Y.ravel()])
+        A = rng.standard_normal((12, 1, 2, 3))
+        W = A @ np.swapaxes(A, -1, -2) * np.where(coords[:, :1] < 0.6, 5.0, 0.5)[:, :, None, None]
+        cases.append((W, coords, 3))
+    for k, (W, coords, r) in enumerate(cases):
+        c = Candidates(W, coords, 1.0)
+        best = min(
+            np.trace(np.linalg.inv(W[list(s)].sum(axis=0)[0]))
+            for s in itertools.combinations(range(len(W)), r)
+            if all(
+                np.linalg.norm(coords[i] - coords[j]) >= 1.0
+                for i, j in itertools.combinations(s, 2)
+            )
+        )
+        loose = relax(W, r, "trace_inv")["bound"]
+        tight = relax(W, r, "trace_inv", cliques=c.cliques())["bound"]
+        assert loose * (1 - 1e-9) <= tight <= best * (1 + 1e-9)
+        if k == 0:
+            assert tight > loose * 1.03

@@ -73,6 +73,17 @@ OUTPUT_FILES = [
     "estimation/uav.csv",
     "figures/estimation_wing.png",
     "figures/estimation_uav.png",
+    "estimation/runs.nc",
+    "estimation/designs/probability.json",
+    "estimation/designs/spikes.json",
+    "estimation/judge/probability.csv",
+    "estimation/judge/spikes_errors.nc",
+    "estimation/placement_for_estimation.csv",
+    "estimation/layouts.json",
+    "estimation/claims.json",
+    "estimation/correlations.csv",
+    "figures/placement_for_estimation.pdf",
+    "figures/placement_for_estimation_layouts.png",
 ]
 
 
@@ -118,6 +129,10 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "estimation_wing": 1,
         "estimation_uav": 1,
         "estimation_figures": 1,
+        "estimation_runs": 1,
+        "estimation_designs": 2,  # probability and spikes outputs
+        "estimation_judge": 2,
+        "estimation_placement": 1,
     }
 
 
@@ -144,6 +159,17 @@ def test_quick_run_writes_every_output(quick_run):
     assert {"cost_train", "cost_test", "cost_test_se"} <= set(summary.columns)
     est = json.loads((res / "estimation/wing_summary.json").read_text())
     assert est["data_model"] == "simulated" and est["realisations"] == 8
+    assert read_netcdf(res / "estimation/runs.nc").attrs["seed_label"] == "estimation/judge"
+    pfe = pd.read_csv(res / "estimation/placement_for_estimation.csv")
+    assert list(pfe.columns[:12]) == [
+        "objective", "output_model", "horizon_s", "sigma_y", "r", "mse_phidot", "mse_omega",
+        "mse_phidot_se", "mse_omega_se", "snr_phidot", "snr_omega", "layout_id",
+    ]  # fmt: skip
+    assert set(pfe["objective"]) == {"A", "D", "E", "paper_w0", "paper_w0.1"}
+    layouts = json.loads((res / "estimation/layouts.json").read_text())
+    assert set(pfe["layout_id"]) <= set(layouts)
+    claims = json.loads((res / "estimation/claims.json").read_text())
+    assert {"best_objective_by_r", "ratio_to_paper", "resolvable", "a_optimal_gap"} <= set(claims)
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run, tmp_path):
@@ -184,6 +210,8 @@ SWEEP = {
     "wing_mesh_convergence": 1,
     "estimation_wing": 1,
     "estimation_figures": 1,
+    "estimation_judge": 2,  # the paper's layouts beside the designs
+    "estimation_placement": 1,
 }
 PLACEMENT_ALL = {"placement_case": 2, **SWEEP}
 WING_AFTER_ENCODER = {
@@ -199,6 +227,8 @@ WING_AFTER_ENCODER = {
     "wing_full_order": 1,
     "noise_study_wing": 1,
     "estimation_truth": 1,
+    "estimation_runs": 1,
+    "estimation_designs": 2,
     "placement_node_gramians": 2,
     "placement_qr_basis": 1,
     **PLACEMENT_ALL,
@@ -226,6 +256,7 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
         ("models/uav/tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
         ("fisher.py", {"all": 1, **UAV_STUDY}),
         ("models/wing/full_order.py", {"all": 1, "wing_full_order": 1}),
+        ("models/wing/judge.py", {"all": 1, "estimation_judge": 2, "estimation_placement": 1}),
         ("pipeline/logs.py", {}),  # logging only: declared by no rule
     ],
 )
@@ -310,6 +341,17 @@ def edited_config(root: Path, edit) -> str:
                 "placement_figures": 1,
                 "placement_certificates": 1,
                 "placement_gap_figure": 1,
+                "estimation_placement": 1,  # the correlations' test-ensemble measures
+            },
+        ),
+        (
+            lambda c: c["estimation"]["placement"].update(realisations=7),
+            {
+                "all": 1,
+                "estimation_runs": 1,
+                "estimation_designs": 2,
+                "estimation_judge": 2,
+                "estimation_placement": 1,
             },
         ),
         (
@@ -325,6 +367,9 @@ def edited_config(root: Path, edit) -> str:
                 "placement_gap_figure": 1,
                 "estimation_wing": 1,
                 "estimation_figures": 1,
+                "estimation_designs": 2,
+                "estimation_judge": 2,
+                "estimation_placement": 1,
             },
         ),
         (

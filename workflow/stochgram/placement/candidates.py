@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..checks import PSD_RTOL, nonnegative, symmetric_psd
-from ..geometry import spacing_mask
+from ..geometry import SPACING_RTOL, spacing_mask
 
 __all__ = ["CANDIDATE_DIMS", "Candidates", "candidate_gramians"]
 
@@ -68,6 +68,7 @@ class Candidates:
         elif self.min_distance > 0:
             raise ValueError("min_distance > 0 needs the candidates' coords")
         self._close: dict[int, np.ndarray] = {}
+        self._cliques = None
 
     @property
     def p(self) -> int:
@@ -93,6 +94,34 @@ class Candidates:
             close = np.flatnonzero(~spacing_mask(self.coords, [k], self.min_distance))
             self._close[k] = close
         return close
+
+    def cliques(self):
+        """Sets of candidates of which a layout holds at most one, as a sparse 0/1 matrix
+        (q, p), or None without a minimum distance.
+
+        Row i holds the candidates in the half-open box ``[x_i, x_i + h)^d`` with ``h = D (1
+        - 2 SPACING_RTOL) / sqrt(d)``: its diameter is below the spacing rule's threshold
+        (:func:`stochgram.geometry.far_enough`), so any two of them are too close. Rows with
+        one member are dropped. A relaxation that keeps ``cliques @ gamma <= 1`` still
+        contains every feasible layout, and is much tighter where the best candidates
+        crowd together (:func:`stochgram.placement.relax.relax`).
+        """
+        if self.coords is None or self.min_distance <= 0:
+            return None
+        import scipy.sparse as sp
+
+        if self._cliques is None:
+            d = self.coords.shape[1]
+            h = self.min_distance * (1 - 2 * SPACING_RTOL) / np.sqrt(d)
+            rows, cols = [], []
+            for i, c in enumerate(self.coords):
+                m = np.flatnonzero(np.all((self.coords >= c) & (self.coords < c + h), axis=1))
+                if m.size > 1:
+                    rows += [i] * m.size
+                    cols += m.tolist()
+            A = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(self.p, self.p))
+            self._cliques = A[np.flatnonzero(A.getnnz(axis=1))]
+        return self._cliques
 
     def layout_gramians(self, indices) -> np.ndarray:
         """Gramians (K, n, n) of the layout of the candidates ``indices``."""

@@ -96,7 +96,7 @@ def _design_matrices(Wn: np.ndarray, g) -> list:
     return out
 
 
-def _solve_relaxation(Wn: np.ndarray, r: int, objective: str):
+def _solve_relaxation(Wn: np.ndarray, r: int, objective: str, cliques=None):
     """Solve the relaxation on the candidates of ``Wn`` (p, K, n, n).
 
     Returns (status, gamma, Z): for ``nu`` Z (K, n, n) are the multipliers of the
@@ -106,12 +106,15 @@ def _solve_relaxation(Wn: np.ndarray, r: int, objective: str):
     (``lambda_min(W) >= t  <=>  W - t I psd``; ``det(W)^(1/n) >= t`` through a
     lower-triangular Z with ``[[W, Z], [Z^T, diag Z]] psd`` and ``t <= geo_mean(diag Z)``;
     ``log_det``). The Gramians are scaled for the solver (see :func:`_scale`). The caller
-    (:func:`relax`) has checked ``objective`` and ``r``.
+    (:func:`relax`) has checked ``objective`` and ``r``. ``cliques`` (q, p), sparse: sets
+    of candidates that hold at most one sensor (``cliques @ g <= 1``).
     """
     p, K, n = Wn.shape[:3]
     s = _scale(Wn, r, objective)
     g = cp.Variable(p)
     cons = [g >= 0, g <= 1, cp.sum(g) == r]
+    if cliques is not None and cliques.shape[0]:
+        cons.append(cliques @ g <= 1)
     t = cp.Variable(K)
     if n == 2:
         A, B, C = (m / s for m in _entries(Wn))
@@ -189,12 +192,39 @@ def _value_gradient(Wn: np.ndarray, gamma: np.ndarray, objective: str):
     return f, np.einsum("pkij,kij->p", Wn, G)
 
 
-def linearised_bound(Wn: np.ndarray, gamma: np.ndarray, r: int, objective: str) -> dict:
+def _clique_multipliers(grad: np.ndarray, r: int, cliques) -> np.ndarray:
+    """Multipliers mu >= 0 (q,) of ``cliques @ s <= 1`` in ``min grad . s`` over the capped
+    simplex: the duals of that linear program (HiGHS), zero where it fails. Any mu >= 0
+    gives a valid bound (:func:`linearised_bound`); these make it tight."""
+    from scipy.optimize import linprog
+
+    p = grad.size
+    res = linprog(
+        grad,
+        A_ub=cliques,
+        b_ub=np.ones(cliques.shape[0]),
+        A_eq=np.ones((1, p)),
+        b_eq=[r],
+        bounds=(0, 1),
+        method="highs",
+    )
+    if res.status != 0:
+        return np.zeros(cliques.shape[0])
+    return np.clip(-np.asarray(res.ineqlin.marginals, dtype=float), 0, None)
+
+
+def linearised_bound(
+    Wn: np.ndarray, gamma: np.ndarray, r: int, objective: str, cliques=None
+) -> dict:
     """The Frank-Wolfe lower bound of a relaxable objective at the design ``gamma``.
 
     ``f(gamma) + sum of the r smallest gradient entries - grad . gamma`` lies below the
     objective of every design of the capped simplex (f is convex); it is lowered by 1e-9 of
-    the magnitudes involved for floating-point rounding.
+    the magnitudes involved for floating-point rounding. With ``cliques`` (q, p; sets that
+    hold at most one sensor, :meth:`.candidates.Candidates.cliques`) the linear minimum
+    over the smaller set is bounded by Lagrangian duality: for any ``mu >= 0``, ``min grad .
+    s >= (sum of the r smallest entries of grad + cliques^T mu) - sum mu``; mu are the
+    duals of that linear program, and the bound holds whatever their accuracy.
 
     Returns
     -------
@@ -204,10 +234,14 @@ def linearised_bound(Wn: np.ndarray, gamma: np.ndarray, r: int, objective: str) 
     f, grad = _value_gradient(Wn, np.asarray(gamma, dtype=float), objective)
     if grad is None:
         return {"bound": None, "value": f}
-    lmo = float(np.partition(grad, r - 1)[:r].sum())
+    shifted, offset = grad, 0.0
+    if cliques is not None and cliques.shape[0]:
+        mu = _clique_multipliers(grad, r, cliques)
+        shifted, offset = grad + cliques.T @ mu, float(mu.sum())
+    lmo = float(np.partition(shifted, r - 1)[:r].sum()) - offset
     lin = float(grad @ gamma)
     bound = f + lmo - lin
-    bound -= 1e-9 * (abs(f) + abs(lmo) + abs(lin))
+    bound -= 1e-9 * (abs(f) + abs(lmo) + abs(lin) + 2 * offset)
     return {"bound": bound, "value": f}
 
 
@@ -238,7 +272,13 @@ def dual_bound_nu(Wn: np.ndarray, Z: np.ndarray, r: int) -> dict:
 
 
 def relax(
-    Wn: np.ndarray, r: int, objective: str, *, tol: float = 1e-5, start_size: int | None = None
+    Wn: np.ndarray,
+    r: int,
+    objective: str,
+    *,
+    tol: float = 1e-5,
+    start_size: int | None = None,
+    cliques=None,
 ) -> dict:
     """Solve the relaxation on a growing working set; return the certified bound.
 
@@ -257,6 +297,10 @@ def relax(
         First working set (default ``max(4 r, 64)``): the candidates with the most negative
         gradient at the uniform design ``r / p``; it doubles with the candidates of the most
         negative gradient at the last design until the bound is within ``tol``.
+    cliques : scipy sparse matrix (q, p), optional
+        Sets of candidates of which a layout holds at most one
+        (:meth:`.candidates.Candidates.cliques`, from a minimum spacing): kept in the
+        relaxation and in its bound (:func:`linearised_bound`). Not for ``nu``.
 
     Returns
     -------
@@ -272,16 +316,21 @@ def relax(
     p = Wn.shape[0]
     if not 1 <= r <= p:
         raise ValueError(f"r must be in 1..{p}, got {r}")
+    if cliques is not None and objective == "nu":
+        raise ValueError("cliques bound the differentiable objectives only, not 'nu'")
     _, grad = _value_gradient(Wn, np.full(p, r / p), objective)
     size = min(p, start_size or max(4 * r, 64))
     S = np.arange(p) if grad is None else np.sort(np.argsort(grad)[:size])
     best = {"bound": None, "gamma": None, "value": None, "status": "not solved"}
     while True:
-        status, gS, Z = _solve_relaxation(Wn[S], r, objective)
+        sub = None if cliques is None else cliques[:, S]
+        if sub is not None:
+            sub = sub[np.flatnonzero(sub.getnnz(axis=1) > 1)]
+        status, gS, Z = _solve_relaxation(Wn[S], r, objective, sub)
         if status == "optimal":
             gamma = np.zeros(p)
             gamma[S] = gS
-            lb = linearised_bound(Wn, gamma, r, objective)
+            lb = linearised_bound(Wn, gamma, r, objective, cliques)
             if Z is not None:  # nu is not differentiable where lambda_min is double
                 dual = dual_bound_nu(Wn, Z, r)
                 lb["bound"] = dual["bound"]

@@ -181,7 +181,8 @@ register("pysensors_qr", "PySensors GQR", "tab:green", "v", kind="discrete")
 def certificate_bound(c: Candidates, r: int, objective: Objective) -> float | None:
     """A lower bound on the cost of every r-candidate layout (None if no solver proved one).
 
-    nu, det_root, log_det, trace_inv: the convex relaxation; kappa: the mean over builds of
+    nu, det_root, log_det, trace_inv: the convex relaxation (with the spacing's cliques,
+    :meth:`.candidates.Candidates.cliques`, except for nu); kappa: the mean over builds of
     each build's relaxed minimum; combined (kappa + w_nu nu): the sum of both bounds (the
     minimum of a sum is at least the sum of the minima). Only the 2 x 2 kappa bound needs no
     cvxpy.
@@ -201,7 +202,8 @@ def certificate_bound(c: Candidates, r: int, objective: Objective) -> float | No
     if objective.name in RELAXABLE:
         from .relax import relax
 
-        return relax(c.gramians, r, objective.name)["bound"]
+        cliques = None if objective.name == "nu" else c.cliques()
+        return relax(c.gramians, r, objective.name, cliques=cliques)["bound"]
     if objective.name == "kappa":
         return kappa()
     k = kappa()

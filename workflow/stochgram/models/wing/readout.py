@@ -34,7 +34,11 @@ from .setup import WingSetup
 from .simulate import STATES, histories, nominal_run, output_matrix, perturbation_offsets
 from .study import prepare
 
-__all__ = ["Readout", "estimation_runs"]
+__all__ = ["JUDGE_LABEL", "Readout", "estimation_runs"]
+
+#: The seed label of the held-out realisations (:func:`stochgram.seeds.job_seed`): shared
+#: with no ensemble (training "wing", test "wing-test").
+JUDGE_LABEL = ("estimation", "judge")
 
 
 class Readout:
