@@ -65,3 +65,14 @@ def test_patch_weights_give_the_closed_form_means_of_bilinear_fields(rng):
     np.testing.assert_array_equal(w0, w1)
     with pytest.raises(ValueError, match="size"):
         patch_weights(xs, ys, pts, -0.1)
+
+
+def test_patches_centred_outside_the_grid_are_clamped_onto_it():
+    """As points are: an optimiser's trial step beyond the wing reads the edge's patch."""
+    from stochgram.geometry import patch_weights
+
+    xs, ys = np.linspace(0, 3, 7), np.linspace(0, 2, 5)
+    inside, w_in = patch_weights(xs, ys, [[3.0, 1.0]], 0.5)
+    outside, w_out = patch_weights(xs, ys, [[5.0, 1.0]], 0.5)
+    np.testing.assert_array_equal(inside, outside)
+    np.testing.assert_array_equal(w_in, w_out)

@@ -144,6 +144,8 @@ rule wing_maps:
         "results/logs/wing/maps.log",
     benchmark:
         "results/benchmarks/wing_maps/maps.tsv"
+    params:
+        sensors=SENSORS,
     script:
         "../../scripts/wing_maps.py"
 

@@ -110,7 +110,8 @@ def patch_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray, size: float):
 
     The mean of the bilinear interpolant of nodal values over the square of side ``size``
     centred at each point, clipped to the grid's box (a patch that overhangs an edge reads
-    the part on the grid), is ``sum_c w[:, c] f[idx[:, c]]`` with the exact weights below:
+    the part on the grid; a centre outside the box is clamped onto it, as
+    :func:`bilinear_weights` clamps points), is ``sum_c w[:, c] f[idx[:, c]]`` with the exact weights below:
     the interpolant is a tensor product of hat functions, so each weight is the product of
     the hats' integrals over the patch's sides. ``size = 0`` is the point value,
     :func:`bilinear_weights`.
@@ -142,9 +143,8 @@ def patch_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray, size: float):
     half = 0.5 * size
     axes = []
     for g, p in ((xs, pts[:, 0]), (ys, pts[:, 1])):
+        p = np.clip(p, g[0], g[-1])  # centres outside the grid are clamped onto it
         lo, hi = np.clip(p - half, g[0], g[-1]), np.clip(p + half, g[0], g[-1])
-        if np.any(hi <= lo):
-            raise ValueError("a patch lies outside the grid")
         # an interval of length <= size meets at most the nodes of the densest window + 2
         width = int(np.max(np.searchsorted(g, g + size, side="right") - np.arange(g.size))) + 2
         axes.append(_axis_weights(g, lo, hi, min(width, g.size)))
