@@ -42,6 +42,7 @@ write_json(
         "output_model": output,
         "sensor_size": sensors["sensor_size"],
         "candidates": int(problem.candidates.shape[0]),
+        "stimulus_linearity": problem.linearity(problem.candidates),
         "information_units": "1/(rad/s)^2"
         + (" per sigma_y^-2" if output == "probability" else ""),
         "designs": designs,

@@ -34,7 +34,8 @@ for path, err_path, lay_path in zip(
         output = t["output_model"].iloc[0]
         layouts[lid]["found_by"] += [{**f, "output_model": output} for f in v["found_by"]]
 table = pd.concat(tables)
-designs = [d for p in snakemake.input.designs for d in json.loads(open(p).read())["designs"]]
+design_files = [json.loads(open(p).read()) for p in snakemake.input.designs]
+designs = [d for f in design_files for d in f["designs"]]
 r_values = sorted(int(r) for r in table["r"].unique())
 
 with atomic_path(out.table) as tmp:
@@ -84,6 +85,8 @@ if not spikes.empty:
         f"h={h:g}s": float(g["expected_spikes"].median()) for h, g in spikes.groupby("horizon_s")
     }
 result["delta"], result["sensor_size"] = e["delta"], sensors["sensor_size"]
+# how far the noise-free stimulus with the true delta is from the ML model's linear one
+result["stimulus_linearity"] = design_files[0]["stimulus_linearity"]
 write_json(result, out.claims)
 
 save(mse_against_r(table), out.mse_pdf, out.mse_png)

@@ -12,7 +12,10 @@ from stochgram.pipeline.logs import job_logger
 log = job_logger(snakemake.log[0])
 size = snakemake.params.sensors["sensor_size"]
 variables = ["W"] + (["xi_center", "xi_halfdiff"] if size > 0 else [])
-ens, det = (read_netcdf(p, variables=variables) for p in snakemake.input)
+ens, det = (
+    read_netcdf(p, variables=variables)
+    for p in (snakemake.input.ensemble, snakemake.input.deterministic)
+)
 if size > 0:
     for ds in (ens, det):
         xy = np.column_stack([ds["x"].values, ds["y"].values])
