@@ -113,6 +113,7 @@ estimation:
     sigma_y: [0.01, 0.001]
     delta: [1.0, 0.1]
     realisations: 6
+    process_builds: 4
     output_models: [probability, spikes]
     spike_bin: 1.0e-3
     random_layouts: 2

@@ -2,7 +2,12 @@
 output model, with the certified gaps of the objectives in ``certify``."""
 
 from stochgram.io import read_netcdf, write_json
-from stochgram.models.wing.design import DESIGN_OBJECTIVES, EstimationProblem, design_layouts
+from stochgram.models.wing.design import (
+    DESIGN_OBJECTIVES,
+    EstimationProblem,
+    design_layouts,
+    process_greedy,
+)
 from stochgram.models.wing.readout import Readout
 from stochgram.pipeline.logs import job_logger
 
@@ -37,6 +42,19 @@ for h, horizon in enumerate(e["horizons"]):
             d["cost"],
             d["gap"],
         )
+    if output == "probability":  # the process-aware design, per measurement noise
+        parts = problem.process_statistics(problem.candidates, horizon)
+        r_max = max(snakemake.params.r)
+        for sigma in e["sigma_y"]:
+            found = process_greedy(parts, problem.candidates, r_max, sigma, sensors["d_allowed"])
+            for d in found:
+                if d["r"] in snakemake.params.r:
+                    designs.append(
+                        {**d, "output_model": output, "horizon_s": horizon, "sigma_y": sigma}
+                    )
+            log.info(
+                "%s h=%g P sigma_y=%g: r=%d cost %.6g", output, horizon, sigma, r_max, d["cost"]
+            )
 write_json(
     {
         "output_model": output,

@@ -28,7 +28,10 @@ horizons, sigmas = e["horizons"], e["sigma_y"] if output == "probability" else [
 
 layouts = []  # (objective, population, r, positions, horizons judged, sigmas judged)
 for d in json.loads(open(snakemake.input.designs).read())["designs"]:
-    layouts.append((d["objective"], "design", d["r"], d["positions"], [d["horizon_s"]], sigmas))
+    judged_sigmas = [d["sigma_y"]] if d.get("sigma_y") is not None else sigmas
+    layouts.append(
+        (d["objective"], "design", d["r"], d["positions"], [d["horizon_s"]], judged_sigmas)
+    )
 for path in snakemake.input.paper:
     case = json.loads(open(path).read())
     name = f"paper_w{case['w_nu']:g}"

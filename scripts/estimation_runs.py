@@ -3,7 +3,7 @@ study (nominal, +/- eps, the true delta noise-free, and the held-out realisation
 
 from stochgram.io import read_netcdf, write_netcdf
 from stochgram.models.wing.model import WingModel
-from stochgram.models.wing.readout import JUDGE_LABEL, estimation_runs
+from stochgram.models.wing.readout import JUDGE_LABEL, PROCESS_LABEL, estimation_runs
 from stochgram.models.wing.setup import setup_from_config
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
@@ -21,6 +21,8 @@ ds = estimation_runs(
     realisations=e["realisations"],
     C_xi=float(nominal.attrs["C_xi"]),
     seed=job_seed(snakemake.params.seed, *JUDGE_LABEL),
+    process_builds=e["process_builds"],
+    process_seed=job_seed(snakemake.params.seed, *PROCESS_LABEL),
 )
 write_netcdf(ds, snakemake.output[0], compress=False, attrs={"seed_label": "/".join(JUDGE_LABEL)})
 log.info(

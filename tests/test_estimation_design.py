@@ -181,3 +181,34 @@ def test_the_judge_shares_no_stream_with_the_training_or_test_ensembles():
         first[label] = {float(g.random()) for g in streams}
     judge = first[JUDGE_LABEL]
     assert not judge & first[("wing",)] and not judge & first[("wing-test",)]
+
+
+def test_process_aware_information_is_the_woodbury_form_and_the_greedy_keeps_spacing(rng):
+    """F_P from the additive parts equals H^T (sigma^2 I + U U^T)^-1 H formed densely; with
+    process noise it is below the measurement-only information; the greedy layouts are
+    nested and keep the spacing."""
+    from stochgram.models.wing.design import process_greedy, process_information
+
+    runs = synthetic_runs(rng)
+    runs["process"] = (
+        ("process_build", "time", "coord"),
+        runs["nominal"].values + 0.05 * rng.standard_normal((8, *runs["nominal"].shape)),
+    )
+    p = EstimationProblem(runs, Readout.from_dataset(runs, 1e-3), spike_bin=DT)
+    pos = p.candidates[[0, 3, 6]]
+    a, b, c = p.process_statistics(pos, 0.059)
+    sigma = 0.01
+    F = process_information(a.sum(0), b.sum(0), c.sum(0), sigma)
+    _, g = p.output_sensitivity(pos)
+    H = np.moveaxis(g, 0, -1).reshape(-1, 2)  # (T r, 2), time-major
+    P = encoder.p_fire(p.process @ p.readout.rows(pos).T, C, D)  # (K, T, r)
+    U = ((P - P.mean(0)) / np.sqrt(P.shape[0] - 1)).reshape(P.shape[0], -1).T
+    dense = H.T @ np.linalg.solve(sigma**2 * np.eye(H.shape[0]) + U @ U.T, H)
+    np.testing.assert_allclose(F, dense, rtol=1e-9)
+    assert np.all(np.linalg.eigvalsh(a.sum(0) / sigma**2 - F) >= -1e-9 * np.abs(F).max())
+    out = process_greedy(p.process_statistics(p.candidates, 0.059), p.candidates, 3, sigma, 1e-3)
+    assert [d["r"] for d in out] == [1, 2, 3]
+    assert out[2]["nodes"][:2] == out[1]["nodes"]
+    pts = np.asarray(out[2]["positions"])
+    d = np.linalg.norm(pts[:, None] - pts[None], axis=-1)[np.triu_indices(3, 1)]
+    assert np.all(d >= 1e-3 * (1 - 1e-9))

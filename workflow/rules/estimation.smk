@@ -86,7 +86,10 @@ rule estimation_runs:
     priority: LONG_JOB_PRIORITY
     params:
         est=canonical(
-            {k: EST_PLACEMENT[k] for k in ("horizons", "delta", "realisations")}
+            {
+                k: EST_PLACEMENT[k]
+                for k in ("horizons", "delta", "realisations", "process_builds")
+            }
         ),
         wing=WING_RUN,
         seed=config["seed"],
@@ -110,7 +113,10 @@ rule estimation_designs:
         output="probability|spikes",
     params:
         est=canonical(
-            {k: EST_PLACEMENT[k] for k in ("horizons", "spike_bin", "certify")}
+            {
+                k: EST_PLACEMENT[k]
+                for k in ("horizons", "spike_bin", "certify", "sigma_y")
+            }
         ),
         sensors=SENSORS,
         r=config["placement"]["sensors"],

@@ -669,6 +669,11 @@ properties:
             type: integer
             minimum: 3
             default: 100
+          process_builds:
+            type: integer
+            minimum: 2
+            description: unperturbed noisy realisations (own seed label) of the process-aware design [-]
+            default: 40
           output_models:
             type: array
             minItems: 1

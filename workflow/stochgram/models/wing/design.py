@@ -15,8 +15,16 @@ measured by :meth:`EstimationProblem.linearity`), read by one of two output mode
 
 Both are additive over sensors, so per-candidate informations (:meth:`candidate_information`)
 select layouts with any method of :mod:`stochgram.placement.select`; every horizon's comes
-from one cumulative sum over time. The information ignores the process noise (the judge's
-data contain it).
+from one cumulative sum over time. That information ignores the process noise (the judge's
+data contain it). The process-aware information of the ``probability`` output,
+
+    F_P = H^T (sigma_y^2 I + Sigma)^-1 H = (H^T H - B^T (sigma_y^2 I + C)^-1 B) / sigma_y^2,
+
+takes the covariance Sigma = U U^T of the outputs' response to the process noise from the
+design's own noisy realisations (U: their deviations from the mean over K, / sqrt(K - 1);
+Woodbury, never formed). It is not additive over sensors, but its parts are: ``H^T H``,
+``B = U^T H`` and ``C = U^T U`` sum over sensors (:meth:`process_statistics`), so a greedy
+search evaluates every candidate at the cost of a K x K solve (:func:`process_greedy`).
 """
 
 from __future__ import annotations
@@ -32,16 +40,21 @@ from ...placement.select import select
 from .readout import Readout
 
 __all__ = [
+    "PROCESS_OBJECTIVE",
     "DESIGN_OBJECTIVES",
     "OUTPUT_MODELS",
     "EstimationProblem",
     "design_layouts",
+    "process_greedy",
+    "process_information",
     "random_population",
 ]
 
 OUTPUT_MODELS = ("probability", "spikes")
 #: The optimal designs of the information F (A, D, E), as objectives of the registry.
 DESIGN_OBJECTIVES = DESIGNS
+#: The name of the process-aware A-optimal design (tr F_P^-1, greedy).
+PROCESS_OBJECTIVE = "P"
 
 
 class EstimationProblem:
@@ -67,6 +80,7 @@ class EstimationProblem:
         self.nominal = runs["nominal"].values
         self.plus, self.minus = runs["plus"].values, runs["minus"].values
         self.shifted = runs["shifted"].values
+        self.process = runs["process"].values if "process" in runs else None
         self.lo, self.hi, self.candidates = readout.domain()
         stride = positive(spike_bin, "spike_bin") / self.dt
         self.stride = int(round(stride))
@@ -122,6 +136,24 @@ class EstimationProblem:
         cum = np.cumsum(terms, axis=0)
         n = [self.horizon_samples(h) for h in horizons]
         return np.stack([cum[k - 1] for k in n], axis=1)
+
+    def process_statistics(self, pos, horizon: float):
+        """Per-sensor parts (each summed over the horizon's samples) of the process-aware
+        information of sensors at pos (p, 2): ``a`` (p, 2, 2) ``g g^T``, ``b`` (p, K, 2)
+        ``U^T g`` and ``c`` (p, K, K) ``U^T U``, with U the process-noise deviations of
+        P_fire (K realisations, / sqrt(K - 1))."""
+        if self.process is None:
+            raise ValueError("the runs hold no process-noise realisations (process_builds: 0)")
+        n = self.horizon_samples(horizon)
+        rows = self.readout.rows(pos).T
+        _, g = self.output_sensitivity(pos)
+        g = g[:, :n]  # (2, T, p)
+        P = encoder.p_fire(self.process[:, :n] @ rows, self.c, self.d)  # (K, T, p)
+        U = (P - P.mean(axis=0)) / np.sqrt(P.shape[0] - 1)
+        a = np.einsum("itp,jtp->pij", g, g)
+        b = np.einsum("ktp,itp->pki", U, g)
+        c = np.einsum("ktp,ltp->pkl", U, U)
+        return a, b, c
 
     def expected_spikes(self, pos, horizon: float) -> np.ndarray:
         """Expected spike count (r,) of each sensor at pos over the horizon (nominal)."""
@@ -210,3 +242,61 @@ def random_population(
             L = L[np.all(L[..., 0] >= lo[0], axis=1)]
         out.extend(L[far_enough(min_distance(L), spacing)][: n - len(out)])
     return np.array(out)
+
+
+def process_information(a, b, c, sigma_y: float) -> np.ndarray:
+    """``F_P = (a - b^T (sigma_y^2 I + c)^-1 b) / sigma_y^2`` (..., 2, 2) from summed parts
+    (..., 2, 2), (..., K, 2), (..., K, K) (:meth:`EstimationProblem.process_statistics`)."""
+    s2 = positive(sigma_y, "sigma_y") ** 2
+    K = c.shape[-1]
+    x = np.linalg.solve(s2 * np.eye(K) + c, b)
+    F = (a - np.swapaxes(b, -1, -2) @ x) / s2
+    return 0.5 * (F + np.swapaxes(F, -1, -2))
+
+
+def process_greedy(parts, coords: np.ndarray, r_max: int, sigma_y: float, spacing: float):
+    """Nested greedy layouts of 1..r_max sensors minimising tr F_P^-1 under the spacing.
+
+    Parameters
+    ----------
+    parts : tuple of ndarray
+        :meth:`EstimationProblem.process_statistics` of the candidates.
+    coords : (p, 2) ndarray
+        The candidates' positions (m).
+
+    Returns
+    -------
+    list of dict
+        For each r: ``objective`` (:data:`PROCESS_OBJECTIVE`), ``r``, ``nodes``,
+        ``positions``, ``cost`` (tr F_P^-1, (rad/s)^2), ``bound``/``gap`` None.
+    """
+    a, b, c = parts
+    p = a.shape[0]
+    chosen, out = [], []
+    A, B, C = np.zeros(a.shape[1:]), np.zeros(b.shape[1:]), np.zeros(c.shape[1:])
+    ok = np.ones(p, dtype=bool)
+    for r in range(1, integer(r_max, "r_max", 1) + 1):
+        cand = np.flatnonzero(ok)
+        if cand.size == 0:
+            raise ValueError(f"no feasible candidate left for sensor {r}")
+        F = process_information(A + a[cand], B + b[cand], C + c[cand], sigma_y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            det = F[:, 0, 0] * F[:, 1, 1] - F[:, 0, 1] ** 2
+            cost = np.where(det > 0, (F[:, 0, 0] + F[:, 1, 1]) / det, np.inf)
+        k = int(cand[np.argmin(cost)])
+        chosen.append(k)
+        A, B, C = A + a[k], B + b[k], C + c[k]
+        ok &= far_enough(np.linalg.norm(coords - coords[k], axis=1), spacing)
+        ok[k] = False
+        out.append(
+            {
+                "objective": PROCESS_OBJECTIVE,
+                "r": r,
+                "nodes": list(chosen),
+                "positions": coords[chosen].tolist(),
+                "cost": float(np.min(cost)),
+                "bound": None,
+                "gap": None,
+            }
+        )
+    return out

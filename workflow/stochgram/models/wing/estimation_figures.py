@@ -18,6 +18,7 @@ STYLES = {
     "A": (r"A: tr $F^{-1}$", "tab:blue", "o", "-"),
     "D": (r"D: $-\log\det F$", "tab:orange", "s", "-"),
     "E": (r"E: $1/\lambda_{\min} F$", "tab:green", "^", "-"),
+    "P": (r"P: tr $F_P^{-1}$ (process-aware)", "tab:red", "D", "-"),
     "paper_w0": (r"paper, $w_\nu = 0$", "0.35", "x", "--"),
     "paper_w0.1": (r"paper, $w_\nu = 0.1$", "black", "+", "--"),
 }

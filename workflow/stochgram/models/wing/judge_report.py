@@ -24,7 +24,7 @@ __all__ = [
     "settings",
 ]
 
-INFORMATION = ("A", "D", "E")
+INFORMATION = ("A", "D", "E", "P")
 PAPER = ("paper_w0", "paper_w0.1")
 #: The columns of results/estimation/placement_for_estimation.csv (issue 26), then extras.
 COLUMNS = [

@@ -17,7 +17,9 @@ longest horizon:
 - ``shifted``: noise-free with the true delta (how linear the stimulus is in delta);
 - ``truth``: R realisations with the true delta at t0 and each its own process-noise path
   (from t0, as the Gramians' noise), the world's data before the encoder and the
-  measurement noise.
+  measurement noise;
+- ``process``: K unperturbed realisations with their own process noise (another seed
+  label), which the process-aware design may use: the optimiser's sample of the noise.
 """
 
 from __future__ import annotations
@@ -34,11 +36,13 @@ from .setup import WingSetup
 from .simulate import STATES, histories, nominal_run, output_matrix, perturbation_offsets
 from .study import prepare
 
-__all__ = ["JUDGE_LABEL", "Readout", "estimation_runs"]
+__all__ = ["JUDGE_LABEL", "PROCESS_LABEL", "Readout", "estimation_runs"]
 
 #: The seed label of the held-out realisations (:func:`stochgram.seeds.job_seed`): shared
 #: with no ensemble (training "wing", test "wing-test").
 JUDGE_LABEL = ("estimation", "judge")
+#: The seed label of the design's own process-noise sample.
+PROCESS_LABEL = ("estimation", "process")
 
 
 class Readout:
@@ -94,6 +98,8 @@ def estimation_runs(
     realisations: int,
     C_xi: float,
     seed,
+    process_builds: int = 0,
+    process_seed=None,
 ) -> xr.Dataset:
     """The runs of the estimation study over ``[t0, t0 + horizon]`` (module docstring).
 
@@ -112,6 +118,9 @@ def estimation_runs(
         is the one the Gramians saw.
     seed : SeedSequence or int
         The truth's noise (realisation b: child b).
+    process_builds, process_seed
+        The number of unperturbed noisy realisations for the design (0: none) and their
+        seed, which must differ from ``seed``.
 
     Returns
     -------
@@ -134,6 +143,14 @@ def estimation_runs(
 
     det = run(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta]))[0]
     truth = run(delta[None], Q=setup.Q, builds=realisations, seed=seed, noise="common")[:, 0]
+    extra = {}
+    if process_builds:
+        proc = run(np.zeros((1, 2)), Q=setup.Q, builds=process_builds, seed=process_seed)[:, 0]
+        extra["process"] = (
+            ("process_build", "time", "coord"),
+            proc,
+            {"long_name": "unperturbed, own process noise (the design's sample)"},
+        )
     time = sim.t0 + sim.dt * np.arange(det.shape[1])
     coord = ("time", "coord")
     return xr.Dataset(
@@ -147,6 +164,7 @@ def estimation_runs(
                 truth.astype(np.float32),
                 {"long_name": "true delta at t0, own process noise"},
             ),
+            **extra,
             "output_matrix": (("node", "coord"), output_matrix(model, setup.strain)),
             "x": (("node",), model.x, {"units": "m"}),
             "y": (("node",), model.y, {"units": "m"}),
