@@ -113,8 +113,8 @@ def patch_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray, size: float):
     the part on the grid; a centre outside the box is clamped onto it, as
     :func:`bilinear_weights` clamps points), is ``sum_c w[:, c] f[idx[:, c]]`` with the
     exact weights below: the interpolant is a tensor product of hat functions, so each
-    weight is the product of the hats' integrals over the patch's sides. ``size = 0`` is the point value,
-    :func:`bilinear_weights`.
+    weight is the product of the hats' integrals over the patch's sides. ``size = 0`` is
+    the point value, :func:`bilinear_weights`.
 
     Parameters
     ----------
