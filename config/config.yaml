@@ -92,7 +92,9 @@ placement:
   sensors: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]  # r [-]
   w_nu: [0.0, 0.1]          # weights of ν in j = κ + w_ν ν [units of W]
   d_allowed: 1.0e-3         # smallest sensor spacing [m]
-  sensor_size: 1.0e-3       # side of a sensor's square footprint, which it reads the mean strain of; 0: point sensors [m] (README: finite-size sensors)
+  sensor_size: 2.0e-3       # side of a sensor's square footprint, which it reads the mean strain of; 0: point sensors [m]
+  # (2 mm: the smallest of 1 and 2 mm at which the r = 12 costs of both weights change < 2 % from the graded mesh to its refinement,
+  #  results/wing/mesh_convergence.json; 1 mm moved the w_nu = 0.1 cost 3.9 %, point sensors 10.9 %. Footprints may overlap: d_allowed stays the paper's 1 mm)
   penalty: 1.0e+5           # σ, cost of a layout that violates d_allowed [-]
   layout_r: 12              # r of the layout figure (paper Fig. 5 bottom) [-]
   test_builds: 100          # held-out wing builds (own seed) that score every layout and nothing else [-]

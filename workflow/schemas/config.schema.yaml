@@ -505,7 +505,7 @@ properties:
         type: number
         minimum: 0
         description: side of a sensor's square footprint, 0 for point sensors [m]
-        default: 0.001
+        default: 0.002
       penalty:
         type: number
         exclusiveMinimum: 0
