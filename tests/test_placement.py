@@ -482,7 +482,10 @@ def test_patch_sensors_read_the_mean_over_the_patch_with_the_same_bits_compiled(
     np.testing.assert_allclose(lb, [0.75, 0.75])
     np.testing.assert_allclose(ub, [7.25, 3.25])
     nodes = p.nodes()
-    assert nodes.shape[0] == 7 * 3 and np.all(nodes >= lb) and np.all(nodes <= ub)
+    # the grid lines clamped into the box: 1..7 and its edges 0.75, 7.25 in x; 1..3 and
+    # 0.75, 3.25 in y
+    assert nodes.shape[0] == 9 * 5 and np.all(nodes >= lb) and np.all(nodes <= ub)
+    assert {0.75, 7.25} <= set(nodes[:, 0]) and {0.75, 3.25} <= set(nodes[:, 1])
     pts = lb + rng.random((6, 2)) * (ub - lb)
     u = (np.arange(201) + 0.5) / 201 - 0.5  # midpoints over [-1/2, 1/2]
     for pt, h in zip(pts, p.stimulus(pts)[1], strict=True):

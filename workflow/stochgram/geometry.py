@@ -89,20 +89,23 @@ def _axis_weights(g: np.ndarray, lo: np.ndarray, hi: np.ndarray, width: int):
 
 
 def patch_domain(xs: np.ndarray, ys: np.ndarray, size: float):
-    """Where square patches of side ``size`` fit on the grid's box, and the nodes there.
+    """Where square patches of side ``size`` fit on the grid's box, and the candidate
+    positions there.
 
     Returns
     -------
     lo, hi : (2,) ndarray
         Corners of the box of patch centres: the grid's box shrunk by ``size / 2``.
     nodes : (p, 2) ndarray
-        The grid's nodes in that box (to 1e-12), row-major over (y, x).
+        The grid lines clamped into that box, crossed: the nodes inside it and, where the
+        box's edge falls between grid lines, the edge itself (the best sensors often sit
+        against the clamped root, as close as their patch allows). Row-major over (y, x).
     """
     half = 0.5 * float(size)
     lo, hi = np.array([xs[0], ys[0]]) + half, np.array([xs[-1], ys[-1]]) - half
-    X, Y = np.meshgrid(xs, ys)
-    xy = np.column_stack([X.ravel(), Y.ravel()])
-    return lo, hi, xy[np.all((xy >= lo - 1e-12) & (xy <= hi + 1e-12), axis=1)]
+    gx, gy = np.unique(np.clip(xs, lo[0], hi[0])), np.unique(np.clip(ys, lo[1], hi[1]))
+    X, Y = np.meshgrid(gx, gy)
+    return lo, hi, np.column_stack([X.ravel(), Y.ravel()])
 
 
 def patch_weights(xs: np.ndarray, ys: np.ndarray, pts: np.ndarray, size: float):
