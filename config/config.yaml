@@ -137,6 +137,7 @@ estimation:
     sigma_y: [0.01, 0.001]  # Gaussian measurement noise on every P_fire sample [-]
     delta: [1.0, 0.1]       # true perturbation of (φ̇, ω) at t0; large enough to be resolved, and for the linear sensitivity to bias least squares [rad/s]
     realisations: 100       # held-out realisations (own seed label and process noise) [-]
+    model_range: [2.0, 0.2]  # steps of the noise-free runs that give the ML estimators' second-order stimulus model: the range of δ a user expects [rad/s]
     process_builds: 40      # unperturbed noisy realisations (own seed label) from which the process-aware design P estimates the process-noise covariance of the outputs [-]
     output_models: [probability, spikes]  # probability: P_fire + Gaussian noise; spikes: Bernoulli spikes per bin [-]
     spike_bin: 5.0e-4       # spike bin width, a multiple of wing.simulation.dt [s]

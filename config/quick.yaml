@@ -114,6 +114,7 @@ estimation:
     delta: [1.0, 0.1]
     realisations: 6
     process_builds: 4
+    model_range: [2.0, 0.2]
     output_models: [probability, spikes]
     spike_bin: 1.0e-3
     random_layouts: 2

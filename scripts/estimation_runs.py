@@ -22,6 +22,7 @@ ds = estimation_runs(
     C_xi=float(nominal.attrs["C_xi"]),
     seed=job_seed(snakemake.params.seed, *JUDGE_LABEL),
     process_builds=e["process_builds"],
+    model_range=e["model_range"],
     process_seed=job_seed(snakemake.params.seed, *PROCESS_LABEL),
 )
 write_netcdf(ds, snakemake.output[0], compress=False, attrs={"seed_label": "/".join(JUDGE_LABEL)})

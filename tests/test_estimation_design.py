@@ -29,8 +29,16 @@ def synthetic_runs(rng, T=60, realisations=400, delta=(0.3, 0.2), nonlinear=0.0)
         [np.stack([np.sin(40 * t), 0.5 * t, 0 * t], -1), np.stack([0 * t, np.cos(55 * t), t], -1)]
     )  # (2, T, 3): d coordinates / d delta
     delta = np.asarray(delta)
-    shifted = nominal + np.einsum("i,itc->tc", delta, G)
-    shifted[:, 0] += nonlinear * delta[0] ** 2
+
+    def run(offset):
+        u = nominal + np.einsum("i,itc->tc", offset, G)
+        u[:, 0] += nonlinear * offset[0] ** 2
+        return u
+
+    shifted = run(delta)
+    step = np.array([2.0, 0.2])
+    offsets = ([step[0], 0], [-step[0], 0], [0, step[1]], [0, -step[1]], step)
+    stencil = [run(np.array(o, dtype=float)) for o in offsets]
     truth = np.broadcast_to(shifted, (realisations, T, 3))
     ds = xr.Dataset(
         {
@@ -38,12 +46,20 @@ def synthetic_runs(rng, T=60, realisations=400, delta=(0.3, 0.2), nonlinear=0.0)
             "plus": (("state", "time", "coord"), nominal + EPS * G),
             "minus": (("state", "time", "coord"), nominal - EPS * G),
             "shifted": (("time", "coord"), shifted),
+            "curvature": (("stencil", "time", "coord"), np.array(stencil)),
             "truth": (("realisation", "time", "coord"), truth.astype(np.float32)),
             "output_matrix": (("node", "coord"), matrix),
             "x": (("node",), X.ravel()),
             "y": (("node",), Y.ravel()),
         },
-        attrs={"dt": DT, "eps": EPS, "encoder_c": C, "encoder_d": D, "delta": list(delta)},
+        attrs={
+            "dt": DT,
+            "eps": EPS,
+            "encoder_c": C,
+            "encoder_d": D,
+            "delta": list(delta),
+            "model_range": [2.0, 0.2],
+        },
     )
     ds.attrs["t0"] = 0.0
     return ds
@@ -107,14 +123,19 @@ def test_ml_is_unbiased_and_attains_the_cramer_rao_bound_without_process_noise(r
     np.testing.assert_allclose(noise_free_error(p, pos, 0.059)["ml"], 0.0, atol=1e-9)
 
 
-def test_least_squares_on_the_linear_sensitivity_is_biased_where_ml_is_not(problem):
-    """delta = (0.3, 0.2) moves c xi by O(1): the sigmoid's curvature biases least squares
-    on the nominal sensitivity, by more than 1 % of delta, while ML on the model recovers
-    delta from noise-free data to 1e-8."""
-    p, _ = problem
+@pytest.mark.parametrize("nonlinear", [0.0, 0.5])
+def test_least_squares_on_the_linear_sensitivity_is_biased_where_ml_is_not(rng, nonlinear):
+    """delta = (0.3, 0.2) moves c xi by O(1): the sigmoid's curvature (and a stimulus
+    quadratic in delta) bias least squares on the nominal sensitivity by more than 1 % of
+    delta, while ML on the second-order model recovers delta from noise-free data to 1e-8
+    (the model is exact for a quadratic stimulus); the model's stated error is 0 then."""
+    runs = synthetic_runs(rng, nonlinear=nonlinear)
+    p = EstimationProblem(runs, Readout.from_dataset(runs, 1e-3), spike_bin=2 * DT)
     err = noise_free_error(p, p.candidates[[0, 3, 6]], 0.059)
     np.testing.assert_allclose(err["ml"], 0.0, atol=1e-8)
     assert np.max(np.abs(err["ls"]) / p.delta) > 0.01
+    lin = p.linearity(p.candidates)
+    assert lin["quadratic"] < 1e-10 and (lin["linear"] > 1e-3) == (nonlinear > 0)
 
 
 def p_truth(p):

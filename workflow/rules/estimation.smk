@@ -88,7 +88,13 @@ rule estimation_runs:
         est=canonical(
             {
                 k: EST_PLACEMENT[k]
-                for k in ("horizons", "delta", "realisations", "process_builds")
+                for k in (
+                    "horizons",
+                    "delta",
+                    "realisations",
+                    "process_builds",
+                    "model_range",
+                )
             }
         ),
         wing=WING_RUN,

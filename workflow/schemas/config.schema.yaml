@@ -669,6 +669,15 @@ properties:
             type: integer
             minimum: 3
             default: 100
+          model_range:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items:
+              type: number
+              exclusiveMinimum: 0
+            description: steps of the ML estimators' second-order stimulus model [rad/s]
+            default: [2.0, 0.2]
           process_builds:
             type: integer
             minimum: 2

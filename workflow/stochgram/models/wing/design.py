@@ -1,9 +1,12 @@
 """Placement for estimation on the wing: the information a layout carries about (phidot,
 omega), and the layouts that maximise it.
 
-A sensor's output is ``p(delta) = P_fire(xi_nom + G delta)`` (the stimulus is linear in
-delta: ``G = (xi^+ - xi^-) / (2 eps)`` from the noise-free +/- eps runs; how linear is
-measured by :meth:`EstimationProblem.linearity`), read by one of two output models:
+A sensor's output is ``p(delta) = P_fire(xi(delta))``; the information is taken at the
+nominal, where ``d xi / d delta = G = (xi^+ - xi^-) / (2 eps)`` from the noise-free +/- eps
+runs. The estimators' model adds the second-order terms, ``xi(delta) = xi_nom + G delta +
+delta^T H delta / 2`` with H from noise-free runs at +/- ``model_range``
+(:meth:`EstimationProblem.model`; its error at the true delta:
+:meth:`EstimationProblem.linearity`). Two output models:
 
 - ``probability``: ``y = p + e``, e white Gaussian of standard deviation sigma_y per
   sample. ``F = sum_k g_k g_k^T / sigma_y^2`` with ``g = (P^+ - P^-) / (2 eps)``: the
@@ -48,6 +51,8 @@ __all__ = [
     "process_greedy",
     "process_information",
     "random_population",
+    "stimulus_curvature",
+    "stimulus_model",
 ]
 
 OUTPUT_MODELS = ("probability", "spikes")
@@ -80,6 +85,8 @@ class EstimationProblem:
         self.nominal = runs["nominal"].values
         self.plus, self.minus = runs["plus"].values, runs["minus"].values
         self.shifted = runs["shifted"].values
+        self.curvature = runs["curvature"].values
+        self.model_range = np.asarray(runs.attrs["model_range"], dtype=float)
         self.process = runs["process"].values if "process" in runs else None
         self.lo, self.hi, self.candidates = readout.domain()
         stride = positive(spike_bin, "spike_bin") / self.dt
@@ -101,10 +108,18 @@ class EstimationProblem:
         return n
 
     def model(self, pos):
-        """``(xi_nom (T, r), G (2, T, r))``: the nominal stimulus and its delta derivative."""
+        """``(xi_nom (T, r), G (2, T, r), H (3, T, r))``: the nominal stimulus, its delta
+        derivative and the second-order coefficients ``(H_11, H_22, H_12)`` of the model
+        ``xi = xi_nom + G delta + (H_11 d1^2 + H_22 d2^2) / 2 + H_12 d1 d2``."""
         rows = self.readout.rows(pos).T
         xi0 = self.nominal @ rows
-        return xi0, (self.plus @ rows - self.minus @ rows) / (2 * self.eps)
+        G = (self.plus @ rows - self.minus @ rows) / (2 * self.eps)
+        c = self.curvature @ rows  # (5, T, r): (+D1, 0), (-D1, 0), (0, +D2), (0, -D2), (D1, D2)
+        D1, D2 = self.model_range
+        H11 = (c[0] + c[1] - 2 * xi0) / D1**2
+        H22 = (c[2] + c[3] - 2 * xi0) / D2**2
+        H12 = (c[4] - xi0 - D1 * G[0] - D2 * G[1] - 0.5 * (H11 * D1**2 + H22 * D2**2)) / (D1 * D2)
+        return xi0, G, np.stack([H11, H22, H12])
 
     def output_sensitivity(self, pos):
         """``(p_nom (T, r), g (2, T, r))``: the firing probability and its central-difference
@@ -160,13 +175,20 @@ class EstimationProblem:
         p0, _ = self.output_sensitivity(pos)
         return p0[self.bins(self.horizon_samples(horizon))].sum(axis=0)
 
-    def linearity(self, pos) -> float:
-        """``max |xi(delta) - xi_nom - G delta| / max |G delta|`` at sensors pos: how far the
-        noise-free stimulus with the true delta departs from the linear model."""
+    def linearity(self, pos) -> dict:
+        """How far the noise-free stimulus with the true delta departs from the linear and
+        from the second-order model at sensors pos: ``max |xi(delta) - model| / max |G
+        delta|``, keys ``linear`` and ``quadratic``."""
         rows = self.readout.rows(pos).T
-        xi0, G = self.model(pos)
+        xi0, G, H = self.model(pos)
         linear = np.einsum("i,itr->tr", self.delta, G)
-        return float(np.abs(self.shifted @ rows - xi0 - linear).max() / np.abs(linear).max())
+        true = self.shifted @ rows - xi0
+        scale = np.abs(linear).max()
+        quad = linear + stimulus_curvature(H, self.delta[None])[0]
+        return {
+            "linear": float(np.abs(true - linear).max() / scale),
+            "quadratic": float(np.abs(true - quad).max() / scale),
+        }
 
 
 def design_layouts(
@@ -242,6 +264,20 @@ def random_population(
             L = L[np.all(L[..., 0] >= lo[0], axis=1)]
         out.extend(L[far_enough(min_distance(L), spacing)][: n - len(out)])
     return np.array(out)
+
+
+def stimulus_curvature(H: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    """Second-order part (R, T, r) of the stimulus model at deltas theta (R, 2)."""
+    d1, d2 = theta[:, 0, None, None], theta[:, 1, None, None]
+    return 0.5 * (H[0] * d1**2 + H[1] * d2**2) + H[2] * d1 * d2
+
+
+def stimulus_model(xi0, G, H, theta):
+    """The model's stimulus (R, T, r) and its derivative (R, 2, T, r) at theta (R, 2)."""
+    xi = xi0 + np.einsum("ri,itk->rtk", theta, G) + stimulus_curvature(H, theta)
+    d1, d2 = theta[:, 0, None, None], theta[:, 1, None, None]
+    J = np.stack([G[0] + H[0] * d1 + H[2] * d2, G[1] + H[1] * d2 + H[2] * d1], axis=1)
+    return xi, J
 
 
 def process_information(a, b, c, sigma_y: float) -> np.ndarray:

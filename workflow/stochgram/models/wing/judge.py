@@ -12,7 +12,8 @@ Estimators (the process noise is not modelled by either):
 
 - ``ls``: least squares on the linear sensitivity of the outputs, ``(H^T H)^-1 H^T (y -
   p_nom)`` (``probability`` only);
-- ``ml``: maximum likelihood on the model ``p(delta) = P_fire(xi_nom + G delta)``:
+- ``ml``: maximum likelihood on the model ``p(delta) = P_fire(xi(delta))`` with the
+  second-order stimulus model of :meth:`.design.EstimationProblem.model`:
   Gauss--Newton from the ``ls`` estimate for ``probability``, Fisher scoring
   (:func:`stochgram.spikes.bernoulli_ml`) from delta = 0 for ``spikes``.
 
@@ -26,7 +27,7 @@ import numpy as np
 
 from ... import encoder
 from ...spikes import bernoulli_ml
-from .design import EstimationProblem
+from .design import EstimationProblem, stimulus_model
 
 __all__ = ["ESTIMATORS", "error_stats", "estimate", "noise_free_error", "paired_ratio"]
 
@@ -34,18 +35,39 @@ ESTIMATORS = {"probability": ("ls", "ml"), "spikes": ("ml",)}
 _P_CLIP = 1e-12  # firing probabilities kept in [clip, 1 - clip] inside the spike likelihood
 
 
-def _gauss_newton(y, xi0, G, c, d, start, iterations: int = 20) -> np.ndarray:
-    """Nonlinear least squares of y (R, T, r) on P_fire(xi0 + G delta), per realisation."""
-    theta = start.copy()
-    Gf = G.reshape(2, -1)  # (2, T r)
-    for _ in range(iterations):
-        xi = xi0.reshape(-1) + theta @ Gf  # (R, T r)
+def _gauss_newton(y, model, c, d, start, iterations: int = 50) -> np.ndarray:
+    """Nonlinear least squares of y (R, T, r) on P_fire of the stimulus model, per
+    realisation, from ``start`` (R, 2): Gauss--Newton steps damped as Levenberg--Marquardt
+    (a step is taken only where it lowers the residual; the damping grows where it does
+    not, so a far start or a flat direction cannot make it diverge). ``model(theta)``
+    gives the stimulus (R, T, r) and its derivative (R, 2, T, r)
+    (:func:`.design.stimulus_model`)."""
+    R = y.shape[0]
+    yf = y.reshape(R, -1)
+
+    def residual(theta):
+        xi, dxi = model(theta)
         p = encoder.p_fire(xi, c, d)
-        J = (c * p * (1 - p))[:, None, :] * Gf  # (R, 2, T r)
-        res = y.reshape(y.shape[0], -1) - p
-        step = np.linalg.solve(J @ np.swapaxes(J, 1, 2), (J @ res[..., None]))[..., 0]
-        theta = theta + step
-        if np.all(np.abs(step) <= 1e-10 * (1 + np.abs(theta))):
+        J = ((c * p * (1 - p))[:, None] * dxi).reshape(R, 2, -1)  # (R, 2, T r)
+        res = yf - p.reshape(R, -1)
+        return res, J, (res**2).sum(axis=1)
+
+    theta = start.copy()
+    res, J, ss = residual(theta)
+    mu = np.full(R, 1e-6)
+    for _ in range(iterations):
+        A = J @ np.swapaxes(J, 1, 2)  # (R, 2, 2)
+        scale = np.trace(A, axis1=1, axis2=2)[:, None, None] * np.eye(2)
+        step = np.linalg.solve(A + mu[:, None, None] * scale + 1e-300, J @ res[..., None])[..., 0]
+        trial = theta + step
+        res_t, J_t, ss_t = residual(trial)
+        better = ss_t <= ss
+        theta = np.where(better[:, None], trial, theta)
+        res = np.where(better[:, None], res_t, res)
+        J = np.where(better[:, None, None], J_t, J)
+        ss = np.where(better, ss_t, ss)
+        mu = np.where(better, mu / 3, mu * 4)
+        if np.all(better & np.all(np.abs(step) <= 1e-10 * (1 + np.abs(theta)), axis=1)):
             break
     return theta
 
@@ -63,8 +85,8 @@ def estimate(
     filtered coordinates ``truth`` (R, T, m + 4) read at the sensors pos (r, 2) over the
     horizon (s); ``sigma_y`` for ``probability``."""
     n = problem.horizon_samples(horizon)
-    xi0, G = problem.model(pos)
-    xi0, G = xi0[:n], G[:, :n]
+    xi0, G, H = problem.model(pos)
+    xi0, G, H = xi0[:n], G[:, :n], H[:, :n]
     p_true = encoder.p_fire(problem.readout.stimulus(truth[:, :n], pos), problem.c, problem.d)
     c, d = problem.c, problem.d
     if output == "probability":
@@ -72,23 +94,25 @@ def estimate(
             raise ValueError(f"sigma_y must be > 0 for the probability output, got {sigma_y!r}")
         y = p_true + sigma_y * rng.standard_normal(p_true.shape)
         p0, g = problem.output_sensitivity(pos)
-        H = np.moveaxis(g[:, :n], 0, -1).reshape(-1, 2)  # (T r, 2)
+        S = np.moveaxis(g[:, :n], 0, -1).reshape(-1, 2)  # (T r, 2): the linear sensitivity
         z = (y - p0[:n]).reshape(y.shape[0], -1)
-        ls = np.linalg.lstsq(H, z.T, rcond=None)[0].T
-        return {"ls": ls, "ml": _gauss_newton(y, xi0, G, c, d, ls)}
+        ls = np.linalg.lstsq(S, z.T, rcond=None)[0].T
+        ml = _gauss_newton(y, lambda th: stimulus_model(xi0, G, H, th), c, d, ls)
+        return {"ls": ls, "ml": ml}
     if output != "spikes":
         raise ValueError(f"unknown output model {output!r}")
     k = problem.bins(n)
-    xi0, G = xi0[k], G[:, k]
+    xi0, G, H = xi0[k], G[:, k], H[:, k]
     spikes = rng.random(p_true[:, k].shape) < p_true[:, k]
 
     def probability(theta):
-        p = encoder.p_fire(xi0[None] + np.einsum("ri,itk->rtk", theta, G), c, d)
+        p = encoder.p_fire(stimulus_model(xi0, G, H, theta)[0], c, d)
         return np.clip(p, _P_CLIP, 1 - _P_CLIP)
 
     def gradient(theta):
-        p = probability(theta)
-        return (c * p * (1 - p))[:, None] * G[None]
+        xi, dxi = stimulus_model(xi0, G, H, theta)
+        p = np.clip(encoder.p_fire(xi, c, d), _P_CLIP, 1 - _P_CLIP)
+        return (c * p * (1 - p))[:, None] * dxi
 
     fit = bernoulli_ml(spikes, probability, gradient, np.zeros(2), max_iter=50)
     return {"ml": fit["theta"]}
@@ -97,16 +121,17 @@ def estimate(
 def noise_free_error(problem: EstimationProblem, pos, horizon: float) -> dict[str, np.ndarray]:
     """Errors (2,) of the ``probability`` estimators on the noise-free run with the true
     delta (no process, no measurement noise): the estimator's own bias, from the linear
-    sensitivity (``ls``) or the linear stimulus inside the encoder (``ml``)."""
+    sensitivity (``ls``) or the second-order stimulus model inside the encoder (``ml``)."""
     n = problem.horizon_samples(horizon)
-    xi0, G = problem.model(pos)
+    xi0, G, H = problem.model(pos)
     y = encoder.p_fire(
         problem.readout.stimulus(problem.shifted[None, :n], pos), problem.c, problem.d
     )
     p0, g = problem.output_sensitivity(pos)
-    H = np.moveaxis(g[:, :n], 0, -1).reshape(-1, 2)
-    ls = np.linalg.lstsq(H, (y[0] - p0[:n]).reshape(-1), rcond=None)[0][None]
-    ml = _gauss_newton(y, xi0[:n], G[:, :n], problem.c, problem.d, ls)
+    S = np.moveaxis(g[:, :n], 0, -1).reshape(-1, 2)
+    ls = np.linalg.lstsq(S, (y[0] - p0[:n]).reshape(-1), rcond=None)[0][None]
+    model = lambda th: stimulus_model(xi0[:n], G[:, :n], H[:, :n], th)  # noqa: E731
+    ml = _gauss_newton(y, model, problem.c, problem.d, ls)
     return {"ls": ls[0] - problem.delta, "ml": ml[0] - problem.delta}
 
 

@@ -15,6 +15,8 @@ longest horizon:
 - ``plus``/``minus``: the noise-free runs with each state of interest offset by +/- eps
   (the sensitivity, as the deterministic Gramian's simulations);
 - ``shifted``: noise-free with the true delta (how linear the stimulus is in delta);
+- ``curvature``: noise-free at (+D1, 0), (-D1, 0), (0, +D2), (0, -D2) and (D1, D2), D the
+  ``model_range``: the second-order terms of the estimator's stimulus model;
 - ``truth``: R realisations with the true delta at t0 and each its own process-noise path
   (from t0, as the Gramians' noise), the world's data before the encoder and the
   measurement noise;
@@ -100,6 +102,7 @@ def estimation_runs(
     seed,
     process_builds: int = 0,
     process_seed=None,
+    model_range=None,
 ) -> xr.Dataset:
     """The runs of the estimation study over ``[t0, t0 + horizon]`` (module docstring).
 
@@ -121,6 +124,8 @@ def estimation_runs(
     process_builds, process_seed
         The number of unperturbed noisy realisations for the design (0: none) and their
         seed, which must differ from ``seed``.
+    model_range : (2,) array_like, optional
+        Steps D (rad/s) of the curvature runs (default: twice |delta|, at least eps).
 
     Returns
     -------
@@ -141,7 +146,12 @@ def estimation_runs(
         q = histories(wing, sim, nom, offsets, **kw)
         return _filtered(wing, sim, setup.encoder, nom.C_xi, J, q)
 
-    det = run(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta]))[0]
+    D = 2 * np.maximum(np.abs(delta), sim.eps) if model_range is None else model_range
+    D = np.asarray(D, dtype=float)
+    if D.shape != (2,) or not np.all(D > 0):
+        raise ValueError(f"model_range must be two steps > 0 (rad/s), got {D.tolist()}")
+    stencil = np.array([[D[0], 0], [-D[0], 0], [0, D[1]], [0, -D[1]], [D[0], D[1]]])
+    det = run(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta, stencil]))[0]
     truth = run(delta[None], Q=setup.Q, builds=realisations, seed=seed, noise="common")[:, 0]
     extra = {}
     if process_builds:
@@ -159,6 +169,11 @@ def estimation_runs(
             "plus": (("state", *coord), det[1:5:2], {"long_name": "offset +eps per state"}),
             "minus": (("state", *coord), det[2:5:2], {"long_name": "offset -eps per state"}),
             "shifted": (coord, det[5], {"long_name": "noise-free run with the true delta"}),
+            "curvature": (
+                ("stencil", *coord),
+                det[6:],
+                {"long_name": "noise-free at (+-D1, 0), (0, +-D2), (D1, D2)"},
+            ),
             "truth": (
                 ("realisation", *coord),
                 truth.astype(np.float32),
@@ -177,6 +192,7 @@ def estimation_runs(
             "delta": list(map(float, delta)),
             "C_xi": float(nom.C_xi),
             "horizon_s": float(horizon),
+            "model_range": list(map(float, D)),
             "substeps": sim.substeps,
             "encoder_c": setup.encoder.c,
             "encoder_d": setup.encoder.d,
