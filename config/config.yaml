@@ -136,7 +136,7 @@ estimation:
     horizons: [0.04, 0.08, 0.2, 0.4]  # estimation windows after t0: 1, 2, 5 and 10 wingbeats of 40 ms [s]
     sigma_y: [0.01, 0.001]  # Gaussian measurement noise on every P_fire sample [-]
     delta: [1.0, 0.1]       # true perturbation of (φ̇, ω) at t0; large enough to be resolved, and for the linear sensitivity to bias least squares [rad/s]
-    realisations: 100       # held-out realisations (own seed label and process noise) [-]
+    realisations: 64        # held-out realisations (own seed label and process noise); the MSE's relative SE is about sqrt(2/64) = 18 %, paired differences far less [-]
     model_range: [2.0, 0.2]  # steps of the noise-free runs that give the ML estimators' second-order stimulus model: the range of δ a user expects [rad/s]
     process_builds: 40      # unperturbed noisy realisations (own seed label) from which the process-aware design P estimates the process-noise covariance of the outputs [-]
     output_models: [probability, spikes]  # probability: P_fire + Gaussian noise; spikes: Bernoulli spikes per bin [-]

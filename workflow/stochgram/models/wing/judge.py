@@ -39,7 +39,8 @@ def _gauss_newton(y, model, c, d, start, iterations: int = 50) -> np.ndarray:
     """Nonlinear least squares of y (R, T, r) on P_fire of the stimulus model, per
     realisation, from ``start`` (R, 2): Gauss--Newton steps damped as Levenberg--Marquardt
     (a step is taken only where it lowers the residual; the damping grows where it does
-    not, so a far start or a flat direction cannot make it diverge). ``model(theta)``
+    not, so a far start or a flat direction cannot make it diverge), until each step is
+    below 1e-2 of that realisation's standard error. ``model(theta)``
     gives the stimulus (R, T, r) and its derivative (R, 2, T, r)
     (:func:`.design.stimulus_model`)."""
     R = y.shape[0]
@@ -55,6 +56,7 @@ def _gauss_newton(y, model, c, d, start, iterations: int = 50) -> np.ndarray:
     theta = start.copy()
     res, J, ss = residual(theta)
     mu = np.full(R, 1e-6)
+    done = np.zeros(R, dtype=bool)
     for _ in range(iterations):
         A = J @ np.swapaxes(J, 1, 2)  # (R, 2, 2)
         scale = np.trace(A, axis1=1, axis2=2)[:, None, None] * np.eye(2)
@@ -62,12 +64,20 @@ def _gauss_newton(y, model, c, d, start, iterations: int = 50) -> np.ndarray:
         trial = theta + step
         res_t, J_t, ss_t = residual(trial)
         better = ss_t <= ss
+        settled = np.abs(ss - ss_t) <= 1e-12 * ss  # accepted or not, the fit no longer moves
         theta = np.where(better[:, None], trial, theta)
         res = np.where(better[:, None], res_t, res)
         J = np.where(better[:, None, None], J_t, J)
         ss = np.where(better, ss_t, ss)
         mu = np.where(better, mu / 3, mu * 4)
-        if np.all(better & np.all(np.abs(step) <= 1e-10 * (1 + np.abs(theta)), axis=1)):
+        # converged: a step below 1e-2 of the estimate's own standard error (Gauss-Newton
+        # covariance with the residual variance), a fit that no longer moves, or no descent
+        # left at any damping
+        var = ss / max(yf.shape[1] - 2, 1)
+        se = np.sqrt(var[:, None] * np.abs(np.diagonal(np.linalg.pinv(A), axis1=1, axis2=2)))
+        small = np.all(np.abs(step) <= 1e-2 * se, axis=1)
+        done |= small | settled | (mu > 1e8)
+        if np.all(done):
             break
     return theta
 
@@ -114,7 +124,7 @@ def estimate(
         p = np.clip(encoder.p_fire(xi, c, d), _P_CLIP, 1 - _P_CLIP)
         return (c * p * (1 - p))[:, None] * dxi
 
-    fit = bernoulli_ml(spikes, probability, gradient, np.zeros(2), max_iter=50)
+    fit = bernoulli_ml(spikes, probability, gradient, np.zeros(2), max_iter=50, tol=1e-6)
     return {"ml": fit["theta"]}
 
 

@@ -81,8 +81,11 @@ class Readout:
         return np.einsum("rc,rcj->rj", w, self.matrix[self._node[idx]])
 
     def stimulus(self, u: np.ndarray, pos) -> np.ndarray:
-        """Stimulus (..., T, r) of sensors at pos from filtered coordinates u (..., T, m + 4)."""
-        return np.asarray(u, dtype=float) @ self.rows(pos).T
+        """Stimulus (..., T, r) of sensors at pos from filtered coordinates u (..., T, m + 4),
+        in u's precision (float32 truth: float32 products, no float64 copy of u), float64."""
+        u = np.asarray(u)
+        dtype = u.dtype if u.dtype in (np.float32, np.float64) else np.float64
+        return (u.astype(dtype, copy=False) @ self.rows(pos).T.astype(dtype)).astype(float)
 
 
 def _filtered(wing, sim, enc, C_xi: float, J: int, q: np.ndarray) -> np.ndarray:
