@@ -198,3 +198,43 @@ def correlation_measures(table, layouts, problems, horizon, sigma_y):
     for col in columns:
         t[col] = t["layout_id"].map(lambda lid, c=col: values[lid][c])
     return t, columns
+
+
+def markdown(table: pd.DataFrame, claims_: dict, r_values=(1, 2, 5, 12, 20)) -> str:
+    """The README's summary of the study, from ``placement_for_estimation.csv`` and
+    ``claims.json``: held-out MSE trace (rad/s)^2 per objective at the first horizon, for
+    each sigma_y of the probability output and for spikes."""
+    t = table.assign(trace=table["mse_phidot"] + table["mse_omega"])
+    h0 = t["horizon_s"].min()
+    objectives = [o for o in (*INFORMATION, *PAPER) if o in set(t["objective"])]
+    lines = []
+    for (output, s), g in t[np.isclose(t["horizon_s"], h0)].groupby(
+        ["output_model", t["sigma_y"].fillna(-1.0)]
+    ):
+        note = "" if s < 0 else f", σ_y = {s:g}"
+        lines += [
+            f"*{output}{note}, horizon {1e3 * h0:g} ms* — held-out MSE, trace [(rad/s)²]:",
+            "",
+            "| r | " + " | ".join(objectives) + " |",
+            "| --- |" + " --- |" * len(objectives),
+        ]
+        for r in r_values:
+            row = g[g["r"] == r].set_index("objective")["trace"]
+            cells = [f"{row[o]:.3g}" if o in row.index else "—" for o in objectives]
+            lines.append(f"| {r} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":  # python -m stochgram.models.wing.judge_report results/estimation
+    import json
+    import sys
+    from pathlib import Path
+
+    folder = Path(sys.argv[1] if len(sys.argv) > 1 else "results/estimation")
+    print(
+        markdown(
+            pd.read_csv(folder / "placement_for_estimation.csv"),
+            json.loads((folder / "claims.json").read_text()),
+        )
+    )
