@@ -140,7 +140,7 @@ estimation:
     model_range: [2.0, 0.2]  # steps of the noise-free runs that give the ML estimators' second-order stimulus model: the range of δ a user expects [rad/s]
     process_builds: 40      # unperturbed noisy realisations (own seed label) from which the process-aware design P estimates the process-noise covariance of the outputs [-]
     output_models: [probability, spikes]  # probability: P_fire + Gaussian noise; spikes: Bernoulli spikes per bin [-]
-    spike_bin: 5.0e-4       # spike bin width, a multiple of wing.simulation.dt [s]
+    spike_bin: 1.0e-3       # spike bin width, a multiple of wing.simulation.dt: 1 kHz, the strain sampling of Mohren et al. 2018 and about a refractory period [s]
     random_layouts: 10      # random layouts per r and population (uniform, root-biased) [-]
     root_scale: 5.0e-3      # mean distance from the root of the root-biased random sensors [m]
     certify: [A, D]         # objectives whose convex-relaxation bound and gap are computed [-]

@@ -78,6 +78,7 @@ def bernoulli_ml(
     *,
     max_iter: int = 50,
     tol: float = 1e-10,
+    se_tol: float | None = None,
 ) -> dict:
     """Maximum-likelihood estimates of theta from spike trains, by Fisher scoring.
 
@@ -95,6 +96,11 @@ def bernoulli_ml(
         Scoring steps at most.
     tol : float
         Stop when every realisation's step is below ``tol`` times (1 + |theta|).
+    se_tol : float, optional
+        Also count a realisation as converged when its step is below ``se_tol`` times its
+        standard error (the square root of the diagonal of F^-1): far enough for any
+        statistic of the estimates, and it stops the slow creep of a flat likelihood.
+        A realisation whose step finds no ascent after 30 halvings is converged too.
 
     Returns
     -------
@@ -140,8 +146,12 @@ def bernoulli_ml(
         theta = np.where(worse[:, None], theta, trial)  # no ascent found: stay
         ll = np.where(worse, ll, ll_trial)
         p = np.where(worse[:, None, None], p, p_trial)  # the probabilities at theta
-        small = np.all(np.abs(scale[:, None] * step) <= tol * (1 + np.abs(theta)), axis=1)
-        converged |= small
+        taken = np.abs(scale[:, None] * step)
+        small = np.all(taken <= tol * (1 + np.abs(theta)), axis=1)
+        if se_tol is not None:
+            se = np.sqrt(np.abs(np.diagonal(np.linalg.pinv(F), axis1=1, axis2=2)))
+            small |= np.all(taken <= se_tol * se, axis=1)
+        converged |= small | worse
         if np.all(converged):
             break
     info = bernoulli_information(_probabilities(p), np.asarray(gradient(theta), dtype=float))

@@ -115,16 +115,23 @@ def estimate(
     xi0, G, H = xi0[k], G[:, k], H[:, k]
     spikes = rng.random(p_true[:, k].shape) < p_true[:, k]
 
+    last = {}  # the model at the last theta asked for: scoring asks p, then its gradient
+
+    def evaluate(theta):
+        if last.get("theta") is None or not np.array_equal(last["theta"], theta):
+            xi, dxi = stimulus_model(xi0, G, H, theta)
+            p = np.clip(encoder.p_fire(xi, c, d), _P_CLIP, 1 - _P_CLIP)
+            last.update(theta=theta.copy(), p=p, dxi=dxi)
+        return last["p"], last["dxi"]
+
     def probability(theta):
-        p = encoder.p_fire(stimulus_model(xi0, G, H, theta)[0], c, d)
-        return np.clip(p, _P_CLIP, 1 - _P_CLIP)
+        return evaluate(theta)[0]
 
     def gradient(theta):
-        xi, dxi = stimulus_model(xi0, G, H, theta)
-        p = np.clip(encoder.p_fire(xi, c, d), _P_CLIP, 1 - _P_CLIP)
+        p, dxi = evaluate(theta)
         return (c * p * (1 - p))[:, None] * dxi
 
-    fit = bernoulli_ml(spikes, probability, gradient, np.zeros(2), max_iter=50, tol=1e-6)
+    fit = bernoulli_ml(spikes, probability, gradient, np.zeros(2), max_iter=50, se_tol=1e-2)
     return {"ml": fit["theta"]}
 
 
