@@ -165,7 +165,7 @@ def test_quick_run_writes_every_output(quick_run):
         "objective", "output_model", "horizon_s", "sigma_y", "r", "mse_phidot", "mse_omega",
         "mse_phidot_se", "mse_omega_se", "snr_phidot", "snr_omega", "layout_id",
     ]  # fmt: skip
-    assert set(pfe["objective"]) == {"A", "D", "E", "paper_w0", "paper_w0.1"}
+    assert set(pfe["objective"]) == {"A", "D", "E", "P", "paper_w0", "paper_w0.1"}
     layouts = json.loads((res / "estimation/layouts.json").read_text())
     assert set(pfe["layout_id"]) <= set(layouts)
     claims = json.loads((res / "estimation/claims.json").read_text())

@@ -45,6 +45,18 @@ set-resources:
   estimation_uav:  # measured 12 s, 77 MB (largest of 1)
     mem_mb: 500
     runtime: 5
+  estimation_runs:  # measured 67 s, 479 MB (largest of 1)
+    mem_mb: 958
+    runtime: 5
+  estimation_designs:  # measured 48 s, 1573 MB (largest of 2)
+    mem_mb: 3146
+    runtime: 5
+  estimation_judge:  # measured 132 s, 499 MB (largest of 2)
+    mem_mb: 998
+    runtime: 7
+  estimation_placement:  # measured 24 s, 545 MB (largest of 1)
+    mem_mb: 1090
+    runtime: 5
   estimation_wing:  # measured 7 s, 904 MB (largest of 1)
     mem_mb: 1900
     runtime: 5

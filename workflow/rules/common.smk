@@ -115,9 +115,7 @@ def check_estimation_placement():
 check_estimation_placement()
 # How a sensor reads the wing and how close two may be: every job that builds a placement
 # problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
-SENSORS = canonical(
-    {k: config["placement"][k] for k in ("d_allowed", "sensor_size")}
-)
+SENSORS = canonical({k: config["placement"][k] for k in ("d_allowed", "sensor_size")})
 UAV_LEVELS = [qlabel(q) for q in config["uav"]["noise_levels"]]
 if len(set(UAV_LEVELS)) != len(UAV_LEVELS):
     raise ValueError(f"config key 'uav.noise_levels' has repeated levels: {UAV_LEVELS}")

@@ -6,7 +6,8 @@
 PLACEMENT_JOB = canonical(
     {
         **{
-            k: config["placement"][k] for k in ("d_allowed", "sensor_size", "penalty", "pso", "refine")
+            k: config["placement"][k]
+            for k in ("d_allowed", "sensor_size", "penalty", "pso", "refine")
         },
         "random_layouts": config["placement"]["baselines"]["random_layouts"],
     }

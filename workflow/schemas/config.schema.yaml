@@ -668,7 +668,7 @@ properties:
           realisations:
             type: integer
             minimum: 3
-            default: 100
+            default: 64
           model_range:
             type: array
             minItems: 2
@@ -694,7 +694,7 @@ properties:
             type: number
             exclusiveMinimum: 0
             description: spike bin width, a multiple of wing.simulation.dt [s]
-            default: 0.0005
+            default: 0.001
           random_layouts:
             type: integer
             minimum: 0
