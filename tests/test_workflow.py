@@ -474,12 +474,13 @@ def interrupt(root: Path, sig: int, started: str) -> None:
 
 
 def test_interrupted_runs_recover_and_a_j1_run_equals_the_j2_run(quick_run, tmp_path):
-    """One run of the randomised part of the DAG, SIGTERM-ed while the wing model builds,
+    """One run of the randomised part of the DAG, interrupted (SIGINT, as Ctrl-C; Snakemake
+    9.27's SIGTERM handler can deadlock on the scheduler's lock) while the wing model builds,
     restarted and SIGKILL-ed while the training ensemble's chunks run, then completed with
     one core: no half-written output at any point, and every output equals the shared -j2
     run bit for bit. Then one chunk deleted and rerun alone comes out the same."""
     root = copy_project(tmp_path)
-    interrupt(root, signal.SIGTERM, "results/logs/wing/model.log")
+    interrupt(root, signal.SIGINT, "results/logs/wing/model.log")
     assert not (root / "results/wing/ensemble.nc").exists()
     assert_no_half_written_outputs(root)
     interrupt(root, signal.SIGKILL, "results/logs/wing/ensemble_0.log")
