@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.stats import spearmanr
 
 from .judge import paired_ratio
 
@@ -148,7 +147,9 @@ def correlations(rows: pd.DataFrame, measure_columns: list[str]) -> pd.DataFrame
     """Spearman rho of the held-out MSE trace with each measure, per population and pooled,
     over distinct layouts (first row of each ``layout_id`` within the population) with a
     finite value of the measure."""
-    rows = rows.assign(trace=rows["mse_phidot"] + rows["mse_omega"])
+    from .estimation import spearman_summary
+
+    rows = rows.assign(err_trace=rows["mse_phidot"] + rows["mse_omega"])
     groups = {
         "A": rows["objective"] == "A",
         "D": rows["objective"] == "D",
@@ -160,12 +161,17 @@ def correlations(rows: pd.DataFrame, measure_columns: list[str]) -> pd.DataFrame
     }
     out = []
     for name, mask in groups.items():
-        g = rows[np.asarray(mask)].drop_duplicates("layout_id")
+        summary = spearman_summary(rows[np.asarray(mask)], measure_columns)
         for col in measure_columns:
-            v = g[col].to_numpy(dtype=float)
-            ok = np.isfinite(v)
-            rho = spearmanr(v[ok], g["trace"].to_numpy()[ok]).statistic if ok.sum() > 2 else np.nan
-            out.append({"population": name, "measure": col, "rho": rho, "layouts": int(ok.sum())})
+            rho = summary["rho"][col]
+            out.append(
+                {
+                    "population": name,
+                    "measure": col,
+                    "rho": np.nan if rho is None else rho,
+                    "layouts": summary["rows"][col],
+                }
+            )
     return pd.DataFrame(out)
 
 
@@ -200,10 +206,10 @@ def correlation_measures(table, layouts, problems, horizon, sigma_y):
     return t, columns
 
 
-def markdown(table: pd.DataFrame, claims_: dict, r_values=(1, 2, 5, 12, 20)) -> str:
-    """The README's summary of the study, from ``placement_for_estimation.csv`` and
-    ``claims.json``: held-out MSE trace (rad/s)^2 per objective at the first horizon, for
-    each sigma_y of the probability output and for spikes."""
+def markdown(table: pd.DataFrame, r_values=(1, 2, 5, 12, 20)) -> str:
+    """The README's summary of the study, from ``placement_for_estimation.csv``: held-out
+    MSE trace (rad/s)^2 per objective at the first horizon, for each sigma_y of the
+    probability output and for spikes."""
     t = table.assign(trace=table["mse_phidot"] + table["mse_omega"])
     h0 = t["horizon_s"].min()
     objectives = [o for o in (*INFORMATION, *PAPER) if o in set(t["objective"])]
@@ -227,14 +233,8 @@ def markdown(table: pd.DataFrame, claims_: dict, r_values=(1, 2, 5, 12, 20)) -> 
 
 
 if __name__ == "__main__":  # python -m stochgram.models.wing.judge_report results/estimation
-    import json
     import sys
     from pathlib import Path
 
     folder = Path(sys.argv[1] if len(sys.argv) > 1 else "results/estimation")
-    print(
-        markdown(
-            pd.read_csv(folder / "placement_for_estimation.csv"),
-            json.loads((folder / "claims.json").read_text()),
-        )
-    )
+    print(markdown(pd.read_csv(folder / "placement_for_estimation.csv")))
