@@ -49,6 +49,11 @@ wing:
     static_vectors: true    # static responses to the transverse loads at each level
     krylov_order: 1         # orders of load-dependent Ritz vectors A⁻¹ K_G v per level [-]
   strain: total             # output strain: total (membrane + bending) | bending (the bending part only)
+  loads: first_order        # in-plane loads: first_order (those of the undeformed plate plus the Coriolis, Euler and centripetal loads linear in the deflection) | undeformed (the undeformed plate's only, as 0.4)
+  stiffness: uniform        # uniform | graded: E falls from the root's leading edge (y = +c/2) to the tip's trailing edge, mean E kept (Weber et al. 2023)
+  stiffness_gradient:       # the graded profile E ∝ 10^(-orders ((1 - chord_share) s + chord_share t)), s: 0 root..1 tip, t: 0 leading..1 trailing edge
+    orders: 2.0             # log10(E_max / E_min) [-] (Weber et al.'s cases: 0 and 2)
+    chord_share: 0.5        # share of the decay along the chord [-]
   kinematics:
     amplitude: 0.5235987755982988  # π/6 [rad]
     f1: 25.0                # first harmonic [Hz]
@@ -82,6 +87,9 @@ wing:
   full_order:               # full-order reference of the reduced model (results/wing/full_order.json)
     builds: 2               # noisy builds simulated at full order (builds 0.. of the ensemble) [-]
     substeps: 8             # BDF2 steps per Δt [-]
+  stiffness_study:          # uniform against graded stiffness (results/wing/stiffness.json)
+    builds: 8               # training builds per profile (builds 0.. of the ensemble's streams) [-]
+    r: 12                   # sensors of the layouts compared [-]
   mesh_study:               # mesh convergence (results/wing/mesh_convergence.json)
     meshes: [paper, graded] # named meshes studied (the workflow's mesh always is) [-]
     builds: 8               # K per mesh, the same noise on every mesh [-]

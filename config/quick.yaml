@@ -37,6 +37,9 @@ wing:
     static_vectors: true
     krylov_order: 1
   strain: total
+  loads: first_order
+  stiffness: uniform
+  stiffness_gradient: {orders: 2.0, chord_share: 0.5}
   kinematics:
     amplitude: 0.5235987755982988
     f1: 25.0
@@ -69,6 +72,7 @@ wing:
   full_order:
     builds: 1
     substeps: 2
+  stiffness_study: {builds: 2, r: 2}
   mesh_study:
     meshes: [small]
     builds: 2

@@ -13,6 +13,7 @@ report = {}
 for name, fn in (
     ("frequencies", lambda: verify.frequencies(plate)),
     ("southwell", lambda: verify.southwell(plate)),
+    ("graded_strip", lambda: verify.graded_strip_check(plate)),
     ("claims", lambda: verify.claims(read_netcdf(snakemake.input.maps))),
 ):
     start = time.perf_counter()

@@ -58,7 +58,7 @@ def test_acceleration_equals_second_derivative_of_rotated_point(rng):
 
 def test_load_fields_reproduce_minus_rho_h_a(rng):
     Om, dOm = rng.standard_normal(3), rng.standard_normal(3)
-    s1, s2, s3, s4, s5, cx, cy = load_scalars(Om, dOm)
+    s1, s2, s3, s4, s5, cx, cy, k1, k2, k3, k4 = load_scalars(Om, dOm)
     for _ in range(5):
         x, y = rng.uniform(-0.05, 0), rng.uniform(-0.0125, 0.0125)
         a = acceleration(np.array([x, y, 0.0]), Om, dOm)
@@ -73,6 +73,15 @@ def test_load_fields_reproduce_minus_rho_h_a(rng):
     # centrifugal term on a deflection w e_z: -[Omega x (Omega x w e_z)]_z = (Ox^2 + Oy^2) w
     ez = np.array([0.0, 0.0, 1.0])
     assert -np.cross(Om, np.cross(Om, ez))[2] == pytest.approx(s5)
+    # in-plane loads of first order in a deflection w and its rate w' (Coriolis 2 Omega x w'
+    # e_z): the in-plane part of -(a(r + w e_z) + 2 Omega x w' e_z - a(r))
+    w, wd = rng.standard_normal(2)
+    r = np.array([-0.02, 0.004, 0.0])
+    extra = acceleration(r + w * ez, Om, dOm) - acceleration(r, Om, dOm)
+    extra += 2 * np.cross(Om, wd * ez)
+    np.testing.assert_allclose([k1 * wd + k2 * w, k3 * wd + k4 * w], -extra[:2], rtol=1e-12)
+    Om0, dOm0 = frame_rates(0.3, 0.0, 0.0, 0.0, 0.0)  # phidot = omega = 0: they vanish
+    assert not np.any(load_scalars(Om0, dOm0)[7:])
 
 
 def test_nominal_kinematics_ramp_and_derivatives():

@@ -174,7 +174,7 @@ def test_node_gramians_reproduce_the_wing_ensemble(tmp_path):
     from stochgram.models.wing.study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
     s = setup_from_config(small_cfg())
-    model = build_wing_model(s.plate, s.basis)
+    model = build_wing_model(s.plate, s.basis, s.loads)
     nom = nominal_from_dataset(nominal_dataset(model, s))
     ds = ensemble_dataset(model, s, nom, builds=2, seed=3)
     p = PlacementProblem.from_ensemble(ds)

@@ -5,12 +5,21 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from skfem import LinearForm, asm
 
 from stochgram.encoder import p_fire
 from stochgram.geometry import mirror_nodes
 from stochgram.models.wing import verify
-from stochgram.models.wing.fe import PlateParams, build_plate, membrane_fields, span_coordinates
+from stochgram.models.wing.fe import (
+    DeflectionMembrane,
+    PlateParams,
+    build_plate,
+    membrane_fields,
+    span_coordinates,
+    youngs_modulus_field,
+)
 from stochgram.models.wing.full_order import compare_full_order, full_order_ensemble
+from stochgram.models.wing.kinematics import frame_rates, load_scalars
 from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
 from stochgram.models.wing.model import WingModel, build_wing_model
 from stochgram.models.wing.setup import chunk_range, model_params, setup_from_config
@@ -49,6 +58,9 @@ CFG = {
         krylov_order=1,
     ),
     "strain": "total",
+    "loads": "first_order",
+    "stiffness": "uniform",
+    "stiffness_gradient": {"orders": 2.0, "chord_share": 0.5},
     "kinematics": dict(
         amplitude=np.pi / 6,
         f1=25.0,
@@ -93,7 +105,7 @@ def small_cfg(**kin):
 @pytest.fixture(scope="module")
 def small():
     s = setup_from_config(small_cfg())
-    model = build_wing_model(s.plate, s.basis)
+    model = build_wing_model(s.plate, s.basis, s.loads)
     return s, model, nominal_from_dataset(nominal_dataset(model, s))
 
 
@@ -102,7 +114,7 @@ def test_natural_frequencies_match_the_reference_and_converge_with_the_mesh(mesh
     """lambda_i = omega_i L^2 sqrt(rho h / D) within 1 % of the converged Ritz values, and
     within 0.5 % of a mesh twice as fine (the BFS element converges at O(h^4) here); the
     root grading must not spoil either."""
-    plate, _ = model_params(CFG, mesh)
+    plate, _, _ = model_params(CFG, mesh)
     f = verify.frequencies(plate)
     assert np.max(np.abs(f["rel_error"])) < 0.01, f
     assert np.max(np.abs(f["mesh_change"])) < 0.005, f
@@ -143,7 +155,9 @@ def test_output_matrix_holds_the_membrane_part_only_for_total_strain(small):
     total, bending = output_matrix(model, "total"), output_matrix(model, "bending")
     np.testing.assert_array_equal(total[:, : model.dim], bending[:, : model.dim])
     assert not np.any(bending[:, model.dim :])
-    np.testing.assert_array_equal(total[:, model.dim :], model.membrane_strain)
+    membrane = np.hstack([model.membrane_strain, model.deflection_strain])
+    np.testing.assert_array_equal(total[:, model.dim :], membrane)
+    assert model.deflection_strain.shape == (model.x.size, 2 * model.dim)
     with pytest.raises(ValueError, match="strain"):
         output_matrix(model, "membrane")
 
@@ -188,7 +202,7 @@ def test_reduced_model_matches_the_full_order_model_on_a_short_window():
     stimulus (scale 1). The reference's own time error at 8 BDF2 steps per dt, measured
     against 16 on this case, is 0.5 % at the median and 3 % at the 95th percentile."""
     s = setup_from_config(short_window_cfg())
-    model = build_wing_model(s.plate, s.basis)
+    model = build_wing_model(s.plate, s.basis, s.loads)
     nom = nominal_from_dataset(nominal_dataset(model, s))
     seed = np.random.SeedSequence(3)
     ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
@@ -202,7 +216,7 @@ def test_reduced_model_matches_the_full_order_model_on_a_short_window():
         assert part["gramian_rel_diff_p95"] < 0.10, report
     # the full order differs from a poor reduced basis: the check can fail
     s_poor = replace(s, basis=replace(s.basis, modes_per_level=10, krylov_order=0))
-    poor = build_wing_model(s_poor.plate, s_poor.basis)
+    poor = build_wing_model(s_poor.plate, s_poor.basis, s_poor.loads)
     nom_poor = nominal_from_dataset(nominal_dataset(poor, s_poor))
     det_poor = ensemble_dataset(poor, s_poor, nom_poor, builds=1, stochastic=False)["W"].values
     assert (
@@ -349,3 +363,130 @@ def test_common_noise_removes_the_floor_and_per_step_reading_scales_q(small):
     cfg = small_cfg()
     cfg["simulation"] = dict(cfg["simulation"], Q_units="per_step")
     np.testing.assert_allclose(setup_from_config(cfg).Q, s.Q / s.simulation.dt)
+
+
+# --- first-order in-plane loads (Coriolis, Euler, centripetal of the deflection) ----------
+
+
+def test_coriolis_load_of_a_translating_plate_matches_the_closed_form():
+    """A plate translating at w' = V in a frame spinning at Omega about the chord axis y
+    (the flapping axis): the Coriolis load is rho h k1 V = -2 rho h Omega V along the span,
+    uniform. With nu = 0 the membrane is a bar (u = u(x) is exact and quadratic, so the FE
+    solution is exact to round-off): N' = -b, N(-L) = 0, eps_xx = -rho k1 V (x + L) / E.
+    About the span axis x the load is k3 V = 2 Omega V across the chord, uniform: the same
+    membrane solution as the closed-form uniform field (0, 2 Omega V)."""
+    p = PlateParams(0.05, 0.025, 12.7e-6, 0.3e9, 0.0, 1180.0, 500.0, 0.0, 20, 10)
+    plate = build_plate(p)
+    dm = DeflectionMembrane(plate)
+    ones = np.zeros(plate.basis.N)
+    ones[plate.basis.nodal_dofs[0]] = 1.0  # w = 1 everywhere (the BFS value DOFs)
+    ones = ones[plate.free]
+    V, Om = 0.7, 150.0
+    k1 = load_scalars(*frame_rates(0.0, Om, 0.0, 0.0, 0.0))[7]
+    assert k1 == -2 * Om
+    eps = dm.strain(k1 * V * ones, None)
+    x = plate.mesh.p[0]
+    exact = -k1 * V * p.density * (x + p.span) / p.youngs_modulus
+    # the clamped root holds w = 0, so the field falls to 0 in the root element; a bar's
+    # N(x) is the load between the tip and x, so the nodes off the root element (whose
+    # strain averages the corners of elements beside it) see the uniform load
+    off = x < -1.5 * p.span / p.elements_span
+    np.testing.assert_allclose(eps[off], exact[off], rtol=1e-9, atol=1e-12 * exact.max())
+    k3 = load_scalars(np.array([Om, 0.0, 0.0]), np.zeros(3))[9]
+    assert k3 == 2 * Om
+    mem = dm.membrane
+    f = dm.coupling[1] @ (k3 * V * ones)  # consistent y loads on the free membrane DOFs
+
+    @LinearForm
+    def uniform(v, w):
+        return p.areal_density * k3 * V * v[1]
+
+    closed = asm(uniform, mem.basis)[mem.free]
+    away = mem.basis.doflocs[0][mem.free] < -p.span / p.elements_span - 1e-9
+    np.testing.assert_allclose(
+        f[away], closed[away], rtol=1e-12, atol=1e-15 * np.abs(closed).max()
+    )
+
+
+def test_first_order_loads_change_the_membrane_strain_only(small):
+    """loads = undeformed is the model without the deflection coordinates; the deflection
+    loads leave the modal dynamics alone (they enter the output only) and change the
+    nominal strain by more than round-off."""
+    s, model, _ = small
+    s0 = replace(s, loads="undeformed")
+    model0 = build_wing_model(s0.plate, s0.basis, s0.loads)
+    assert model0.deflection_strain.shape == (model.x.size, 0)
+    np.testing.assert_array_equal(model0.strain_shapes, model.strain_shapes)
+    (wing, sim), (wing0, _) = prepare(model, s), prepare(model0, s0)
+    z, q, _ = wing.run(np.zeros((1, wing.size)), 0, 200, sim)
+    z0, q0, _ = wing0.run(np.zeros((1, wing0.size)), 0, 200, sim)
+    np.testing.assert_array_equal(z, z0)
+    np.testing.assert_array_equal(q[..., : q0.shape[-1]], q0)
+    e1, e0 = q[0] @ output_matrix(model).T, q0[0] @ output_matrix(model0).T
+    diff = np.abs(e1 - e0).max() / np.abs(e0).max()
+    assert 1e-3 < diff < 1.0, diff
+
+
+# --- graded stiffness (Weber et al. 2023) --------------------------------------------------
+
+
+def test_beam_reference_matches_the_uniform_cantilever_closed_form():
+    """beta_n L of a clamped-free beam: 1.8751, 4.6941, 7.8548 (roots of cos cosh = -1),
+    to 1e-6 (spectral collocation on 29 nodes)."""
+    L, EI, rho_a = 0.05, 2.0, 0.5
+    omega = verify.beam_frequencies(lambda s: EI + 0 * s, lambda s: rho_a + 0 * s, L, 3)
+    beta_l = np.array([1.875104068711961, 4.694091132974175, 7.854757438237613])
+    np.testing.assert_allclose(omega, beta_l**2 * np.sqrt(EI / (rho_a * L**4)), rtol=1e-6)
+
+
+def test_graded_strip_frequencies_match_the_beam_ode():
+    """A strip graded by two orders of magnitude along the span (nu = 0, so w = w(x) is an
+    exact solution): its three lowest bending frequencies within 0.5 % of the 1-D ODE
+    (measured: 2e-7..4e-8), and the gradient moves them (mode 1 up 16 %) so the check sees it."""
+    base = PlateParams(
+        0.05, 0.005, 12.7e-6, 0.3e9, 0.0, 1180.0, 500.0, 0.0, 40, 2, stiffness_chord_share=0.0
+    )
+    uniform = verify.graded_strip(base)
+    graded = verify.graded_strip(replace(base, stiffness_orders=2.0))
+    for f in (uniform, graded):
+        assert np.max(np.abs(f["rel_error"])) < 5e-3, f
+    assert graded["fe_hz"][0] / uniform["fe_hz"][0] - 1 > 0.1
+
+
+def test_graded_modulus_keeps_its_mean_and_falls_from_root_leading_edge_to_tip_trailing_edge():
+    p = PlateParams(
+        0.05,
+        0.025,
+        12.7e-6,
+        0.3e9,
+        0.35,
+        1180.0,
+        500.0,
+        0.0,
+        20,
+        10,
+        stiffness_orders=2.0,
+        stiffness_chord_share=0.5,
+    )
+    u, v = np.polynomial.legendre.leggauss(40)
+    X, Y = np.meshgrid(-p.span * (u + 1) / 2, p.chord * u / 2)
+    W = np.outer(v, v) / 4
+    E = youngs_modulus_field(p, np.stack([X, Y]))
+    assert np.sum(W * E) == pytest.approx(p.youngs_modulus, rel=1e-12)
+    corners = youngs_modulus_field(p, np.array([[0.0, -p.span], [p.chord / 2, -p.chord / 2]]))
+    assert corners[0] / corners[1] == pytest.approx(100.0, rel=1e-12)
+    assert not build_plate(p).params.mirror_symmetric
+
+
+def test_a_gradient_that_makes_the_modulus_vanish_is_refused_by_its_key():
+    cfg = small_cfg()
+    cfg["stiffness"] = "graded"
+    cfg["stiffness_gradient"] = {"orders": 400.0, "chord_share": 0.5}
+    with pytest.raises(ValueError, match="wing.stiffness_gradient"):
+        setup_from_config(cfg)
+    cfg["stiffness"] = "stiff"
+    with pytest.raises(ValueError, match="wing.stiffness"):
+        setup_from_config(cfg)
+    cfg["stiffness"], cfg["loads"] = "uniform", "deformed"
+    with pytest.raises(ValueError, match="wing.loads"):
+        setup_from_config(cfg)

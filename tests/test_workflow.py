@@ -112,6 +112,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_full_order": 1,
         "wing_mesh_variant": 5,  # paper and graded, each x1 and x2; graded with bending strain
         "wing_mesh_convergence": 1,
+        "wing_stiffness": 1,  # uniform against graded
         "wing_figures": 1,
         "wing_model_figures": 1,
         "placement_node_gramians": 2,  # training and test ensembles
@@ -226,6 +227,7 @@ WING_AFTER_ENCODER = {
     "wing_model_figures": 1,
     "wing_verification": 1,
     "wing_full_order": 1,
+    "wing_stiffness": 1,
     "noise_study_wing": 1,
     "estimation_truth": 1,
     "estimation_runs": 1,
@@ -376,9 +378,16 @@ def edited_config(root: Path, edit) -> str:
         (
             lambda c: c["placement"]["w_nu"].append(1.0),
             # each r's job reruns for its new case (the old ones come out the same)
-            {"all": 1, "placement_case": 2, "noise_study_wing": 1, **SWEEP},
+            {"all": 1, "placement_case": 2, "noise_study_wing": 1, "wing_stiffness": 1, **SWEEP},
         ),
-        (lambda c: c["placement"]["pso"].update(iterations=6), {"all": 1, **PLACEMENT_ALL}),
+        (
+            lambda c: c["placement"]["pso"].update(iterations=6),
+            {"all": 1, "wing_stiffness": 1, **PLACEMENT_ALL},  # its layouts are PSO's too
+        ),
+        (
+            lambda c: c["wing"]["stiffness_study"].update(builds=1),
+            {"all": 1, "wing_stiffness": 1},
+        ),
     ],
 )
 def test_config_changes_rerun_only_the_jobs_that_use_them(quick_run, tmp_path, edit, expected):

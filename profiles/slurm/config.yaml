@@ -132,6 +132,9 @@ set-resources:
   wing_mesh_variant:  # measured 50 s, 862 MB (largest of 5)
     mem_mb: 1800
     runtime: 5
+  wing_stiffness:  # not yet measured: estimate
+    mem_mb: 3000
+    runtime: 10
   wing_model:  # measured 10 s, 840 MB (largest of 1)
     mem_mb: 1700
     runtime: 5

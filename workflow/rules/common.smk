@@ -116,6 +116,17 @@ check_estimation_placement()
 # How a sensor reads the wing and how close two may be: every job that builds a placement
 # problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
 SENSORS = canonical({k: config["placement"][k] for k in ("d_allowed", "sensor_size")})
+# What a job that optimises layouts reads of the placement config (not the lists of r and
+# w_nu, so that adding a sensor count or a weight runs only the new cases and the aggregates).
+PLACEMENT_JOB = canonical(
+    {
+        **{
+            k: config["placement"][k]
+            for k in ("d_allowed", "sensor_size", "penalty", "pso", "refine")
+        },
+        "random_layouts": config["placement"]["baselines"]["random_layouts"],
+    }
+)
 UAV_LEVELS = [qlabel(q) for q in config["uav"]["noise_levels"]]
 if len(set(UAV_LEVELS)) != len(UAV_LEVELS):
     raise ValueError(f"config key 'uav.noise_levels' has repeated levels: {UAV_LEVELS}")
@@ -142,6 +153,7 @@ def wing_outputs():
         "results/wing/verification.json",
         "results/wing/full_order.json",
         "results/wing/mesh_convergence.json",
+        "results/wing/stiffness.json",
     ]
 
 

@@ -1,17 +1,5 @@
 # Optimal sensor placement on the wing (paper Sec. 5 and 6.2): one job per (r, w_nu).
-
-
-# What a case depends on besides its wildcards (not the lists of r and w_nu, so that
-# adding a sensor count or a weight runs only the new cases and the aggregates).
-PLACEMENT_JOB = canonical(
-    {
-        **{
-            k: config["placement"][k]
-            for k in ("d_allowed", "sensor_size", "penalty", "pso", "refine")
-        },
-        "random_layouts": config["placement"]["baselines"]["random_layouts"],
-    }
-)
+# What a case depends on besides its wildcards is PLACEMENT_JOB (common.smk).
 
 
 rule placement_node_gramians:

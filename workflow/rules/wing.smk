@@ -12,11 +12,14 @@ WING_MODEL = canonical(
         "meshes": {WING["mesh"]: WING["meshes"][WING["mesh"]]},
         "basis": WING["basis"],
         "kinematics": WING["kinematics"],
+        "loads": WING["loads"],
+        "stiffness": WING["stiffness"],
+        "stiffness_gradient": WING["stiffness_gradient"],
     }
 )
-WING_RUN = canonical(
-    {k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")}
-)
+# The wing's studies: their settings change their own jobs only.
+STUDIES = ("full_order", "mesh_study", "stiffness_study")
+WING_RUN = canonical({k: v for k, v in WING.items() if k not in STUDIES})
 # The training ensemble of the maps and the placement, and the held-out test ensemble that
 # only scores layouts: same code, own seed label, chunks of the same size.
 _PER_CHUNK = -(-WING["simulation"]["builds"] // WING["simulation"]["chunks"])
@@ -165,7 +168,12 @@ rule wing_verification:
     benchmark:
         "results/benchmarks/wing_verification/verification.tsv"
     params:
-        wing=canonical({k: WING[k] for k in ("plate", "mesh", "meshes")}),
+        wing=canonical(
+            {
+                k: WING[k]
+                for k in ("plate", "mesh", "meshes", "stiffness", "stiffness_gradient")
+            }
+        ),
     script:
         "../../scripts/wing_verification.py"
 
@@ -188,7 +196,13 @@ rule wing_full_order:
         "results/benchmarks/wing_full_order/full_order.tsv"
     priority: LONG_JOB_PRIORITY
     params:
-        wing=canonical({k: v for k, v in WING.items() if k != "mesh_study"}),
+        wing=canonical(
+            {
+                k: v
+                for k, v in WING.items()
+                if k not in ("mesh_study", "stiffness_study")
+            }
+        ),
         seed=config["seed"],
     script:
         "../../scripts/wing_full_order.py"
@@ -226,7 +240,11 @@ rule wing_mesh_variant:
     params:
         wing=lambda wc: canonical(
             {
-                **{k: v for k, v in WING.items() if k not in ("full_order", "meshes")},
+                **{
+                    k: v
+                    for k, v in WING.items()
+                    if k not in ("full_order", "meshes", "stiffness_study")
+                },
                 "meshes": {wc.mesh: WING["meshes"][wc.mesh]},
                 "strain": "bending" if wc.strain else WING["strain"],
             }
@@ -262,3 +280,44 @@ rule wing_mesh_convergence:
         refine=WING["mesh_study"]["refine"],
     script:
         "../../scripts/wing_mesh_convergence.py"
+
+
+rule wing_stiffness:
+    """Uniform against graded stiffness (Weber et al. 2023): maps and r-sensor layouts of
+    both profiles on the workflow's mesh, the configured one from the workflow's builds.
+    """
+    input:
+        model="results/wing/model.nc",
+        nominal="results/wing/nominal.nc",
+        ensemble="results/wing/ensemble.nc",
+        lib=lib("wing_stiffness.py"),
+    output:
+        json=report(
+            "results/wing/stiffness.json",
+            caption="../report/wing_stiffness.rst",
+            category="Wing",
+        ),
+        pdf="results/figures/wing_stiffness.pdf",
+        png=report(
+            "results/figures/wing_stiffness.png",
+            caption="../report/wing_stiffness.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/wing/stiffness.log",
+    benchmark:
+        "results/benchmarks/wing_stiffness/stiffness.tsv"
+    priority: LONG_JOB_PRIORITY
+    params:
+        wing=canonical(
+            {k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")}
+        ),
+        placement=canonical(
+            {
+                **PLACEMENT_JOB,
+                "w_nu": config["placement"]["w_nu"],
+            }
+        ),
+        seed=config["seed"],
+    script:
+        "../../scripts/wing_stiffness.py"

@@ -275,6 +275,32 @@ properties:
         - total
         - bending
         default: total
+      loads:
+        enum:
+        - first_order
+        - undeformed
+        default: first_order
+      stiffness:
+        enum:
+        - uniform
+        - graded
+        default: uniform
+      stiffness_gradient:
+        type: object
+        additionalProperties: false
+        properties:
+          orders:
+            type: number
+            minimum: 0
+            description: log10(E_max / E_min) [-]
+            default: 2.0
+          chord_share:
+            type: number
+            minimum: 0
+            maximum: 1
+            description: share of the decay along the chord [-]
+            default: 0.5
+        default: {}
       kinematics:
         type: object
         additionalProperties: false
@@ -431,6 +457,19 @@ properties:
             type: integer
             minimum: 1
             default: 8
+        default: {}
+      stiffness_study:
+        type: object
+        additionalProperties: false
+        properties:
+          builds:
+            type: integer
+            minimum: 1
+            default: 8
+          r:
+            type: integer
+            minimum: 1
+            default: 12
         default: {}
       mesh_study:
         type: object

@@ -9,12 +9,20 @@ elements next to the root are halved and the root element is then bisected
 mesh keeps every node of the uniform one. The root edge is clamped (w = w_x = w_y = w_xy = 0).
 
 Bending stiffness ``D int (1 - nu) w_,ij v_,ij + nu lap(w) lap(v)``, ``D = E h^3 / (12 (1 -
-nu^2))``; mass ``rho h int w v``; Rayleigh damping ``C = alpha M + beta K``.
+nu^2))``; mass ``rho h int w v``; Rayleigh damping ``C = alpha M + beta K``. Young's modulus
+may be graded (:func:`youngs_modulus_field`): it enters the bending and the membrane
+stiffness at every quadrature point.
 
 The in-plane inertial loads (see :mod:`.kinematics`) load a quasi-static plane-stress
 membrane problem (vector ``ElementQuad2`` on the same mesh and quadrature, root clamped),
 one solve per load field s1..s4. Its stress resultants ``N`` give the geometric stiffness
 ``int N_ij w_,i v_,j``, and its spanwise strain ``u_x,x`` the membrane part of the output.
+
+In-plane loads proportional to the deflection (Coriolis, Euler and centripetal
+accelerations of a deflected point, see :mod:`.kinematics`) load the same membrane problem
+through :class:`DeflectionMembrane`; they are linear in ``w`` and ``w'`` and, in linear
+theory, change the membrane strain only (their stresses act on the deflection at second
+order).
 
 Strain output (top surface, z = +h/2): ``eps_xx = eps_xx^m - (h/2) w_,xx``, evaluated at
 the mesh nodes as the average over the elements that meet there.
@@ -44,6 +52,7 @@ from .bfs import ElementRectBFS
 __all__ = [
     "LOADS",
     "MEMBRANE_FIELDS",
+    "DeflectionMembrane",
     "Plate",
     "PlateParams",
     "bending_strain_operator",
@@ -55,6 +64,7 @@ __all__ = [
     "mirror_dofs",
     "span_coordinates",
     "transverse_loads",
+    "youngs_modulus_field",
 ]
 
 #: The in-plane load fields, in the order of the load scalars s1..s4 (kinematics.load_scalars).
@@ -97,6 +107,11 @@ class PlateParams:
         singular.
     intorder : int
         Quadrature order (exact for the bicubic products up to degree 6; 8 by default).
+    stiffness_orders : float
+        Size of the stiffness gradient, ``log10(E_max / E_min)`` (-); 0 is a uniform plate.
+        See :func:`youngs_modulus_field`.
+    stiffness_chord_share : float
+        Share of the gradient along the chord (-, in [0, 1]); the rest is along the span.
     """
 
     span: float
@@ -113,6 +128,8 @@ class PlateParams:
     root_zone: int = 0
     edge_zone: int = 0
     intorder: int = 8
+    stiffness_orders: float = 0.0
+    stiffness_chord_share: float = 0.5
 
     def __post_init__(self):
         for name in ("span", "chord", "thickness", "youngs_modulus", "density"):
@@ -128,16 +145,65 @@ class PlateParams:
             raise ValueError(f"root_zone must be in 0..elements_span, got {self.root_zone}")
         if not 0 <= 2 * self.edge_zone <= self.elements_chord:
             raise ValueError(f"edge_zone must be in 0..elements_chord/2, got {self.edge_zone}")
+        if not (np.isfinite(self.stiffness_orders) and self.stiffness_orders >= 0):
+            raise ValueError(
+                f"stiffness_orders must be finite and >= 0, got {self.stiffness_orders}"
+            )
+        if not 0.0 <= self.stiffness_chord_share <= 1.0:
+            raise ValueError(
+                f"stiffness_chord_share must be in [0, 1], got {self.stiffness_chord_share}"
+            )
+        corners = youngs_modulus_field(
+            self, np.array([[0.0, -self.span], [self.chord / 2, -self.chord / 2]])
+        )
+        if not (np.all(np.isfinite(corners)) and corners.min() > 0):
+            raise ValueError(
+                f"stiffness_orders = {self.stiffness_orders} makes Young's modulus <= 0 or "
+                f"not finite (range {corners.min():.3g}..{corners.max():.3g} Pa)"
+            )
+
+    @property
+    def mirror_symmetric(self) -> bool:
+        """Whether the plate is symmetric about y = 0 (no chordwise stiffness gradient)."""
+        return self.stiffness_orders == 0 or self.stiffness_chord_share == 0
 
     @property
     def flexural_rigidity(self) -> float:
-        """D = E h^3 / (12 (1 - nu^2)) (N m)."""
+        """D = E h^3 / (12 (1 - nu^2)) (N m) of the mean Young's modulus E."""
         return self.youngs_modulus * self.thickness**3 / (12 * (1 - self.poisson**2))
 
     @property
     def areal_density(self) -> float:
         """rho h (kg/m^2)."""
         return self.density * self.thickness
+
+
+def _mean_decay(orders: float) -> float:
+    """Mean of ``10^(-orders t)`` over t in [0, 1] (1 at 0 orders)."""
+    u = orders * np.log(10.0)
+    return 1.0 if u == 0 else float(-np.expm1(-u) / u)
+
+
+def youngs_modulus_field(p: PlateParams, x: np.ndarray) -> np.ndarray:
+    """Young's modulus E (Pa) at points x (2, ...) of the plate.
+
+    Graded after Weber et al. 2023 (J R Soc Interface 20:20220765): stiffest at the root's
+    leading edge (x = 0, y = +c/2), decaying exponentially to the tip's trailing edge,
+
+        E = E_mean 10^(-g ((1 - a) s + a t)) / m,   s = -x / L,   t = (c/2 - y) / c,
+
+    with g = ``stiffness_orders``, a = ``stiffness_chord_share`` and m the mean of the
+    exponential over the plate (a product of two 1-D means), so the mean of E over the
+    plate is ``youngs_modulus`` whatever the gradient.
+    """
+    x = np.asarray(x, dtype=float)
+    g, a = p.stiffness_orders, p.stiffness_chord_share
+    if g == 0:
+        return np.full(x.shape[1:], p.youngs_modulus)
+    s = -x[0] / p.span
+    t = (0.5 * p.chord - x[1]) / p.chord
+    m = _mean_decay(g * (1 - a)) * _mean_decay(g * a)
+    return p.youngs_modulus * 10.0 ** (-g * ((1 - a) * s + a * t)) / m
 
 
 def span_coordinates(
@@ -191,10 +257,12 @@ def build_plate(p: PlateParams) -> Plate:
         chord_coordinates(p.chord, p.elements_chord, p.edge_zone),
     )
     basis = Basis(mesh, ElementRectBFS(), intorder=p.intorder)
-    D, nu, rh = p.flexural_rigidity, p.poisson, p.areal_density
+    nu, rh = p.poisson, p.areal_density
+    bending_per_E = p.thickness**3 / (12 * (1 - nu**2))
 
     @BilinearForm
     def bending(u, v, w):
+        D = bending_per_E * youngs_modulus_field(p, w.x)
         return D * ((1 - nu) * ddot(dd(u), dd(v)) + nu * trace(dd(u)) * trace(dd(v)))
 
     @BilinearForm
@@ -222,13 +290,30 @@ def factorise(A) -> sla.SuperLU:
     )
 
 
-def _corner_average(plate: Plate, values: np.ndarray) -> np.ndarray:
-    """Average element-corner values (elements, 4[, ...]) at the mesh nodes."""
-    t = plate.mesh.t  # (4, elements): corner k of element e is node t[k, e]
-    counts = np.bincount(t.ravel(), minlength=plate.mesh.p.shape[1])
-    out = np.zeros((plate.mesh.p.shape[1], *values.shape[2:]))
-    np.add.at(out, t.T.ravel(), values.reshape(-1, *values.shape[2:]))
-    return out / counts.reshape(-1, *([1] * (values.ndim - 2)))
+def _corner_operator(mesh: MeshQuad, corners: Basis, value) -> sp.csr_matrix:
+    """Sparse map (nodes, DOFs of ``corners``) from a field to a derivative of it at the
+    nodes: ``value(phi)`` (elements, 4) of each local basis function at the element corners,
+    averaged at each node over the elements that meet there."""
+    t = mesh.t  # (4, elements): corner k of element e is node t[k, e]
+    counts = np.bincount(t.ravel(), minlength=mesh.p.shape[1])
+    rows, cols, vals = [], [], []
+    for i, phi in enumerate(corners.basis):
+        v = value(phi)
+        rows.append(t.T)
+        cols.append(np.broadcast_to(corners.element_dofs[i][:, None], v.shape))
+        vals.append(v / counts[t.T])
+    A = sp.coo_matrix(
+        (
+            np.concatenate([v.ravel() for v in vals]),
+            (np.concatenate([r.ravel() for r in rows]), np.concatenate([c.ravel() for c in cols])),
+        ),
+        shape=(mesh.p.shape[1], corners.N),
+    )
+    return A.tocsr()
+
+
+def _corner_basis(plate: Plate, element) -> Basis:
+    return Basis(plate.mesh, element, quadrature=(_CORNERS, np.full(4, 0.25)))
 
 
 def bending_strain_operator(plate: Plate) -> sp.csr_matrix:
@@ -236,25 +321,9 @@ def bending_strain_operator(plate: Plate) -> sp.csr_matrix:
 
     Element values at the corners are averaged at each node.
     """
-    cb = Basis(plate.mesh, ElementRectBFS(), quadrature=(_CORNERS, np.full(4, 0.25)))
-    t = plate.mesh.t
-    counts = np.bincount(t.ravel(), minlength=plate.mesh.p.shape[1])
     h = plate.params.thickness
-    rows, cols, vals = [], [], []
-    for i, phi in enumerate(cb.basis):
-        wxx = phi[0].hess[0, 0]  # (elements, 4)
-        rows.append(t.T)
-        cols.append(np.broadcast_to(cb.element_dofs[i][:, None], wxx.shape))
-        vals.append(-0.5 * h * wxx / counts[t.T])
-    shape = (plate.mesh.p.shape[1], plate.basis.N)
-    A = sp.coo_matrix(
-        (
-            np.concatenate([v.ravel() for v in vals]),
-            (np.concatenate([r.ravel() for r in rows]), np.concatenate([c.ravel() for c in cols])),
-        ),
-        shape=shape,
-    )
-    return A.tocsr()
+    cb = _corner_basis(plate, ElementRectBFS())
+    return _corner_operator(plate.mesh, cb, lambda phi: -0.5 * h * phi[0].hess[0, 0])
 
 
 #: In-plane body-force fields per unit load scalar (per unit rho h): s1 (x, 0), s2 (0, y),
@@ -267,7 +336,59 @@ MEMBRANE_FIELDS = {
 }
 
 
-def membrane_fields(plate: Plate, fields: dict | None = None):
+class Membrane:
+    """The plate's quasi-static plane-stress membrane problem, factorised once.
+
+    Vector ``ElementQuad2`` on the plate's mesh and quadrature, root clamped; the
+    stiffness ``int N(u) : sym grad v`` with ``N = E h / (1 - nu^2) ((1 - nu) eps + nu tr(eps)
+    I)`` and E the plate's (graded) Young's modulus.
+
+    Attributes
+    ----------
+    basis : skfem.Basis
+        The membrane basis (all DOFs).
+    free : ndarray
+        Its DOFs off the root.
+    strain_op : sparse (nodes, free DOFs)
+        Spanwise strain ``u_x,x`` at the nodes (corner values averaged).
+    """
+
+    def __init__(self, plate: Plate):
+        p = plate.params
+        element = ElementVector(ElementQuad2())
+        self.plate = plate
+        self.basis = Basis(plate.mesh, element, quadrature=plate.basis.quadrature)
+        self._stiffness_per_E = p.thickness / (1 - p.poisson**2)
+        Km = asm(BilinearForm(self._form), self.basis)
+        root = self.basis.get_dofs(lambda x: np.isclose(x[0], 0.0)).all()
+        self.free = self.basis.complement_dofs(root)
+        self.lu = factorise(Km[self.free][:, self.free])
+        corners = _corner_basis(plate, element)
+        self.strain_op = _corner_operator(plate.mesh, corners, lambda phi: phi[0].grad[0, 0])[
+            :, self.free
+        ].tocsr()
+
+    def _resultant(self, eps, x):
+        nu = self.plate.params.poisson
+        A = self._stiffness_per_E * youngs_modulus_field(self.plate.params, x)
+        return A * ((1 - nu) * eps + nu * eye(trace(eps), 2))
+
+    def _form(self, u, v, w):
+        return ddot(self._resultant(sym_grad(u), w.x), sym_grad(v))
+
+    def solve(self, f: np.ndarray) -> np.ndarray:
+        """Displacements on the free DOFs (free, ...) for loads f on them (free, ...)."""
+        return self.lu.solve(np.asarray(f, dtype=float))
+
+    def resultants(self, u_free: np.ndarray) -> np.ndarray:
+        """Stress resultants N (2, 2, elements, points) (N/m) at the quadrature points."""
+        u = np.zeros(self.basis.N)
+        u[self.free] = u_free
+        x = np.asarray(self.basis.global_coordinates())
+        return self._resultant(sym_grad(self.basis.interpolate(u)), x)
+
+
+def membrane_fields(plate: Plate, fields: dict | None = None, membrane: Membrane | None = None):
     """Quasi-static plane-stress membrane solutions, one per in-plane load field.
 
     Parameters
@@ -276,6 +397,8 @@ def membrane_fields(plate: Plate, fields: dict | None = None):
     fields : dict, optional
         ``{name: b}`` with ``b(x) -> (bx, by)`` the body force per unit ``rho h`` at points
         x (2, ...); the four fields of :data:`MEMBRANE_FIELDS` by default.
+    membrane : Membrane, optional
+        The plate's factorised membrane problem, to reuse.
 
     Returns
     -------
@@ -287,24 +410,8 @@ def membrane_fields(plate: Plate, fields: dict | None = None):
         the default fields).
     """
     fields = MEMBRANE_FIELDS if fields is None else fields
-    p = plate.params
-    E, nu, h, rh = p.youngs_modulus, p.poisson, p.thickness, p.areal_density
-    element = ElementVector(ElementQuad2())
-    mb = Basis(plate.mesh, element, quadrature=plate.basis.quadrature)
-    mc = Basis(plate.mesh, element, quadrature=(_CORNERS, np.full(4, 0.25)))
-    A = E * h / (1 - nu**2)
-
-    def resultant(eps):
-        return A * ((1 - nu) * eps + nu * eye(trace(eps), 2))
-
-    @BilinearForm
-    def membrane(u, v, w):
-        return ddot(resultant(sym_grad(u)), sym_grad(v))
-
-    Km = asm(membrane, mb)
-    root = mb.get_dofs(lambda x: np.isclose(x[0], 0.0)).all()
-    free = mb.complement_dofs(root)
-    lu = factorise(Km[free][:, free])
+    mem = Membrane(plate) if membrane is None else membrane
+    rh = plate.params.areal_density
     resultants, strain = {}, []
     for name, field in fields.items():
 
@@ -313,12 +420,49 @@ def membrane_fields(plate: Plate, fields: dict | None = None):
             bx, by = field(w.x)
             return rh * (bx * v[0] + by * v[1])
 
-        f = asm(load, mb)
-        u = np.zeros(mb.N)
-        u[free] = lu.solve(f[free])
-        resultants[name] = resultant(sym_grad(mb.interpolate(u)))
-        strain.append(_corner_average(plate, np.asarray(mc.interpolate(u).grad[0][0])))
+        u = mem.solve(asm(load, mem.basis)[mem.free])
+        resultants[name] = mem.resultants(u)
+        strain.append(mem.strain_op @ u)
     return resultants, np.column_stack(strain)
+
+
+class DeflectionMembrane:
+    """Membrane strain of in-plane body forces shaped like transverse fields of the plate.
+
+    The in-plane inertial loads of a deflected point are ``rho h (f_x, f_y)`` with ``f_x``,
+    ``f_y`` linear combinations of ``w`` and ``w'`` (:func:`.kinematics.load_scalars`,
+    k1..k4). For fields given by their coefficients on the plate's free (BFS) DOFs,
+    :meth:`strain` solves the membrane problem with the consistent loads
+    ``int rho h (f_x v_x + f_y v_y)`` and returns the spanwise strain at the nodes.
+    """
+
+    def __init__(self, plate: Plate, membrane: Membrane | None = None):
+        self.membrane = Membrane(plate) if membrane is None else membrane
+        rh = plate.params.areal_density
+        mem = self.membrane
+
+        def coupling(component):
+            form = BilinearForm(lambda u, v, w: rh * u * v[component])
+            return asm(form, plate.basis, mem.basis)[mem.free][:, plate.free].tocsr()
+
+        self.coupling = (coupling(0), coupling(1))
+
+    def in_dofs(self, order: np.ndarray, scale: np.ndarray) -> DeflectionMembrane:
+        """The same operator for fields given on reordered, scaled free DOFs: entry i holds
+        the coefficient of free DOF ``order[i]`` divided by ``scale[i]``."""
+        out = object.__new__(DeflectionMembrane)
+        out.membrane = self.membrane
+        out.coupling = tuple((C[:, order] @ sp.diags(scale)).tocsr() for C in self.coupling)
+        return out
+
+    def strain(self, fx: np.ndarray | None, fy: np.ndarray | None) -> np.ndarray:
+        """Spanwise membrane strain (nodes, ...) for the body force ``rho h (f_x, f_y)`` whose
+        fields have the coefficients fx, fy (free plate DOFs, ...); None is a zero field."""
+        loads = [C @ f for C, f in zip(self.coupling, (fx, fy), strict=True) if f is not None]
+        if not loads:
+            raise ValueError("need at least one of fx, fy")
+        mem = self.membrane
+        return mem.strain_op @ mem.solve(sum(loads))
 
 
 def geometric_stiffness(plate: Plate, N: np.ndarray) -> sp.csr_matrix:

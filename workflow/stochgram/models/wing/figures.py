@@ -20,6 +20,7 @@ from ...plots import grid_image
 __all__ = [
     "encoder_figure",
     "noise_study_maps",
+    "stiffness_figure",
     "wing_convergence",
     "wing_maps",
     "wing_mesh_convergence",
@@ -293,4 +294,60 @@ def noise_study_maps(maps):
     for ax in axes[-1]:
         ax.set_xlabel("spanwise x (cm; root at 0)")
     fig.suptitle("Wing: the maps of each Gramian variant (yellow: more observable)")
+    return fig
+
+
+def stiffness_figure(variants: dict, modulus: dict):
+    """Uniform against graded stiffness: Young's modulus and the mean nu map of each
+    profile at the common points, with its optimal layouts (one marker per w_nu).
+
+    Parameters
+    ----------
+    variants : dict
+        ``{profile: (maps, cases)}`` of :func:`.stiffness_study.stiffness_variant`.
+    modulus : dict
+        ``{profile: E}`` (Pa) at each variant's common points.
+    """
+    names = list(variants)
+    fig, axes = plt.subplots(
+        len(names), 2, figsize=(7.0, 2.3 * len(names)), constrained_layout=True, squeeze=False
+    )
+    styles = (  # visible on both colour maps and on the legend's white
+        {"marker": "o", "mfc": "white", "mec": "black"},
+        {"marker": "s", "mfc": "black", "mec": "white"},
+        {"marker": "^", "mfc": "red", "mec": "white"},
+    )
+    for row, name in zip(axes, names, strict=True):
+        maps, cases = variants[name]
+        x, y = maps["px"].values * 100, maps["py"].values * 100
+        nu = maps["nu"].mean("build").values
+        for ax, values, label, cmap in (
+            (row[0], modulus[name] / 1e9, "E [GPa]", "magma"),
+            (row[1], nu, r"mean $\nu$ [(rad/s)$^2$/s]", "viridis_r"),
+        ):
+            xs, ys, V = grid_image(x, y, values)
+            norm = (
+                LogNorm(vmin=np.nanmin(V), vmax=np.nanmax(V))
+                if np.nanmax(V) > np.nanmin(V)
+                else None
+            )
+            mesh = ax.pcolormesh(xs, ys, V, norm=norm, shading="nearest", cmap=cmap)
+            fig.colorbar(mesh, ax=ax, label=label, shrink=0.9)
+            for k, case in enumerate(cases):
+                pos = np.asarray(case["positions"]) * 100
+                ax.plot(
+                    pos[:, 0],
+                    pos[:, 1],
+                    ls="none",
+                    mew=0.8,
+                    ms=5,
+                    label=rf"$w_\nu$ = {case['w_nu']:g}",
+                    **styles[k % len(styles)],
+                )
+            ax.set_aspect("equal")
+            ax.set_xlabel("spanwise x (cm; root at 0)")
+            ax.set_ylabel("chordwise y (cm)")
+        row[0].set_title(f"{name}: Young's modulus", fontsize=8)
+        row[1].set_title(f"{name}: mean $\\nu$ and r = {cases[0]['r']} layouts", fontsize=8)
+        row[1].legend(fontsize=6, loc="lower left", framealpha=0.6)
     return fig

@@ -4,7 +4,9 @@ The same equations as the reduced model (:mod:`.simulate`) without the Ritz redu
 
     M w'' + C w' + (K + sum_i s_i(t) K_G^(i) - s5(t) M) w = cx(t) Fx + cy(t) Fy
 
-on all free DOFs of the FE plate, integrated by the second-order backward differentiation
+and the same output (with first-order loads, the membrane strain of the in-plane loads
+``rho h (k1 w' + k2 w, k3 w' + k4 w)`` solved on the full FE membrane at every output
+time), on all free DOFs of the FE plate, integrated by the second-order backward differentiation
 formula (BDF2, L-stable) on the first-order form (w, v = w') with ``substeps`` steps per
 output interval. Why not Newmark's average acceleration (the trapezoidal rule): the
 membrane tension makes the plate stiff (Ritz frequencies up to ~3e4 rad/s, omega h >> 1),
@@ -40,13 +42,15 @@ import scipy.sparse as sp
 from ... import encoder
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
 from .fe import (
+    DeflectionMembrane,
+    Membrane,
     bending_strain_operator,
     build_plate,
     geometric_stiffness,
     membrane_fields,
     transverse_loads,
 )
-from .kinematics import Kinematics, trajectory_scalars
+from .kinematics import SCALARS, Kinematics, trajectory_scalars
 from .setup import WingSetup
 from .simulate import NominalRun, node_gramians
 
@@ -93,9 +97,11 @@ class FullOrderWing:
         self.substeps, self.rtol = int(substeps), float(rtol)
         self.extrapolate = bool(extrapolate)
         fe = build_plate(setup.plate)
-        resultants, self.membrane_strain = membrane_fields(fe)
+        membrane = Membrane(fe)
+        resultants, self.membrane_strain = membrane_fields(fe, membrane=membrane)
         if setup.strain == "bending":
             self.membrane_strain = np.zeros_like(self.membrane_strain)
+        deflection = setup.loads == "first_order" and setup.strain == "total"
         # order the free DOFs by node position along the span, then the chord
         nd = fe.basis.nodal_dofs
         node = np.empty(fe.basis.N, dtype=int)
@@ -117,6 +123,9 @@ class FullOrderWing:
         self.KG = [D @ A @ D for A in KG]
         self.F = np.column_stack([d * f[dofs] for f in transverse_loads(fe)])  # (n, 2)
         self.strain_op = bending_strain_operator(fe)[:, dofs] @ D  # acts on scaled DOFs
+        self.deflection = (
+            DeflectionMembrane(fe, membrane).in_dofs(order, d) if deflection else None
+        )
         self.alpha, self.beta = setup.plate.alpha, setup.plate.beta
         coo = (abs(self.K) + abs(self.M) + sum(abs(A) for A in self.KG)).tocoo()
         self.u = int(np.max(coo.col - coo.row))
@@ -182,7 +191,11 @@ class FullOrderWing:
     def outputs(self, t: float, state: dict, rates: np.ndarray) -> np.ndarray:
         """Top-surface strain (B, nodes) of the batch at time t."""
         s, _ = trajectory_scalars(self.kin, t, state["rigid"], rates, left=True)
-        return (self.strain_op @ state["w"]).T + s[:, :4] @ self.membrane_strain.T
+        out = (self.strain_op @ state["w"]).T + s[:, :4] @ self.membrane_strain.T
+        if self.deflection is not None:
+            w, v = state["w"], state["v"]
+            out += self.deflection.strain(s[:, 7] * v + s[:, 8] * w, s[:, 9] * v + s[:, 10] * w).T
+        return out
 
     def run(self, state: dict, k_start: int, k_stop: int, dt: float, noise=None, rates=None):
         """Step the batch ``state`` from output index ``k_start`` to ``k_stop``.
@@ -208,7 +221,7 @@ class FullOrderWing:
             # of the ramp): move the BDF2 history onto the smooth continuation of the
             # solution after the jump
             s_new, _ = trajectory_scalars(self.kin, k * dt, rigid, rates)
-            jump = s_new - s
+            jump = s_new[:, :7] - s[:, :7]  # the loads on the dynamics (not k1..k4)
             if np.any(jump):
                 df = self.F @ jump[:, 5:7].T + (self.M @ w) * jump[:, 4]
                 for i, A in enumerate(self.KG):
@@ -255,7 +268,7 @@ class FullOrderWing:
             "v": z,
             "w_prev": z,
             "v_prev": z,
-            "s": np.zeros((batch, 7)),
+            "s": np.zeros((batch, len(SCALARS))),
         }
 
 

@@ -92,7 +92,7 @@ def estimate(
     sigma_y: float | None = None,
 ) -> dict[str, np.ndarray]:
     """Estimates (R, 2) of delta by each estimator of the output model, from the truth's
-    filtered coordinates ``truth`` (R, T, m + 4) read at the sensors pos (r, 2) over the
+    filtered coordinates ``truth`` (R, T, coords) read at the sensors pos (r, 2) over the
     horizon (s); ``sigma_y`` for ``probability``."""
     n = problem.horizon_samples(horizon)
     xi0, G, H = problem.model(pos)

@@ -12,12 +12,23 @@ and a material point r = (x, y, 0) of the undeformed plate (root fixed in inerti
 space) accelerates as ``a = Omega' x r + Omega x (Omega x r)`` in wing components, where
 ``Omega'`` includes the term from n(phi) turning as phi changes.
 
-The inertial loads per unit area factorise into seven scalar functions of time
-(:func:`load_scalars`) times fixed spatial fields:
+The inertial loads per unit area factorise into scalar functions of time
+(:func:`load_scalars`) times fixed spatial fields or the deflection:
 
     in-plane  b = -rho h (a_x, a_y) = rho h [s1 (x, 0) + s2 (0, y) + s3 (-y, 0) + s4 (0, -x)]
     transverse p = -rho h a_z       = rho h (cx x + cy y)
-    centrifugal term on the deflection  +rho h s5 w,   s5 = Omega_x^2 + Omega_y^2.
+    centrifugal term on the deflection  +rho h s5 w,   s5 = Omega_x^2 + Omega_y^2,
+
+and, first order in the deflection w e_z of a point and its rate (Coriolis ``2 Omega x w'
+e_z``, Euler ``Omega' x w e_z``, centripetal ``Omega x (Omega x w e_z)``), in-plane
+
+    b_w = rho h [(k1 w' + k2 w), (k3 w' + k4 w)],
+    k1 = -2 Omega_y,  k2 = -(Omega'_y + Omega_x Omega_z),
+    k3 = 2 Omega_x,   k4 = Omega'_x - Omega_y Omega_z.
+
+(The transverse Coriolis load of the in-plane velocity, ``2 rho h (Omega_y u' - Omega_x
+v')``, is neglected: the membrane displacements are of order rho phidot^2 L^3 / E, about
+1e-4 of the deflection.)
 
 Units: angles rad, rates rad/s, accelerations rad/s^2, lengths m.
 """
@@ -29,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = [
+    "SCALARS",
     "Kinematics",
     "acceleration",
     "frame_rates",
@@ -59,10 +71,15 @@ def acceleration(r, Om, dOm):
     return np.cross(dOm, r) + np.cross(Om, np.cross(Om, r))
 
 
-def load_scalars(Om, dOm):
-    """The seven load scalars ``(s1, s2, s3, s4, s5, cx, cy)`` of the full inertial model.
+#: Names of the load scalars, in the order of :func:`load_scalars`.
+SCALARS = ("s1", "s2", "s3", "s4", "s5", "cx", "cy", "k1", "k2", "k3", "k4")
 
-    Returns an array with a trailing axis of length 7 (units rad^2/s^2 or rad/s^2).
+
+def load_scalars(Om, dOm):
+    """The load scalars :data:`SCALARS` of the inertial model (module docstring).
+
+    Returns an array with a trailing axis of length 11 (units rad^2/s^2 or rad/s^2; k1 and
+    k3 rad/s).
     """
     Ox, Oy, Oz = Om[..., 0], Om[..., 1], Om[..., 2]
     dOx, dOy, dOz = dOm[..., 0], dOm[..., 1], dOm[..., 2]
@@ -75,6 +92,10 @@ def load_scalars(Om, dOm):
             Ox**2 + Oy**2,  # s5: centrifugal softening of w
             dOy - Oz * Ox,  # cx: transverse x
             -(dOx + Oz * Oy),  # cy: transverse y
+            -2.0 * Oy,  # k1: in-plane x per w' (Coriolis)
+            -(dOy + Ox * Oz),  # k2: in-plane x per w (Euler, centripetal)
+            2.0 * Ox,  # k3: in-plane y per w'
+            dOx - Oy * Oz,  # k4: in-plane y per w
         ],
         axis=-1,
     )
@@ -165,7 +186,7 @@ def trajectory_scalars(
 
     Returns
     -------
-    s : (B, 7) ndarray
+    s : (B, 11) ndarray
         :func:`load_scalars` of the realised motion.
     phidot : (B,) ndarray
         The realised flapping rate (rad/s).

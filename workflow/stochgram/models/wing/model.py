@@ -10,6 +10,8 @@ import xarray as xr
 
 from .fe import (
     LOADS,
+    DeflectionMembrane,
+    Membrane,
     PlateParams,
     bending_strain_operator,
     build_plate,
@@ -20,7 +22,11 @@ from .fe import (
 from .modes import natural_modes
 from .reduction import BasisParams, reduction_basis
 
-__all__ = ["WingModel", "build_wing_model"]
+__all__ = ["LOAD_MODELS", "WingModel", "build_wing_model"]
+#: The in-plane loads of the model: ``first_order`` adds those proportional to the
+#: deflection and its rate (Coriolis, Euler, centripetal) to the loads of the undeformed
+#: plate; ``undeformed`` computes every in-plane load on the undeformed plate (as 0.4).
+LOAD_MODELS = ("first_order", "undeformed")
 log = logging.getLogger(__name__)
 
 
@@ -49,6 +55,12 @@ class WingModel:
         Modal damping ``alpha + beta omega0^2`` (1/s).
     natural_omega : (k,) ndarray
         The lowest natural circular frequencies of the unstressed plate (rad/s).
+    deflection_strain : (nodes, 2m) or (nodes, 0) ndarray
+        Spanwise membrane strain of the in-plane loads ``rho h (phi_j, 0)`` and ``rho h
+        (0, phi_j)`` of each Ritz vector phi_j (per unit coefficient, s^2/(m sqrt(kg))); empty
+        with ``loads="undeformed"``.
+    loads : str
+        One of :data:`LOAD_MODELS`.
     """
 
     plate: PlateParams
@@ -63,6 +75,18 @@ class WingModel:
     fy: np.ndarray
     damping: np.ndarray
     natural_omega: np.ndarray
+    deflection_strain: np.ndarray
+    loads: str = "first_order"
+
+    def __post_init__(self):
+        if self.loads not in LOAD_MODELS:
+            raise ValueError(f"loads must be one of {LOAD_MODELS}, got {self.loads!r}")
+        width = 2 * self.dim if self.loads == "first_order" else 0
+        if self.deflection_strain.shape != (self.x.size, width):
+            raise ValueError(
+                f"deflection_strain of shape {self.deflection_strain.shape}, expected "
+                f"{(self.x.size, width)} for loads={self.loads!r}"
+            )
 
     @property
     def dim(self) -> int:
@@ -101,6 +125,14 @@ class WingModel:
                 "fx": (("mode",), self.fx, {"long_name": "modal load per unit cx"}),
                 "fy": (("mode",), self.fy, {"long_name": "modal load per unit cy"}),
                 "damping": (("mode",), self.damping, {"units": "1/s"}),
+                "deflection_strain": (
+                    ("node", "deflection_coord"),
+                    self.deflection_strain,
+                    {
+                        "long_name": "membrane strain of the in-plane loads per deflection "
+                        "coordinate (x loads of the Ritz vectors, then y loads)"
+                    },
+                ),
                 "natural_frequency": (
                     ("natural_mode",),
                     self.natural_omega / (2 * np.pi),
@@ -115,6 +147,7 @@ class WingModel:
         )
         ds.attrs.update({f"plate_{k}": v for k, v in asdict(self.plate).items()})
         ds.attrs.update({f"basis_{k}": v for k, v in asdict(self.basis).items()})
+        ds.attrs["loads"] = self.loads
         return ds
 
     @classmethod
@@ -148,13 +181,23 @@ class WingModel:
             fy=ds["fy"].values,
             damping=ds["damping"].values,
             natural_omega=2 * np.pi * ds["natural_frequency"].values,
+            deflection_strain=ds["deflection_strain"].values,
+            loads=str(ds.attrs["loads"]),
         )
 
 
-def build_wing_model(plate: PlateParams, basis: BasisParams, report_modes: int = 10) -> WingModel:
-    """Assemble the plate, solve the membrane problems and reduce onto the Ritz basis."""
+def build_wing_model(
+    plate: PlateParams, basis: BasisParams, loads: str = "first_order", report_modes: int = 10
+) -> WingModel:
+    """Assemble the plate, solve the membrane problems and reduce onto the Ritz basis.
+
+    ``loads`` is one of :data:`LOAD_MODELS`.
+    """
+    if loads not in LOAD_MODELS:
+        raise ValueError(f"loads must be one of {LOAD_MODELS}, got {loads!r}")
     fe = build_plate(plate)
-    resultants, membrane_strain = membrane_fields(fe)
+    membrane = Membrane(fe)
+    resultants, membrane_strain = membrane_fields(fe, membrane=membrane)
     KG = [fe.restrict(geometric_stiffness(fe, N)) for N in resultants.values()]
     Fx, Fy = (fe.restrict(f) for f in transverse_loads(fe))
     natural, _ = natural_modes(fe, report_modes)
@@ -163,6 +206,11 @@ def build_wing_model(plate: PlateParams, basis: BasisParams, report_modes: int =
     omega = np.sqrt(np.clip(np.diag(Kr), 0.0, None))
     G = np.stack([V.T @ (A @ V) for A in KG])
     S = bending_strain_operator(fe)[:, fe.free] @ V
+    if loads == "first_order":
+        deflection = DeflectionMembrane(fe, membrane)
+        Ed = np.hstack([deflection.strain(V, None), deflection.strain(None, V)])
+    else:
+        Ed = np.zeros((S.shape[0], 0))
     return WingModel(
         plate=plate,
         basis=basis,
@@ -176,4 +224,6 @@ def build_wing_model(plate: PlateParams, basis: BasisParams, report_modes: int =
         fy=V.T @ Fy,
         damping=plate.alpha + plate.beta * omega**2,
         natural_omega=natural,
+        deflection_strain=Ed,
+        loads=loads,
     )

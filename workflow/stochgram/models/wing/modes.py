@@ -9,7 +9,8 @@ such a matrix A is block diagonal in them: ``A^-1 b = sum_p P_p A_p^-1 P_p^T b``
 half-size blocks ``A_p = P_p^T A P_p``, and the eigenpairs of (A, M) are those of the two
 half problems. Each half is factorised and solved on its own: half the DOFs, and for the
 modes about half of them each, which cuts the eigensolver's dense work (it grows with the
-DOFs times the square of the modes) about four times.
+DOFs times the square of the modes) about four times. A plate graded along the chord is not
+symmetric (:attr:`.fe.PlateParams.mirror_symmetric`); its "split" is one block, all DOFs.
 """
 
 from __future__ import annotations
@@ -41,6 +42,10 @@ class MirrorSplit:
     """
 
     def __init__(self, plate: Plate):
+        if not plate.params.mirror_symmetric:
+            self.bases = (sp.identity(plate.free.size, format="csr"),)
+            self.masses = [sp.csr_matrix(plate.restrict(plate.M))]
+            return
         perm, sign = mirror_dofs(plate)
         i = np.arange(perm.size)
         pair = i[i < perm]  # one DOF of each mirror pair; its image is perm[pair]
@@ -65,6 +70,8 @@ class MirrorSplit:
 
         Raises ValueError if A couples the two subspaces (it is not mirror-symmetric).
         """
+        if len(self.bases) == 1:
+            return [sp.csr_matrix(A)]
         Ps, Pa = self.bases
         coupling = sp.linalg.norm(Ps.T @ (A @ Pa)) / sp.linalg.norm(A)
         if coupling > COUPLING_TOL:
@@ -136,10 +143,11 @@ def natural_modes(
     split, Mf = factor.split, plate.restrict(plate.M)
     v0 = start_vector(n)
     sizes = [P.shape[1] for P in split.bases]
-    want = [min(m - 1, (k + 1) // 2 + max(2, k // 16)) for m in sizes]
-    found = [None, None]
+    halves = len(sizes)
+    want = [min(m - 1, (k + halves - 1) // halves + max(2, k // 16)) for m in sizes]
+    found = [None] * halves
     while True:
-        for p in range(2):
+        for p in range(halves):
             if found[p] is None or found[p][0].size < want[p]:
                 P = split.bases[p]
                 found[p] = shift_invert_modes(
@@ -147,7 +155,9 @@ def natural_modes(
                 )
         lam_all = np.sort(np.concatenate([f[0] for f in found]))
         kth = lam_all[k - 1]
-        short = [p for p in range(2) if found[p][0].size < sizes[p] - 1 and found[p][0][-1] < kth]
+        short = [
+            p for p in range(halves) if found[p][0].size < sizes[p] - 1 and found[p][0][-1] < kth
+        ]
         if not short:
             break
         for p in short:

@@ -54,7 +54,7 @@ class Readout:
     ----------
     x, y : (nodes,) ndarray
         Node coordinates (m) of a tensor grid.
-    matrix : (nodes, m + 4) ndarray
+    matrix : (nodes, coords) ndarray
         :func:`.simulate.output_matrix` (strain per output coordinate).
     sensor_size : float
         Side of each sensor's square patch (m); 0 for point sensors.
@@ -76,12 +76,12 @@ class Readout:
         return patch_domain(self.xs, self.ys, self.sensor_size)
 
     def rows(self, pos) -> np.ndarray:
-        """Rows (r, m + 4): the stimulus of sensors at pos (r, 2) (m) per output coordinate."""
+        """Rows (r, coords): the stimulus of sensors at pos (r, 2) (m) per output coordinate."""
         idx, w = patch_weights(self.xs, self.ys, np.asarray(pos, dtype=float), self.sensor_size)
         return np.einsum("rc,rcj->rj", w, self.matrix[self._node[idx]])
 
     def stimulus(self, u: np.ndarray, pos) -> np.ndarray:
-        """Stimulus (..., T, r) of sensors at pos from filtered coordinates u (..., T, m + 4),
+        """Stimulus (..., T, r) of sensors at pos from filtered coordinates u (..., T, coords),
         in u's precision (float32 truth: float32 products, no float64 copy of u), float64."""
         u = np.asarray(u)
         dtype = u.dtype if u.dtype in (np.float32, np.float64) else np.float64
@@ -89,7 +89,7 @@ class Readout:
 
 
 def _filtered(wing, sim, enc, C_xi: float, J: int, q: np.ndarray) -> np.ndarray:
-    """STA-filtered output coordinates (..., T, m + 4) over the window, scaled by C_xi."""
+    """STA-filtered output coordinates (..., T, coords) over the window, scaled by C_xi."""
     taps = encoder.sta_taps(sim.dt, enc.a, enc.b, enc.omega_sta, enc.N)
     return encoder.project(q, taps, sim.dt, C_xi, axis=-2)[..., J:, :]
 

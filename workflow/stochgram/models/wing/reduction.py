@@ -17,7 +17,8 @@ load ``A = K + sigma (K_G^(1) - M)``:
   Coriolis membrane shear (``K_G^(4) w``).
 
 Every vector is M-normalised; the union is split by parity about y = 0 (so a symmetric
-load gives an exactly symmetric response), M-orthonormalised (dropping directions whose
+load gives an exactly symmetric response; not for a plate graded along the chord, which has
+no mirror symmetry), M-orthonormalised (dropping directions whose
 Gram eigenvalue is below 1e-10 of the largest) and rotated to diagonalise the unstressed
 stiffness (Ritz vectors, sorted by their Ritz frequency).
 """
@@ -103,10 +104,14 @@ def reduction_basis(plate: Plate, params: BasisParams, KG: list, Fx, Fy) -> np.n
                 block = _m_normalised(factor.solve(np.hstack([G @ block for G in KG])), Mf)
                 vecs.append(block)
     V = np.hstack(vecs)
-    perm, sign = mirror_dofs(plate)
-    mirrored = sign[:, None] * V[perm]
+    if plate.params.mirror_symmetric:
+        perm, sign = mirror_dofs(plate)
+        mirrored = sign[:, None] * V[perm]
+        parts = (0.5 * (V + mirrored), 0.5 * (V - mirrored))
+    else:
+        parts = (V,)
     blocks = []
-    for part in (0.5 * (V + mirrored), 0.5 * (V - mirrored)):
+    for part in parts:
         gram = part.T @ (Mf @ part)
         lam, U = np.linalg.eigh(0.5 * (gram + gram.T))
         keep = lam > 1e-10 * lam.max()

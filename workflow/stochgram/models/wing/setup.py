@@ -8,6 +8,7 @@ import numpy as np
 
 from .fe import PlateParams
 from .kinematics import Kinematics
+from .model import LOAD_MODELS
 from .reduction import BasisParams
 
 __all__ = [
@@ -15,13 +16,18 @@ __all__ = [
     "SimulationParams",
     "WingSetup",
     "basis_from",
+    "loads_from",
     "chunk_range",
     "kinematics_from",
     "model_params",
     "peak_centrifugal",
     "plate_from",
     "setup_from_config",
+    "STIFFNESS",
 ]
+
+#: The stiffness profiles of ``wing.stiffness``.
+STIFFNESS = ("uniform", "graded")
 
 
 @dataclass(frozen=True)
@@ -107,6 +113,7 @@ class WingSetup:
     builds: int
     chunks: int
     noise: str = "independent"
+    loads: str = "first_order"
 
 
 def peak_centrifugal(kin: Kinematics) -> float:
@@ -126,13 +133,41 @@ def kinematics_from(cfg: dict) -> Kinematics:
     return Kinematics(**{k: cfg[k] for k in keys})
 
 
+def _stiffness(cfg: dict) -> dict:
+    """The stiffness gradient's PlateParams keys from ``wing.stiffness`` and
+    ``wing.stiffness_gradient``."""
+    if cfg["stiffness"] not in STIFFNESS:
+        raise ValueError(f"wing.stiffness must be one of {STIFFNESS}, got {cfg['stiffness']!r}")
+    if cfg["stiffness"] == "uniform":
+        return {}
+    g = cfg["stiffness_gradient"]
+    return {
+        "stiffness_orders": float(g["orders"]),
+        "stiffness_chord_share": float(g["chord_share"]),
+    }
+
+
 def plate_from(cfg: dict, mesh: str | None = None) -> PlateParams:
     """:class:`PlateParams` from the ``wing`` config section: ``plate`` with the named mesh
-    (``mesh``, by default ``wing.mesh``) of ``meshes``."""
+    (``mesh``, by default ``wing.mesh``) of ``meshes`` and the stiffness profile
+    (``stiffness``, ``stiffness_gradient``)."""
     name = cfg["mesh"] if mesh is None else mesh
     if name not in cfg["meshes"]:
         raise ValueError(f"wing.mesh: unknown mesh {name!r}; named meshes: {list(cfg['meshes'])}")
-    return PlateParams(**cfg["plate"], **cfg["meshes"][name])
+    graded = _stiffness(cfg)
+    try:
+        return PlateParams(**cfg["plate"], **cfg["meshes"][name], **graded)
+    except ValueError as err:
+        if graded and "stiffness" in str(err):
+            raise ValueError(f"wing.stiffness_gradient: {err}") from None
+        raise
+
+
+def loads_from(cfg: dict) -> str:
+    """``wing.loads``, validated (one of :data:`.model.LOAD_MODELS`)."""
+    if cfg["loads"] not in LOAD_MODELS:
+        raise ValueError(f"wing.loads must be one of {LOAD_MODELS}, got {cfg['loads']!r}")
+    return cfg["loads"]
 
 
 def basis_from(cfg: dict, kin: Kinematics) -> BasisParams:
@@ -143,10 +178,12 @@ def basis_from(cfg: dict, kin: Kinematics) -> BasisParams:
     return BasisParams(**b, tension_levels=levels)
 
 
-def model_params(cfg: dict, mesh: str | None = None) -> tuple[PlateParams, BasisParams]:
-    """Plate and basis parameters of the reduced model from the ``wing`` config section (its
-    keys ``plate``, ``mesh``, ``meshes``, ``basis`` and ``kinematics`` only)."""
-    return plate_from(cfg, mesh), basis_from(cfg["basis"], kinematics_from(cfg["kinematics"]))
+def model_params(cfg: dict, mesh: str | None = None) -> tuple[PlateParams, BasisParams, str]:
+    """Plate, basis and load model of the reduced model from the ``wing`` config section (its
+    keys ``plate``, ``mesh``, ``meshes``, ``stiffness``, ``stiffness_gradient``, ``basis``,
+    ``kinematics`` and ``loads`` only): the arguments of :func:`.model.build_wing_model`."""
+    basis = basis_from(cfg["basis"], kinematics_from(cfg["kinematics"]))
+    return plate_from(cfg, mesh), basis, loads_from(cfg)
 
 
 def setup_from_config(cfg: dict) -> WingSetup:
@@ -196,6 +233,7 @@ def setup_from_config(cfg: dict) -> WingSetup:
         builds=int(s["builds"]),
         chunks=int(s["chunks"]),
         noise=s["noise"],
+        loads=loads_from(cfg),
     )
 
 

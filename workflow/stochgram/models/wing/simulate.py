@@ -13,9 +13,13 @@ Modal equations (mass-normalised Ritz vectors, load scalars of :mod:`.kinematics
 
     eta'' + c eta' + (Lambda + sum_i s_i(t) G_i - s5(t) I) eta = cx(t) fx + cy(t) fy
 
-Output coordinates ``q = [eta, s1..s4]``: the top-surface spanwise strain at the nodes is
-``S eta + E s`` (bending plus the quasi-static membrane strain of the in-plane loads;
-``strain="bending"`` drops ``E s``). The load scalars at output time t_k are those of the
+Output coordinates ``q = [eta, s1..s4, px, py]``: the top-surface spanwise strain at the
+nodes is ``S eta + E s + E_x px + E_y py`` (bending plus the quasi-static membrane strain
+of the in-plane loads on the undeformed plate and of those proportional to the deflection,
+``px = k1 eta' + k2 eta``, ``py = k3 eta' + k4 eta``, see :mod:`.kinematics`; ``px, py`` are
+absent with the model's ``loads="undeformed"``, and ``strain="bending"`` drops every
+membrane part). In linear theory the deflection loads act on the membrane only: their
+stresses load the deflection at second order. The load scalars at output time t_k are those of the
 realised motion at t_k, with the noise acceleration of the step that ends there.
 
 Discretisation of the noise (dphidot = u1 dt + dW1, domega = u2 dt + dW2, E dW dW^T = Q dt):
@@ -62,11 +66,12 @@ log = logging.getLogger(__name__)
 
 
 def output_matrix(model: WingModel, strain: str = "total") -> np.ndarray:
-    """Map (nodes, m + 4) from output coordinates ``[eta, s1..s4]`` to the nodal strain."""
+    """Map (nodes, coords) from output coordinates ``[eta, s1..s4, px, py]`` to the nodal
+    strain (coords = m + 4, plus 2m with first-order loads)."""
     if strain not in STRAINS:
         raise ValueError(f"strain must be one of {STRAINS}, got {strain!r}")
-    E = model.membrane_strain if strain == "total" else np.zeros_like(model.membrane_strain)
-    return np.hstack([model.strain_shapes, E])
+    E = np.hstack([model.membrane_strain, model.deflection_strain])
+    return np.hstack([model.strain_shapes, E if strain == "total" else np.zeros_like(E)])
 
 
 class ReducedWing:
@@ -79,10 +84,16 @@ class ReducedWing:
         self.damp = model.damping
         self.Gcat = np.concatenate(list(model.geometric), axis=1)  # (m, 4m)
         self.fx, self.fy = model.fx, model.fy
+        self.deflection = model.deflection_strain.shape[1] > 0
 
     @property
     def size(self) -> int:
         return 3 + 2 * self.m
+
+    @property
+    def coords(self) -> int:
+        """Number of output coordinates (:func:`output_matrix`)."""
+        return self.m + 4 + (2 * self.m if self.deflection else 0)
 
     def rhs(self, t: float, z: np.ndarray, rates: np.ndarray, left: bool = False) -> np.ndarray:
         """dz/dt for a batch ``z`` (B, 3 + 2m) with noise rates ``dW/dt`` (B, 2); ``left``
@@ -116,10 +127,14 @@ class ReducedWing:
         return z
 
     def outputs(self, t: float, z: np.ndarray, rates: np.ndarray) -> np.ndarray:
-        """Output coordinates ``[eta, s1..s4]`` (B, m + 4) of a batch at time t (the load
-        scalars with the step that ended at t)."""
+        """Output coordinates ``[eta, s1..s4, px, py]`` (B, coords) of a batch at time t (the
+        load scalars with the step that ended at t)."""
         s, _ = trajectory_scalars(self.kin, t, z[:, :3], rates, left=True)
-        return np.concatenate([z[:, 3 : 3 + self.m], s[:, :4]], axis=1)
+        eta, parts = z[:, 3 : 3 + self.m], [z[:, 3 : 3 + self.m], s[:, :4]]
+        if self.deflection:
+            etad = z[:, 3 + self.m :]
+            parts += [s[:, 7:8] * etad + s[:, 8:9] * eta, s[:, 9:10] * etad + s[:, 10:11] * eta]
+        return np.concatenate(parts, axis=1)
 
     def run(self, z, k_start: int, k_stop: int, sim: SimulationParams, noise=None, rates=None):
         """Step ``z`` from output index ``k_start`` to ``k_stop``.
@@ -131,13 +146,13 @@ class ReducedWing:
         -------
         z : (B, size) ndarray
             The state at ``k_stop``.
-        q : (B, k_stop - k_start + 1, m + 4) ndarray
+        q : (B, k_stop - k_start + 1, coords) ndarray
             Output coordinates at every output time, the start included.
         rates : (B, 2) ndarray
             The noise rates of the last step.
         """
         rates = np.zeros((z.shape[0], 2)) if rates is None else rates
-        q = np.empty((z.shape[0], k_stop - k_start + 1, self.m + 4))
+        q = np.empty((z.shape[0], k_stop - k_start + 1, self.coords))
         q[:, 0] = self.outputs(k_start * sim.dt, z, rates)
         for j, k in enumerate(range(k_start, k_stop)):
             if j and j % 50 == 0:
@@ -166,7 +181,7 @@ class NominalRun:
     ----------
     z0 : (size,) ndarray
         State at the perturbation time t0.
-    before : (J + 1, m + 4) ndarray
+    before : (J + 1, coords) ndarray
         Output coordinates from ``t0 - N`` to ``t0`` (the encoder's filter history).
     C_xi : float
         Scale of the projected stimulus (strain s).
@@ -256,7 +271,7 @@ def histories(
 
     Returns
     -------
-    ndarray, shape (K, S, J + T, m + 4)
+    ndarray, shape (K, S, J + T, coords)
         ``q`` at ``t0 - N, ..., t0 + t1``; the sample at t0 is the offset state's.
     """
     if noise not in ("independent", "common"):
@@ -339,7 +354,7 @@ def node_gramian_ensemble(
 
 
 def stimulus(wing, sim, enc, nominal: NominalRun, q: np.ndarray, strain: str) -> np.ndarray:
-    """Projected stimulus (..., T, nodes) over the window of histories q (..., J + T, m + 4)."""
+    """Projected stimulus (..., T, nodes) over the window of histories q (..., J + T, coords)."""
     J = nominal.before.shape[0] - 1
     conv = encoder.project(q, _taps(enc, sim.dt), sim.dt, nominal.C_xi, axis=-2)[..., J:, :]
     return conv @ output_matrix(wing.model, strain).T

@@ -3,7 +3,7 @@
 Usage without Snakemake::
 
     setup = setup_from_config(config["wing"])
-    model = build_wing_model(setup.plate, setup.basis)
+    model = build_wing_model(setup.plate, setup.basis, setup.loads)
     nominal = nominal_from_dataset(nominal_dataset(model, setup))
     ens = ensemble_dataset(model, setup, nominal, builds=40, seed=1)
     det = ensemble_dataset(model, setup, nominal, builds=1, stochastic=False)
