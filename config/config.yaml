@@ -90,6 +90,11 @@ wing:
   stiffness_study:          # uniform against graded stiffness (results/wing/stiffness.json)
     builds: 8               # training builds per profile (builds 0.. of the ensemble's streams) [-]
     r: 12                   # sensors of the layouts compared [-]
+  nonlinearity:             # nonlinear against linear theory on the wing's beam (results/wing/nonlinearity.json)
+    elements: 160           # beam elements, graded towards the root [-] (80, 320 change the median difference < 1 %)
+    substeps: 4             # BDF2 steps per output interval Δt [-]
+    window: 0.08            # compared over the last two wingbeats of the nominal run [s]
+    delta: 0.02             # drive of the ±delta runs whose central difference is linear theory [-]
   mesh_study:               # mesh convergence (results/wing/mesh_convergence.json)
     meshes: [paper, graded] # named meshes studied (the workflow's mesh always is) [-]
     builds: 8               # K per mesh, the same noise on every mesh [-]

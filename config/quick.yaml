@@ -73,6 +73,7 @@ wing:
     builds: 1
     substeps: 2
   stiffness_study: {builds: 2, r: 2}
+  nonlinearity: {elements: 40, substeps: 2, window: 0.02, delta: 0.02}
   mesh_study:
     meshes: [small]
     builds: 2

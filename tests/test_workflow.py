@@ -113,6 +113,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_mesh_variant": 5,  # paper and graded, each x1 and x2; graded with bending strain
         "wing_mesh_convergence": 1,
         "wing_stiffness": 1,  # uniform against graded
+        "wing_nonlinearity": 1,  # the beam, nonlinear against linear
         "wing_figures": 1,
         "wing_model_figures": 1,
         "placement_node_gramians": 2,  # training and test ensembles
@@ -210,6 +211,7 @@ SWEEP = {
     "placement_gap_figure": 1,
     "wing_mesh_variant": 3,
     "wing_mesh_convergence": 1,
+    "wing_nonlinearity": 1,  # the layouts' sites
     "estimation_wing": 1,
     "estimation_figures": 1,
     "estimation_judge": 2,  # the paper's layouts beside the designs
@@ -387,6 +389,10 @@ def edited_config(root: Path, edit) -> str:
         (
             lambda c: c["wing"]["stiffness_study"].update(builds=1),
             {"all": 1, "wing_stiffness": 1},
+        ),
+        (
+            lambda c: c["wing"]["nonlinearity"].update(elements=30),
+            {"all": 1, "wing_nonlinearity": 1},
         ),
     ],
 )

@@ -132,6 +132,9 @@ set-resources:
   wing_mesh_variant:  # measured 50 s, 862 MB (largest of 5)
     mem_mb: 1800
     runtime: 5
+  wing_nonlinearity:  # not yet measured: estimate
+    mem_mb: 1000
+    runtime: 5
   wing_stiffness:  # not yet measured: estimate
     mem_mb: 3000
     runtime: 10

@@ -154,6 +154,7 @@ def wing_outputs():
         "results/wing/full_order.json",
         "results/wing/mesh_convergence.json",
         "results/wing/stiffness.json",
+        "results/wing/nonlinearity.json",
     ]
 
 

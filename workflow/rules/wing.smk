@@ -18,8 +18,15 @@ WING_MODEL = canonical(
     }
 )
 # The wing's studies: their settings change their own jobs only.
-STUDIES = ("full_order", "mesh_study", "stiffness_study")
+STUDIES = ("full_order", "mesh_study", "stiffness_study", "nonlinearity")
 WING_RUN = canonical({k: v for k, v in WING.items() if k not in STUDIES})
+
+
+def wing_study_params(study):
+    """The wing config a study's job reads: the run's and its own section."""
+    return canonical({**WING_RUN, study: WING[study]})
+
+
 # The training ensemble of the maps and the placement, and the held-out test ensemble that
 # only scores layouts: same code, own seed label, chunks of the same size.
 _PER_CHUNK = -(-WING["simulation"]["builds"] // WING["simulation"]["chunks"])
@@ -196,13 +203,7 @@ rule wing_full_order:
         "results/benchmarks/wing_full_order/full_order.tsv"
     priority: LONG_JOB_PRIORITY
     params:
-        wing=canonical(
-            {
-                k: v
-                for k, v in WING.items()
-                if k not in ("mesh_study", "stiffness_study")
-            }
-        ),
+        wing=wing_study_params("full_order"),
         seed=config["seed"],
     script:
         "../../scripts/wing_full_order.py"
@@ -242,8 +243,8 @@ rule wing_mesh_variant:
             {
                 **{
                     k: v
-                    for k, v in WING.items()
-                    if k not in ("full_order", "meshes", "stiffness_study")
+                    for k, v in wing_study_params("mesh_study").items()
+                    if k != "meshes"
                 },
                 "meshes": {wc.mesh: WING["meshes"][wc.mesh]},
                 "strain": "bending" if wc.strain else WING["strain"],
@@ -309,9 +310,7 @@ rule wing_stiffness:
         "results/benchmarks/wing_stiffness/stiffness.tsv"
     priority: LONG_JOB_PRIORITY
     params:
-        wing=canonical(
-            {k: v for k, v in WING.items() if k not in ("full_order", "mesh_study")}
-        ),
+        wing=wing_study_params("stiffness_study"),
         placement=canonical(
             {
                 **PLACEMENT_JOB,
@@ -321,3 +320,46 @@ rule wing_stiffness:
         seed=config["seed"],
     script:
         "../../scripts/wing_stiffness.py"
+
+
+rule wing_nonlinearity:
+    """How far linear theory holds: the wing's beam, geometrically exact against its own
+    linearisation, along the nominal motion; verified against the elastica."""
+    input:
+        cases=placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
+        lib=lib("wing_nonlinearity.py"),
+    output:
+        json=report(
+            "results/wing/nonlinearity.json",
+            caption="../report/wing_nonlinearity.rst",
+            category="Wing",
+        ),
+        pdf="results/figures/wing_nonlinearity.pdf",
+        png=report(
+            "results/figures/wing_nonlinearity.png",
+            caption="../report/wing_nonlinearity.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/wing/nonlinearity.log",
+    benchmark:
+        "results/benchmarks/wing_nonlinearity/nonlinearity.tsv"
+    params:
+        wing=canonical(
+            {
+                k: WING[k]
+                for k in (
+                    "plate",
+                    "mesh",
+                    "meshes",
+                    "stiffness",
+                    "stiffness_gradient",
+                    "kinematics",
+                    "simulation",
+                    "encoder",
+                    "nonlinearity",
+                )
+            }
+        ),
+    script:
+        "../../scripts/wing_nonlinearity.py"

@@ -471,6 +471,29 @@ properties:
             minimum: 1
             default: 12
         default: {}
+      nonlinearity:
+        type: object
+        additionalProperties: false
+        properties:
+          elements:
+            type: integer
+            minimum: 2
+            default: 160
+          substeps:
+            type: integer
+            minimum: 1
+            default: 4
+          window:
+            type: number
+            exclusiveMinimum: 0
+            description: '[s]'
+            default: 0.08
+          delta:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.02
+        default: {}
       mesh_study:
         type: object
         additionalProperties: false

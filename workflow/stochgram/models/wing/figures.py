@@ -20,6 +20,7 @@ from ...plots import grid_image
 __all__ = [
     "encoder_figure",
     "noise_study_maps",
+    "nonlinearity_figure",
     "stiffness_figure",
     "wing_convergence",
     "wing_maps",
@@ -350,4 +351,46 @@ def stiffness_figure(variants: dict, modulus: dict):
         row[0].set_title(f"{name}: Young's modulus", fontsize=8)
         row[1].set_title(f"{name}: mean $\\nu$ and r = {cases[0]['r']} layouts", fontsize=8)
         row[1].legend(fontsize=6, loc="lower left", framealpha=0.6)
+    return fig
+
+
+def nonlinearity_figure(series: dict, layouts: dict):
+    """Geometric nonlinearity along the nominal motion (:func:`.nonlinearity.nonlinearity_study`):
+    (a) the relative difference of the nonlinear beam's strain and stimulus from linear
+    theory along the span, with the spanwise positions of the layouts' sensors; (b, c) the
+    top-surface strain of both near the root and at mid-span over the window."""
+    s_mm = series["s"] * 1e3
+    fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.6), constrained_layout=True)
+    ax = axes[0]
+    ax.semilogy(s_mm, series["strain_rel_diff"], color="C0", label="strain")
+    ax.semilogy(s_mm, series["stimulus_rel_diff"], color="C1", ls="--", label="stimulus")
+    for level in (0.05, 0.10):
+        ax.axhline(level, color="0.5", lw=0.7, ls=":")
+    for k, (name, pos) in enumerate(layouts.items()):
+        d = -np.asarray(pos)[:, 0] * 1e3
+        ax.plot(
+            d,
+            np.interp(d, s_mm, series["strain_rel_diff"]),
+            ("o", "s")[k % 2],
+            ls="none",
+            ms=4,
+            mfc="none",
+            color=f"C{k + 2}",
+            label=f"sensors, {name}",
+        )
+    ax.set_xlabel("distance from the root (mm)")
+    ax.set_ylabel("max |nonlinear - linear| / max |linear|")
+    ax.set_title("(a) along the span", fontsize=8)
+    ax.legend(fontsize=6, frameon=False)
+    t_ms = series["time"] * 1e3
+    for ax, d, tag in ((axes[1], 2.0, "(b)"), (axes[2], 0.5 * s_mm.max(), "(c)")):
+        i = int(np.argmin(np.abs(s_mm - d)))
+        ax.plot(t_ms, series["linear"][:, i] * 1e6, color="C0", label="linear")
+        ax.plot(t_ms, series["nonlinear"][:, i] * 1e6, color="C3", ls="--", label="nonlinear")
+        ax.set_xlabel("time (ms)")
+        ax.set_ylabel("top-surface strain (1e-6)")
+        ax.set_title(f"{tag} {s_mm[i]:.1f} mm from the root", fontsize=8)
+        ax.legend(fontsize=6, frameon=False)
+    for ax in axes:
+        ax.grid(alpha=0.3)
     return fig

@@ -16,6 +16,7 @@ __all__ = [
     "SimulationParams",
     "WingSetup",
     "basis_from",
+    "encoder_from",
     "loads_from",
     "chunk_range",
     "kinematics_from",
@@ -23,6 +24,7 @@ __all__ = [
     "peak_centrifugal",
     "plate_from",
     "setup_from_config",
+    "simulation_from",
     "STIFFNESS",
 ]
 
@@ -186,21 +188,16 @@ def model_params(cfg: dict, mesh: str | None = None) -> tuple[PlateParams, Basis
     return plate_from(cfg, mesh), basis, loads_from(cfg)
 
 
-def setup_from_config(cfg: dict) -> WingSetup:
-    """Build a :class:`WingSetup` from the ``wing`` section of the config."""
-    kin = kinematics_from(cfg["kinematics"])
-    s = cfg["simulation"]
-    sim = SimulationParams(
-        dt=s["dt"],
-        substeps=s["substeps"],
-        t_end=s["t_end"],
-        t0=s["t0"],
-        t1=s["t1"],
-        eps=s["eps"],
-        noise_start=s["noise_start"],
-    )
-    e = cfg["encoder"]
-    enc = EncoderParams(
+def simulation_from(cfg: dict) -> SimulationParams:
+    """:class:`SimulationParams` from the ``wing.simulation`` config section."""
+    keys = ("dt", "substeps", "t_end", "t0", "t1", "eps", "noise_start")
+    return SimulationParams(**{k: cfg[k] for k in keys})
+
+
+def encoder_from(cfg: dict) -> EncoderParams:
+    """:class:`EncoderParams` from the ``wing.encoder`` config section."""
+    e = cfg
+    return EncoderParams(
         a=e["a"],
         b=e["b"],
         omega_sta=e["omega_sta"],
@@ -209,6 +206,14 @@ def setup_from_config(cfg: dict) -> WingSetup:
         N=e["N"],
         C_xi=None if e["C_xi"] == "auto" else float(e["C_xi"]),
     )
+
+
+def setup_from_config(cfg: dict) -> WingSetup:
+    """Build a :class:`WingSetup` from the ``wing`` section of the config."""
+    kin = kinematics_from(cfg["kinematics"])
+    s = cfg["simulation"]
+    sim = simulation_from(s)
+    enc = encoder_from(cfg["encoder"])
     if enc.N > sim.t0:
         raise ValueError("the encoder's filter length N must not exceed the perturbation time t0")
     Q = np.asarray(s["Q"], dtype=float)

@@ -1,0 +1,177 @@
+"""How far linear theory holds: the wing as a geometrically exact beam, nonlinear against
+linear, along the nominal motion (results/wing/nonlinearity.json).
+
+The reference is :mod:`.beam` (verified against the elastica here, :func:`elastica_check`).
+Linear theory is that beam's own linearisation (:func:`.beam.linear_response`), so the
+difference is the geometric nonlinearity alone, not a difference of discretisation or of
+plate against beam. It is read at every element along the span as
+
+    rel(s) = max_t |eps_nl(s, t) - eps_lin(s, t)| / max_t |eps_lin(s, t)|
+
+over the comparison window (the last ``window`` seconds of the nominal run), for the
+top-surface strain and for the encoder's STA-filtered strain (the stimulus, up to C_xi),
+and at the spanwise positions of given sensor layouts.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from ... import encoder
+from .beam import Beam, beam_from_plate, elastica_tip, nominal_response, tip_load
+from .fe import PlateParams
+from .kinematics import Kinematics
+from .setup import EncoderParams, SimulationParams
+
+__all__ = ["ELASTICA_LOADS", "ROOT_REGION", "elastica_check", "nonlinearity_study"]
+
+#: Load parameters P L^2 / EI of the elastica check (small, moderate and large deflection).
+ELASTICA_LOADS = (1.0, 3.0, 10.0)
+#: The root region s < ROOT_REGION (m), as in the mesh study.
+ROOT_REGION = 5e-3
+
+
+def elastica_check(elements: int = 160) -> dict:
+    """Tip of the beam under a dead tip load against the elastica (:func:`.beam.elastica_tip`)
+    for each load of :data:`ELASTICA_LOADS`; a nearly inextensible, shear-stiff beam
+    (EA L^2 / EI = GA L^2 / EI = 2.5e6)."""
+    from .beam import BeamParams
+
+    L, EI = 0.05, 1e-6
+    beam = Beam(
+        BeamParams(
+            L,
+            lambda s: 1e3 + 0 * s,
+            lambda s: 1e3 + 0 * s,
+            lambda s: EI + 0 * s,
+            1e-3,
+            1e-12,
+            1e-5,
+            0.0,
+            elements,
+        )
+    )
+    out = []
+    for alpha in ELASTICA_LOADS:
+        tip = tip_load(beam, alpha * EI / L**2)[-1]
+        ref = elastica_tip(alpha)
+        got = {"deflection": tip[1] / L, "shortening": -tip[0] / L, "theta0": tip[2]}
+        out.append(
+            {
+                "alpha": alpha,
+                "reference": ref,
+                "beam": {k: float(v) for k, v in got.items()},
+                "rel_error": {k: float(got[k] / ref[k] - 1) for k in ref},
+            }
+        )
+    return {
+        "loads": out,
+        "max_rel_error": max(abs(e) for o in out for e in o["rel_error"].values()),
+    }
+
+
+def _rel(nl: np.ndarray, lin: np.ndarray) -> np.ndarray:
+    return np.abs(nl - lin).max(axis=0) / np.abs(lin).max(axis=0)
+
+
+def _stats(rel: np.ndarray, s: np.ndarray) -> dict:
+    root = s < ROOT_REGION
+    return {
+        "rel_diff_median": float(np.median(rel)),
+        "rel_diff_p95": float(np.percentile(rel, 95)),
+        "root_region_rel_diff": float(np.median(rel[root])),
+        "span_fraction_above_5pct": float(np.mean(rel > 0.05)),
+        "span_fraction_above_10pct": float(np.mean(rel > 0.10)),
+    }
+
+
+def nonlinearity_study(
+    plate: PlateParams,
+    kin: Kinematics,
+    sim: SimulationParams,
+    enc: EncoderParams,
+    *,
+    elements: int,
+    substeps: int,
+    window: float,
+    delta: float,
+    layouts: dict[str, np.ndarray] | None = None,
+) -> tuple[dict, dict]:
+    """Nonlinear against linear strain of the beam of the plate (:func:`.beam.beam_from_plate`)
+    along the nominal motion ``kin`` (flapping; from rest at the ramp's start to
+    ``sim.t_end``, sampled every ``sim.dt``), compared over the last ``window`` s; the
+    stimulus through the encoder ``enc``'s STA filter.
+
+    Returns
+    -------
+    report : dict
+        ``strain_rel_diff_median``, ``strain_rel_diff_p95``, ``root_region_rel_diff`` (the
+        median over s < 5 mm) and the same for the stimulus (``stimulus_...``), the tip
+        deflection and rotation of both, the relative difference at the spanwise positions
+        of each layout (``layout_sites``), and the elastica check.
+    series : dict
+        ``s`` (elements,) (m), ``time`` (T,) (s), ``nonlinear``/``linear`` strain (T,
+        elements) over the window, and ``strain_rel_diff``, ``stimulus_rel_diff`` (elements,)
+        for the figure.
+    """
+    start = time.perf_counter()
+    beam = Beam(beam_from_plate(plate, elements))
+    k0 = int(np.ceil(kin.ramp_start / sim.dt - 1e-9))
+    times = sim.dt * np.arange(k0 + 1, sim.index(sim.t_end) + 1)
+    run = nominal_response(beam, kin, k0 * sim.dt, times, substeps, delta)
+    taps = encoder.sta_taps(sim.dt, enc.a, enc.b, enc.omega_sta, enc.N)
+    in_window = times > sim.t_end - window + 1e-12
+    kinds = ("nonlinear", "linear")
+    strain = {k: run[k][in_window] for k in kinds}
+    stim = {k: encoder.project(run[k], taps, sim.dt, 1.0, axis=0)[in_window] for k in kinds}
+    tip = {k: np.abs(run[f"tip_{k}"][in_window]).max(axis=0) for k in kinds}
+    rel_strain = _rel(strain["nonlinear"], strain["linear"])
+    rel_stim = _rel(stim["nonlinear"], stim["linear"])
+    report = {
+        **{f"strain_{k}": v for k, v in _stats(rel_strain, beam.mid).items()},
+        **{f"stimulus_{k}": v for k, v in _stats(rel_stim, beam.mid).items()},
+        **{f"tip_deflection_{k}_m": float(tip[k][1]) for k in kinds},
+        **{f"tip_rotation_{k}_rad": float(tip[k][2]) for k in kinds},
+        "tip_shortening_nonlinear_m": float(tip["nonlinear"][0]),
+        "window_s": window,
+        "elements": elements,
+        "substeps": substeps,
+        "delta": delta,
+    }
+    report["strain_rel_diff_at"] = {
+        f"{d * 1e3:g}mm": float(np.interp(d, beam.mid, rel_strain))
+        for d in (2e-3, 0.5 * plate.span, 0.9 * plate.span)
+    }
+    sites = {}
+    for name, pos in (layouts or {}).items():
+        dist = -np.asarray(pos, dtype=float)[:, 0]
+        at = np.interp(dist, beam.mid, rel_strain)
+        at_stim = np.interp(dist, beam.mid, rel_stim)
+        sites[name] = {
+            "strain_rel_diff_max": float(at.max()),
+            "strain_rel_diff_median": float(np.median(at)),
+            "stimulus_rel_diff_max": float(at_stim.max()),
+            "above_10pct": bool(at.max() > 0.10),
+        }
+    report["layout_sites"] = sites
+    # the same without the span-wise loads of the deflection: how much of the difference is
+    # the modulation of the tension by them (linear theory drops its effect on the bending)
+    bare = Beam(replace(beam.p, deflection_in_plane=False))
+    run0 = nominal_response(bare, kin, k0 * sim.dt, times, substeps, delta)
+    rel0 = _rel(run0["nonlinear"][in_window], run0["linear"][in_window])
+    report["without_deflection_in_plane_loads"] = {
+        f"strain_{k}": v for k, v in _stats(rel0, beam.mid).items()
+    }
+    report["elastica"] = elastica_check()
+    report["runtime_s"] = time.perf_counter() - start
+    series = {
+        "s": beam.mid,
+        "time": times[in_window],
+        **strain,
+        "strain_rel_diff": rel_strain,
+        "stimulus_rel_diff": rel_stim,
+    }
+    return report, series
