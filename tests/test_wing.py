@@ -490,3 +490,29 @@ def test_a_gradient_that_makes_the_modulus_vanish_is_refused_by_its_key():
     cfg["stiffness"], cfg["loads"] = "uniform", "deformed"
     with pytest.raises(ValueError, match="wing.loads"):
         setup_from_config(cfg)
+
+
+def test_graded_reduced_model_matches_its_full_order_model():
+    """The graded wing (two orders of magnitude, half along the chord: no mirror symmetry,
+    so no parity split) through both models: the reduced basis and the full order assemble
+    the same graded matrices. Its stiffer root makes the reference's own time error larger
+    (nominal stimulus, 8 against 16 BDF2 steps per dt: 0.0064, uniform wing 0.0013), so the
+    reference takes 16 steps. Targets of the uniform check for the Gramians, 2 % / 10 %
+    (measured 0.92 % / 7.4 %, noise-free 1.85 % / 9.8 %); the stimulus within 1e-2
+    (measured 0.0074; uniform < 5e-3)."""
+    cfg = short_window_cfg()
+    cfg["stiffness"] = "graded"
+    s = setup_from_config(cfg)
+    assert not s.plate.mirror_symmetric
+    model = build_wing_model(s.plate, s.basis, s.loads)
+    nom = nominal_from_dataset(nominal_dataset(model, s))
+    seed = np.random.SeedSequence(3)
+    ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
+    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
+    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=16)
+    W = np.concatenate([det["W"].values, ens["W"].values])
+    report = compare_full_order(full, W, nom.xi, model.x)
+    assert report["stimulus_max_abs_diff"] < 1e-2, report
+    for part in (report, report["deterministic"]):
+        assert part["gramian_rel_diff_median"] < 0.02, report
+        assert part["gramian_rel_diff_p95"] < 0.10, report

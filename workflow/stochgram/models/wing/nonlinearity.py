@@ -77,14 +77,17 @@ def _rel(nl: np.ndarray, lin: np.ndarray) -> np.ndarray:
     return np.abs(nl - lin).max(axis=0) / np.abs(lin).max(axis=0)
 
 
-def _stats(rel: np.ndarray, s: np.ndarray) -> dict:
-    root = s < ROOT_REGION
+def _stats(rel: np.ndarray, s: np.ndarray, prefix: str) -> dict:
+    """Median, 95th percentile, the root region's median (``root_region_rel_diff`` for the
+    strain, ``<prefix>root_region_rel_diff`` otherwise) and the span fractions above 5 and
+    10 % of a relative difference along the span."""
+    root = "root_region_rel_diff" if prefix == "strain_" else f"{prefix}root_region_rel_diff"
     return {
-        "rel_diff_median": float(np.median(rel)),
-        "rel_diff_p95": float(np.percentile(rel, 95)),
-        "root_region_rel_diff": float(np.median(rel[root])),
-        "span_fraction_above_5pct": float(np.mean(rel > 0.05)),
-        "span_fraction_above_10pct": float(np.mean(rel > 0.10)),
+        f"{prefix}rel_diff_median": float(np.median(rel)),
+        f"{prefix}rel_diff_p95": float(np.percentile(rel, 95)),
+        root: float(np.median(rel[s < ROOT_REGION])),
+        f"{prefix}span_fraction_above_5pct": float(np.mean(rel > 0.05)),
+        f"{prefix}span_fraction_above_10pct": float(np.mean(rel > 0.10)),
     }
 
 
@@ -131,8 +134,8 @@ def nonlinearity_study(
     rel_strain = _rel(strain["nonlinear"], strain["linear"])
     rel_stim = _rel(stim["nonlinear"], stim["linear"])
     report = {
-        **{f"strain_{k}": v for k, v in _stats(rel_strain, beam.mid).items()},
-        **{f"stimulus_{k}": v for k, v in _stats(rel_stim, beam.mid).items()},
+        **_stats(rel_strain, beam.mid, "strain_"),
+        **_stats(rel_stim, beam.mid, "stimulus_"),
         **{f"tip_deflection_{k}_m": float(tip[k][1]) for k in kinds},
         **{f"tip_rotation_{k}_rad": float(tip[k][2]) for k in kinds},
         "tip_shortening_nonlinear_m": float(tip["nonlinear"][0]),
@@ -162,9 +165,7 @@ def nonlinearity_study(
     bare = Beam(replace(beam.p, deflection_in_plane=False))
     run0 = nominal_response(bare, kin, k0 * sim.dt, times, substeps, delta)
     rel0 = _rel(run0["nonlinear"][in_window], run0["linear"][in_window])
-    report["without_deflection_in_plane_loads"] = {
-        f"strain_{k}": v for k, v in _stats(rel0, beam.mid).items()
-    }
+    report["without_deflection_in_plane_loads"] = _stats(rel0, beam.mid, "strain_")
     report["elastica"] = elastica_check()
     report["runtime_s"] = time.perf_counter() - start
     series = {
