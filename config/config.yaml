@@ -108,7 +108,7 @@ placement:
   sensor_size: 2.0e-3       # side of a sensor's square footprint, which it reads the mean strain of; 0: point sensors [m]
   # (2 mm: the smallest of 1 and 2 mm at which the r = 12 costs of both weights change < 2 % from the graded mesh to its refinement,
   #  results/wing/mesh_convergence.json; 1 mm moved the w_nu = 0.1 cost 3.9 %, point sensors 10.9 %. Footprints may overlap: d_allowed stays the paper's 1 mm)
-  penalty: 1.0e+5           # σ, cost of a layout that violates d_allowed [-]
+  penalty: .inf             # σ, cost of a layout that violates d_allowed [-]: .inf = feasibility first (the paper's 1e5 is below the w_ν = 0.1 costs of patch sensors, up to 1e6, so its optimum violated d_allowed; a finite σ must exceed every feasible cost, and a result that violates d_allowed is refused)
   layout_r: 12              # r of the layout figure (paper Fig. 5 bottom) [-]
   test_builds: 100          # held-out wing builds (own seed) that score every layout and nothing else [-]
   pso:

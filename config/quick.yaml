@@ -84,7 +84,7 @@ placement:
   w_nu: [0.0, 0.1]
   d_allowed: 1.0e-3
   sensor_size: 1.0e-3
-  penalty: 1.0e+5
+  penalty: .inf
   layout_r: 3
   test_builds: 3
   pso:

@@ -505,3 +505,33 @@ def test_a_sensor_size_below_zero_or_not_below_the_chord_is_refused(size):
     q = synthetic([(3, 2)])
     with pytest.raises(ValueError, match="sensor_size"):
         PlacementProblem(q.xs, q.ys, q.center, q.half, 10.0, 0.5, 0.01, 0.01, sensor_size=size)
+
+
+def test_a_penalty_below_the_feasible_costs_is_refused_not_returned():
+    """The paper's finite sigma: where it is below every feasible cost the swarm prefers
+    layouts that violate the spacing (0.4 returned them for w_nu = 0.1 from r = 3 on). The
+    sweep refuses such a result, naming the key; the default infinite penalty finds a
+    feasible layout on the same problem."""
+    from dataclasses import replace as dc_replace
+
+    p = synthetic([(1, 3), (7, 1)])
+    opts = dict(
+        runs=1,
+        particles=20,
+        iterations=30,
+        inertia=0.7298,
+        c1=1.49618,
+        c2=1.49618,
+        vmax=0.2,
+        patience=None,
+        seed_with_grid=True,
+        seed_with_random=False,
+        refine_maxiter=20,
+        random_count=50,
+    )
+    seeds = dict(seed=np.random.SeedSequence(3), random_seed=np.random.SeedSequence(4))
+    feasible = run_case(p, 3, **seeds, **opts)
+    assert min_distance(np.asarray(feasible["positions"])[None])[0] >= p.d_allowed
+    low = dc_replace(p, penalty=1e-3 * feasible["baselines"]["greedy"]["cost"])
+    with pytest.raises(ValueError, match="placement.penalty"):
+        run_case(low, 3, **seeds, **opts)

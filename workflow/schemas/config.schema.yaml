@@ -571,7 +571,8 @@ properties:
       penalty:
         type: number
         exclusiveMinimum: 0
-        default: 100000.0
+        description: cost of a layout that violates d_allowed; .inf for feasibility first
+        default: .inf
       layout_r:
         type: integer
         minimum: 1

@@ -4,7 +4,11 @@ A :class:`Domain` is given by an interpolating callback, the Gramians (N, K, n, 
 sensors at any points (N, d) (e.g. a field interpolated from the nodes of a mesh, as on the
 wing), the box, the minimum spacing and an objective. A layout of r sensors is a point
 (r, d); its Gramian is the sum over its sensors and its cost the objective's ensemble mean,
-or ``penalty`` where two sensors are closer than the spacing (the paper's sigma).
+or ``penalty`` where two sensors are closer than the spacing. The paper's sigma is a
+finite penalty, which works only while it exceeds every feasible cost (on the wing with
+patch sensors the w_nu = 0.1 costs reach 1e6, above its 1e5: the optimiser then returns a
+layout that violates the spacing); the default is infinite, so a feasible layout always
+beats an infeasible one (the swarm's seeded layouts are feasible).
 
 :func:`pso_ipm` is the registry's ``pso_ipm`` method: the best of several PSO runs (the
 penalised cost), refined by an interior-point method with the spacing as explicit
@@ -42,7 +46,7 @@ class Domain:
     d_allowed : float
         Smallest allowed spacing between sensors.
     penalty : float
-        Cost of a layout that violates ``d_allowed``.
+        Cost of a layout that violates ``d_allowed`` (infinite by default).
     """
 
     point_gramians: Callable[[np.ndarray], np.ndarray]
@@ -50,7 +54,7 @@ class Domain:
     upper: np.ndarray
     objective: Objective
     d_allowed: float = 0.0
-    penalty: float = 1e5
+    penalty: float = np.inf
 
     def __post_init__(self):
         self.lower = np.asarray(self.lower, dtype=float)
@@ -59,6 +63,8 @@ class Domain:
             raise ValueError(f"the box {self.lower} .. {self.upper} is empty")
         if not self.d_allowed >= 0:
             raise ValueError(f"d_allowed must be >= 0, got {self.d_allowed}")
+        if not self.penalty > 0:
+            raise ValueError(f"penalty must be > 0 (inf: feasibility first), got {self.penalty}")
 
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:

@@ -74,7 +74,9 @@ class PlacementProblem:
     d_allowed : float
         Smallest allowed sensor spacing (m).
     penalty : float
-        Cost of a layout that violates ``d_allowed`` (the paper's sigma).
+        Cost of a layout that violates ``d_allowed``: infinite by default (feasibility
+        first); the paper's sigma if finite, which must exceed every feasible cost
+        (:func:`.sweep.run_case` refuses a result that violates the spacing).
     sensor_size : float
         Side of a sensor's square footprint (m); 0 for point sensors. Sensors, and the
         candidate nodes, are kept where the whole patch lies on the wing (:attr:`bounds`).
@@ -98,7 +100,7 @@ class PlacementProblem:
     dt: float
     w_nu: float = 0.0
     d_allowed: float = 1e-3
-    penalty: float = 1e5
+    penalty: float = np.inf
     sensor_size: float = 0.0
     compiled: bool | None = None
     node: np.ndarray | None = None

@@ -11,7 +11,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ....geometry import max_sensors
+from ....geometry import far_enough, max_sensors, min_distance
 from ....placement.continuous import pso_ipm
 from ....seeds import job_seed
 from .baselines import greedy, grid, random_layouts
@@ -134,6 +134,13 @@ def run_case(
         vmax=vmax,
         patience=patience,
     )
+    if not far_enough(min_distance(sel.positions[None]), problem.d_allowed)[0]:
+        raise ValueError(
+            f"r = {r}, w_nu = {problem.w_nu:g}: the optimised layout violates the spacing "
+            f"d_allowed = {problem.d_allowed:g} m with cost {sel.cost:.6g}; config key "
+            f"'placement.penalty' ({problem.penalty:g}) is below the feasible costs (greedy: "
+            f"{first['cost']:.6g}); leave it infinite (.inf) or raise it"
+        )
     info = sel.info
     return {
         "r": r,
