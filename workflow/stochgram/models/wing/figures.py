@@ -310,6 +310,8 @@ def stiffness_figure(variants: dict, modulus: dict):
         ``{profile: E}`` (Pa) at each variant's common points.
     """
     names = list(variants)
+    e_all = np.concatenate([np.ravel(m) for m in modulus.values()]) / 1e9
+    e_range = (e_all.min(), e_all.max())
     fig, axes = plt.subplots(
         len(names), 2, figsize=(7.0, 2.3 * len(names)), constrained_layout=True, squeeze=False
     )
@@ -323,15 +325,11 @@ def stiffness_figure(variants: dict, modulus: dict):
         x, y = maps["px"].values * 100, maps["py"].values * 100
         nu = maps["nu"].mean("build").values
         for ax, values, label, cmap in (
-            (row[0], modulus[name] / 1e9, "E [GPa]", "magma"),
+            (row[0], modulus[name] / 1e9, "E [GPa], same scale in every row", "magma"),
             (row[1], nu, r"mean $\nu$ [(rad/s)$^2$/s]", "viridis_r"),
         ):
             xs, ys, V = grid_image(x, y, values)
-            norm = (
-                LogNorm(vmin=np.nanmin(V), vmax=np.nanmax(V))
-                if np.nanmax(V) > np.nanmin(V)
-                else None
-            )
+            norm = LogNorm(*e_range) if ax is row[0] else LogNorm(np.nanmin(V), np.nanmax(V))
             mesh = ax.pcolormesh(xs, ys, V, norm=norm, shading="nearest", cmap=cmap)
             fig.colorbar(mesh, ax=ax, label=label, shrink=0.9)
             for k, case in enumerate(cases):
@@ -350,7 +348,7 @@ def stiffness_figure(variants: dict, modulus: dict):
             ax.set_ylabel("chordwise y (cm)")
         row[0].set_title(f"{name}: Young's modulus", fontsize=8)
         row[1].set_title(f"{name}: mean $\\nu$ and r = {cases[0]['r']} layouts", fontsize=8)
-        row[1].legend(fontsize=6, loc="lower left", framealpha=0.6)
+    axes[-1, 1].legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.42), ncol=3)
     return fig
 
 
