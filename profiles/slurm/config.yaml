@@ -36,118 +36,118 @@ slurm-init-seconds-before-status-checks: 2
 # config/config.yaml (README: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  estimation_figures:  # measured 3 s, 136 MB (largest of 1)
+  estimation_designs:  # measured 179 s, 1856 MB (largest of 2)
+    mem_mb: 3800
+    runtime: 9
+  estimation_figures:  # measured 5 s, 140 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_truth:  # measured 14 s, 750 MB (largest of 1)
-    mem_mb: 1500
+  estimation_judge:  # measured 203 s, 826 MB (largest of 2)
+    mem_mb: 1700
+    runtime: 11
+  estimation_placement:  # measured 44 s, 546 MB (largest of 1)
+    mem_mb: 1100
     runtime: 5
-  estimation_uav:  # measured 12 s, 77 MB (largest of 1)
+  estimation_runs:  # measured 171 s, 1001 MB (largest of 1)
+    mem_mb: 2100
+    runtime: 9
+  estimation_truth:  # measured 41 s, 346 MB (largest of 1)
+    mem_mb: 700
+    runtime: 5
+  estimation_uav:  # measured 16 s, 78 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_runs:  # measured 67 s, 479 MB (largest of 1)
-    mem_mb: 958
+  estimation_wing:  # measured 77 s, 1161 MB (largest of 1)
+    mem_mb: 2400
     runtime: 5
-  estimation_designs:  # measured 48 s, 1573 MB (largest of 2)
-    mem_mb: 3146
-    runtime: 5
-  estimation_judge:  # measured 132 s, 499 MB (largest of 2)
-    mem_mb: 998
-    runtime: 7
-  estimation_placement:  # measured 24 s, 545 MB (largest of 1)
-    mem_mb: 1090
-    runtime: 5
-  estimation_wing:  # measured 7 s, 904 MB (largest of 1)
-    mem_mb: 1900
-    runtime: 5
-  noise_study_uav:  # measured 22 s, 281 MB (largest of 2)
+  noise_study_uav:  # measured 68 s, 271 MB (largest of 2)
     mem_mb: 600
     runtime: 5
-  noise_study_uav_summary:  # measured 4 s, 152 MB (largest of 1)
+  noise_study_uav_summary:  # measured 7 s, 153 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 14 s, 1712 MB (largest of 1)
-    mem_mb: 3500
-    runtime: 5
-  placement_case:  # measured 9 s, 371 MB (largest of 20)
-    mem_mb: 800
-    runtime: 5
-  placement_certificates:  # measured 1 s, 76 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  placement_evaluate:  # measured 6 s, 616 MB (largest of 20)
-    mem_mb: 1300
-    runtime: 5
-  placement_figures:  # measured 4 s, 163 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  placement_gap_figure:  # measured 3 s, 135 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  placement_layouts:  # measured 0.4 s, memory not sampled (jobs under a second; 20)
-    mem_mb: 500
-    runtime: 5
-  placement_node_gramians:  # measured 4 s, 555 MB (largest of 2)
-    mem_mb: 1200
-    runtime: 5
-  placement_qr_basis:  # measured 5 s, 1452 MB (largest of 1)
-    mem_mb: 3000
-    runtime: 5
-  placement_summary:  # measured 1 s, 87 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  uav_aggregate:  # measured 1 s, 82 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  uav_deterministic:  # measured 3 s, 235 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  uav_figure:  # measured 2 s, 130 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  uav_gramians:  # measured 4 s, 238 MB (largest of 5)
-    mem_mb: 500
-    runtime: 5
-  wing_chunk:  # measured 8 s, 636 MB (largest of 11)
-    mem_mb: 1300
-    runtime: 5
-  wing_deterministic:  # measured 3 s, 212 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_figures:  # measured 7 s, 383 MB (largest of 1)
-    mem_mb: 800
-    runtime: 5
-  wing_full_order:  # measured 107 s, 514 MB (largest of 1)
-    mem_mb: 1100
-    runtime: 6
-  wing_maps:  # measured 1 s, 79 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_merge:  # measured 1 s, 493 MB (largest of 4)
-    mem_mb: 1000
-    runtime: 5
-  wing_mesh_convergence:  # measured 4 s, 220 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_mesh_variant:  # measured 50 s, 862 MB (largest of 5)
-    mem_mb: 1800
-    runtime: 5
-  wing_nonlinearity:  # not yet measured: estimate
-    mem_mb: 1000
-    runtime: 5
-  wing_stiffness:  # not yet measured: estimate
-    mem_mb: 3000
-    runtime: 10
-  wing_model:  # measured 10 s, 840 MB (largest of 1)
+  noise_study_wing:  # measured 41 s, 826 MB (largest of 1)
     mem_mb: 1700
     runtime: 5
-  wing_model_figures:  # measured 5 s, 253 MB (largest of 1)
-    mem_mb: 600
+  placement_case:  # measured 41 s, 369 MB (largest of 20)
+    mem_mb: 800
     runtime: 5
-  wing_nominal:  # measured 4 s, 207 MB (largest of 1)
+  placement_certificates:  # measured 1 s, 77 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_verification:  # measured 5 s, 552 MB (largest of 1)
+  placement_evaluate:  # measured 12 s, 767 MB (largest of 20)
+    mem_mb: 1600
+    runtime: 5
+  placement_figures:  # measured 5 s, 169 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  placement_gap_figure:  # measured 4 s, 135 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  placement_layouts:  # measured 1 s, 76 MB (largest of 20)
+    mem_mb: 500
+    runtime: 5
+  placement_node_gramians:  # measured 4 s, 541 MB (largest of 2)
+    mem_mb: 1100
+    runtime: 5
+  placement_qr_basis:  # measured 16 s, 1323 MB (largest of 1)
+    mem_mb: 2700
+    runtime: 5
+  placement_summary:  # measured 1 s, 104 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  uav_aggregate:  # measured 1 s, 73 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  uav_deterministic:  # measured 5 s, 230 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  uav_figure:  # measured 4 s, 131 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  uav_gramians:  # measured 13 s, 238 MB (largest of 5)
+    mem_mb: 500
+    runtime: 5
+  wing_chunk:  # measured 30 s, 740 MB (largest of 11)
+    mem_mb: 1500
+    runtime: 5
+  wing_deterministic:  # measured 6 s, 244 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_figures:  # measured 10 s, 383 MB (largest of 1)
+    mem_mb: 800
+    runtime: 5
+  wing_full_order:  # measured 161 s, 612 MB (largest of 1)
+    mem_mb: 1300
+    runtime: 9
+  wing_maps:  # measured 3 s, 251 MB (largest of 1)
+    mem_mb: 600
+    runtime: 5
+  wing_merge:  # measured 3 s, 726 MB (largest of 4)
+    mem_mb: 1500
+    runtime: 5
+  wing_mesh_convergence:  # measured 8 s, 222 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_mesh_variant:  # measured 177 s, 2572 MB (largest of 5)
+    mem_mb: 5200
+    runtime: 9
+  wing_model:  # measured 26 s, 706 MB (largest of 1)
+    mem_mb: 1500
+    runtime: 5
+  wing_model_figures:  # measured 8 s, 281 MB (largest of 1)
+    mem_mb: 600
+    runtime: 5
+  wing_nominal:  # measured 6 s, 243 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_nonlinearity:  # measured 43 s, 178 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_stiffness:  # measured 76 s, 752 MB (largest of 1)
+    mem_mb: 1600
+    runtime: 5
+  wing_verification:  # measured 8 s, 552 MB (largest of 1)
     mem_mb: 1200
     runtime: 5
 # END set-resources
