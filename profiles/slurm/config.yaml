@@ -18,8 +18,8 @@ default-resources:
 # No job groups. A group asks SLURM for the summed CPUs and memory of the jobs it may run in
 # parallel (8 UAV levels: 8 CPUs), and a group larger than every node stays PENDING for ever
 # without a message; without groups every job asks only for its own resources below, so
-# each fits any node of at least 2 CPUs and 4 GB (the largest entry: noise_study_wing's
-# 3.5 GB). On a cluster with larger nodes, groups can be added back with `groups:` and
+# each fits any node of at least 2 CPUs and 4 GB (requests capped at 4 GB where 1.25x the
+# measured peak fits: wing_mesh_variant). On a cluster with larger nodes, groups can be added back with `groups:` and
 # `group-components:` so that a group's jobs sum to at most one node.
 #
 # Job status: squeue, which works on clusters without an accounting database (sacct, the
@@ -30,7 +30,7 @@ default-resources:
 slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 2
 # Per-rule resources from the measured results/benchmarks/ of the default config on one
-# core, with margins (memory x2, runtime x3, at least 500 MB and 5 min); regenerate with
+# core, with margins (memory x2 up to the node's 4 GB, runtime x3, at least 500 MB and 5 min); regenerate with
 # `python scripts/slurm_resources.py` after a run. They are per job, so they hold for a
 # larger Monte Carlo as long as the builds per wing chunk and per UAV level stay as in
 # config/config.yaml (README: scale-out).
@@ -130,7 +130,7 @@ set-resources:
     mem_mb: 500
     runtime: 5
   wing_mesh_variant:  # measured 177 s, 2572 MB (largest of 5)
-    mem_mb: 5200
+    mem_mb: 4000
     runtime: 9
   wing_model:  # measured 26 s, 706 MB (largest of 1)
     mem_mb: 1500
