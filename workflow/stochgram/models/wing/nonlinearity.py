@@ -37,7 +37,7 @@ ROOT_REGION = 5e-3
 def elastica_check(elements: int = 160) -> dict:
     """Tip of the beam under a dead tip load against the elastica (:func:`.beam.elastica_tip`)
     for each load of :data:`ELASTICA_LOADS`; a nearly inextensible, shear-stiff beam
-    (EA L^2 / EI = GA L^2 / EI = 2.5e6)."""
+    (EA L^2 / EI = GA L^2 / EI = 2.5e6) of ``elements`` elements (the study's own)."""
     from .beam import BeamParams
 
     L, EI = 0.05, 1e-6
@@ -166,7 +166,7 @@ def nonlinearity_study(
     run0 = nominal_response(bare, kin, k0 * sim.dt, times, substeps, delta)
     rel0 = _rel(run0["nonlinear"][in_window], run0["linear"][in_window])
     report["without_deflection_in_plane_loads"] = _stats(rel0, beam.mid, "strain_")
-    report["elastica"] = elastica_check()
+    report["elastica"] = elastica_check(elements)
     report["runtime_s"] = time.perf_counter() - start
     series = {
         "s": beam.mid,
