@@ -116,6 +116,18 @@ check_estimation_placement()
 # How a sensor reads the wing and how close two may be: every job that builds a placement
 # problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
 SENSORS = canonical({k: config["placement"][k] for k in ("d_allowed", "sensor_size")})
+# The wing's studies: their settings change their own jobs only.
+WING_STUDIES = ("full_order", "mesh_study", "stiffness_study", "nonlinearity")
+
+
+def wing_study_params(study):
+    """The wing config a study's job reads: the run's and its own section."""
+    wing = config["wing"]
+    return canonical(
+        {**{k: v for k, v in wing.items() if k not in WING_STUDIES}, study: wing[study]}
+    )
+
+
 # What a job that optimises layouts reads of the placement config (not the lists of r and
 # w_nu, so that adding a sensor count or a weight runs only the new cases and the aggregates).
 PLACEMENT_JOB = canonical(

@@ -17,15 +17,7 @@ WING_MODEL = canonical(
         "stiffness_gradient": WING["stiffness_gradient"],
     }
 )
-# The wing's studies: their settings change their own jobs only.
-STUDIES = ("full_order", "mesh_study", "stiffness_study", "nonlinearity")
-WING_RUN = canonical({k: v for k, v in WING.items() if k not in STUDIES})
-
-
-def wing_study_params(study):
-    """The wing config a study's job reads: the run's and its own section."""
-    return canonical({**WING_RUN, study: WING[study]})
-
+WING_RUN = canonical({k: v for k, v in WING.items() if k not in WING_STUDIES})
 
 # The training ensemble of the maps and the placement, and the held-out test ensemble that
 # only scores layouts: same code, own seed label, chunks of the same size.
