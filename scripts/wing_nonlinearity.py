@@ -3,15 +3,11 @@
 import json
 
 from stochgram import plots
-from stochgram.io import write_json
+from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.figures import nonlinearity_figure
-from stochgram.models.wing.nonlinearity import nonlinearity_study
-from stochgram.models.wing.setup import (
-    encoder_from,
-    kinematics_from,
-    plate_from,
-    simulation_from,
-)
+from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.nonlinearity import nonlinearity_study, plate_linear_strain
+from stochgram.models.wing.setup import setup_from_config
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
@@ -21,16 +17,21 @@ layouts = {}
 for path in snakemake.input.cases:
     case = json.loads(open(path).read())
     layouts[f"w_nu = {case['w_nu']:g}"] = case["positions"]
+setup = setup_from_config(cfg)
+plate_strain = plate_linear_strain(
+    WingModel.from_dataset(read_netcdf(snakemake.input.model)), setup
+)
 report, series = nonlinearity_study(
-    plate_from(cfg),
-    kinematics_from(cfg["kinematics"]),
-    simulation_from(cfg["simulation"]),
-    encoder_from(cfg["encoder"]),
+    setup.plate,
+    setup.kinematics,
+    setup.simulation,
+    setup.encoder,
     elements=int(study["elements"]),
     substeps=int(study["substeps"]),
     window=float(study["window"]),
     delta=float(study["delta"]),
     layouts=layouts,
+    plate_strain=plate_strain,  # the plate model's linear theory, to check the beam against
 )
 write_json(report, snakemake.output.json)
 plots.save(nonlinearity_figure(series, layouts), snakemake.output.pdf, snakemake.output.png)

@@ -11,16 +11,15 @@ from stochgram.encoder import p_fire
 from stochgram.geometry import mirror_nodes
 from stochgram.models.wing import verify
 from stochgram.models.wing.fe import (
-    DeflectionMembrane,
     PlateParams,
     build_plate,
-    membrane_fields,
     span_coordinates,
     youngs_modulus_field,
 )
 from stochgram.models.wing.full_order import compare_full_order, full_order_ensemble
 from stochgram.models.wing.kinematics import frame_rates, load_scalars
 from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
+from stochgram.models.wing.membrane import DeflectionMembrane, membrane_fields
 from stochgram.models.wing.model import WingModel, build_wing_model
 from stochgram.models.wing.setup import chunk_range, model_params, setup_from_config
 from stochgram.models.wing.simulate import node_gramians, output_matrix

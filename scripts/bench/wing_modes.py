@@ -22,12 +22,8 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from stochgram.models.wing.fe import (  # noqa: E402
-    build_plate,
-    factorise,
-    geometric_stiffness,
-    membrane_fields,
-)
+from stochgram.models.wing.fe import build_plate, factorise, geometric_stiffness  # noqa: E402
+from stochgram.models.wing.membrane import membrane_fields  # noqa: E402
 from stochgram.models.wing.mesh_study import refined  # noqa: E402
 from stochgram.models.wing.modes import (  # noqa: E402
     natural_modes,

@@ -318,6 +318,7 @@ rule wing_nonlinearity:
     """How far linear theory holds: the wing's beam, geometrically exact against its own
     linearisation, along the nominal motion; verified against the elastica."""
     input:
+        model="results/wing/model.nc",
         cases=placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
         lib=lib("wing_nonlinearity.py"),
     output:
@@ -337,21 +338,6 @@ rule wing_nonlinearity:
     benchmark:
         "results/benchmarks/wing_nonlinearity/nonlinearity.tsv"
     params:
-        wing=canonical(
-            {
-                k: WING[k]
-                for k in (
-                    "plate",
-                    "mesh",
-                    "meshes",
-                    "stiffness",
-                    "stiffness_gradient",
-                    "kinematics",
-                    "simulation",
-                    "encoder",
-                    "nonlinearity",
-                )
-            }
-        ),
+        wing=wing_study_params("nonlinearity"),
     script:
         "../../scripts/wing_nonlinearity.py"

@@ -42,15 +42,13 @@ import scipy.sparse as sp
 from ... import encoder
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
 from .fe import (
-    DeflectionMembrane,
-    Membrane,
     bending_strain_operator,
     build_plate,
     geometric_stiffness,
-    membrane_fields,
     transverse_loads,
 )
 from .kinematics import SCALARS, Kinematics, trajectory_scalars
+from .membrane import DeflectionMembrane, Membrane, membrane_fields
 from .setup import WingSetup
 from .simulate import NominalRun, node_gramians
 

@@ -10,15 +10,13 @@ import xarray as xr
 
 from .fe import (
     LOADS,
-    DeflectionMembrane,
-    Membrane,
     PlateParams,
     bending_strain_operator,
     build_plate,
     geometric_stiffness,
-    membrane_fields,
     transverse_loads,
 )
+from .membrane import DeflectionMembrane, Membrane, membrane_fields
 from .modes import natural_modes
 from .reduction import BasisParams, reduction_basis
 

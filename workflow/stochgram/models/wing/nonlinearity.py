@@ -26,7 +26,13 @@ from .fe import PlateParams
 from .kinematics import Kinematics
 from .setup import EncoderParams, SimulationParams
 
-__all__ = ["ELASTICA_LOADS", "ROOT_REGION", "elastica_check", "nonlinearity_study"]
+__all__ = [
+    "ELASTICA_LOADS",
+    "ROOT_REGION",
+    "elastica_check",
+    "nonlinearity_study",
+    "plate_linear_strain",
+]
 
 #: Load parameters P L^2 / EI of the elastica check (small, moderate and large deflection).
 ELASTICA_LOADS = (1.0, 3.0, 10.0)
@@ -73,6 +79,23 @@ def elastica_check(elements: int = 160) -> dict:
     }
 
 
+def plate_linear_strain(model, setup) -> dict:
+    """The plate model's own linear theory along the nominal motion: the reduced model's
+    top-surface strain averaged over the chord (:func:`.simulate.chord_mean`), every output
+    interval from rest to ``t_end``.
+
+    Returns ``{"time": (T,), "s": (nx,) distance from the root (m), "strain": (T, nx)}``.
+    """
+    from .simulate import chord_mean, output_matrix
+    from .study import prepare
+
+    wing, sim = prepare(model, setup)
+    _, q, _ = wing.run(np.zeros((1, wing.size)), 0, sim.index(sim.t_end), sim)
+    strain = chord_mean(model.x, model.y, q[0] @ output_matrix(model, "total").T)
+    xs = np.unique(np.round(model.x, 12))
+    return {"time": sim.dt * np.arange(q.shape[1]), "s": -xs, "strain": strain}
+
+
 def _rel(nl: np.ndarray, lin: np.ndarray) -> np.ndarray:
     return np.abs(nl - lin).max(axis=0) / np.abs(lin).max(axis=0)
 
@@ -102,6 +125,7 @@ def nonlinearity_study(
     window: float,
     delta: float,
     layouts: dict[str, np.ndarray] | None = None,
+    plate_strain: dict | None = None,
 ) -> tuple[dict, dict]:
     """Nonlinear against linear strain of the beam of the plate (:func:`.beam.beam_from_plate`)
     along the nominal motion ``kin`` (flapping; from rest at the ramp's start to
@@ -160,6 +184,23 @@ def nonlinearity_study(
             "above_10pct": bool(at.max() > 0.10),
         }
     report["layout_sites"] = sites
+    if plate_strain is not None:  # the beam's linear theory against the plate model's
+        take = np.isin(np.round(plate_strain["time"], 9), np.round(times[in_window], 9))
+        beam_at = np.array(
+            [np.interp(plate_strain["s"], beam.mid, row) for row in strain["linear"]]
+        )
+        ref = plate_strain["strain"][take]
+        rel_plate = np.abs(beam_at - ref).max(axis=0) / np.abs(ref).max(axis=0)
+        inside = plate_strain["s"] > beam.mid[0]  # the beam's first mid-point is its first sample
+        report["beam_vs_plate_linear"] = {
+            "strain_rel_diff_median": float(np.median(rel_plate[inside])),
+            "strain_rel_diff_p95": float(np.percentile(rel_plate[inside], 95)),
+            "mid_span_rel_diff": float(
+                np.interp(0.5 * plate_strain["s"].max(), plate_strain["s"][::-1], rel_plate[::-1])
+            ),
+            "what": "max_t |beam linear - plate chord mean| / max_t |plate chord mean| per "
+            "spanwise node line of the plate model",
+        }
     # the same without the span-wise loads of the deflection: how much of the difference is
     # the modulation of the tension by them (linear theory drops its effect on the bending)
     bare = Beam(replace(beam.p, deflection_in_plane=False))

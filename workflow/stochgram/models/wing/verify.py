@@ -15,9 +15,9 @@ from .fe import (
     PlateParams,
     build_plate,
     geometric_stiffness,
-    membrane_fields,
     youngs_modulus_field,
 )
+from .membrane import membrane_fields
 from .modes import natural_modes
 
 __all__ = [
