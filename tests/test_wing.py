@@ -192,6 +192,20 @@ def short_window_cfg():
     return cfg
 
 
+def reduced_against_full_order(s, substeps: int):
+    """The reduced model of setup s and its full order on the same noise (one noisy build
+    and the noise-free one): (model, nominal, full-order results, reduced Gramians, report
+    of :func:`compare_full_order`)."""
+    model = build_wing_model(s.plate, s.basis, s.loads)
+    nom = nominal_from_dataset(nominal_dataset(model, s))
+    seed = np.random.SeedSequence(3)
+    ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
+    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
+    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=substeps)
+    W = np.concatenate([det["W"].values, ens["W"].values])
+    return model, nom, full, W, compare_full_order(full, W, nom.xi, model.x)
+
+
 def test_reduced_model_matches_the_full_order_model_on_a_short_window():
     """Reduced (RK4 on the Ritz basis) against full order (BDF2 on every DOF), same noise.
 
@@ -201,14 +215,7 @@ def test_reduced_model_matches_the_full_order_model_on_a_short_window():
     stimulus (scale 1). The reference's own time error at 8 BDF2 steps per dt, measured
     against 16 on this case, is 0.5 % at the median and 3 % at the 95th percentile."""
     s = setup_from_config(short_window_cfg())
-    model = build_wing_model(s.plate, s.basis, s.loads)
-    nom = nominal_from_dataset(nominal_dataset(model, s))
-    seed = np.random.SeedSequence(3)
-    ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
-    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
-    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=8)
-    W = np.concatenate([det["W"].values, ens["W"].values])
-    report = compare_full_order(full, W, nom.xi, model.x)
+    model, nom, full, W, report = reduced_against_full_order(s, substeps=8)
     assert report["stimulus_max_abs_diff"] < 5e-3, report
     for part in (report, report["deterministic"]):
         assert part["gramian_rel_diff_median"] < 0.02, report
@@ -439,14 +446,14 @@ def test_beam_reference_matches_the_uniform_cantilever_closed_form():
 
 
 def test_graded_strip_frequencies_match_the_beam_ode():
-    """A strip graded by two orders of magnitude along the span (nu = 0, so w = w(x) is an
-    exact solution): its three lowest bending frequencies within 0.5 % of the 1-D ODE
-    (measured: 2e-7..4e-8), and the gradient moves them (mode 1 up 16 %) so the check sees it."""
-    base = PlateParams(
-        0.05, 0.005, 12.7e-6, 0.3e9, 0.0, 1180.0, 500.0, 0.0, 40, 2, stiffness_chord_share=0.0
-    )
-    uniform = verify.graded_strip(base)
-    graded = verify.graded_strip(replace(base, stiffness_orders=2.0))
+    """The verification stage's check (`verify.graded_strip_check` of the wing's plate: a
+    c/5 strip, nu = 0, so w = w(x) is an exact solution), uniform and graded by two orders
+    of magnitude along the span: its three lowest bending frequencies within 0.5 % of the
+    1-D ODE (measured: 1e-6 and 3e-6), and the gradient moves them (mode 1 up 16 %) so the
+    check sees it."""
+    check = verify.graded_strip_check(model_params(CFG, "paper")[0])
+    uniform, graded = check["uniform"], check["graded"]
+    assert graded["stiffness_orders"] == 2.0 and uniform["stiffness_orders"] == 0.0
     for f in (uniform, graded):
         assert np.max(np.abs(f["rel_error"])) < 5e-3, f
     assert graded["fe_hz"][0] / uniform["fe_hz"][0] - 1 > 0.1
@@ -503,14 +510,7 @@ def test_graded_reduced_model_matches_its_full_order_model():
     cfg["stiffness"] = "graded"
     s = setup_from_config(cfg)
     assert not s.plate.mirror_symmetric
-    model = build_wing_model(s.plate, s.basis, s.loads)
-    nom = nominal_from_dataset(nominal_dataset(model, s))
-    seed = np.random.SeedSequence(3)
-    ens = ensemble_dataset(model, s, nom, builds=1, seed=seed)
-    det = ensemble_dataset(model, s, nom, builds=1, stochastic=False)
-    full = full_order_ensemble(s, nom, builds=1, seed=seed, substeps=16)
-    W = np.concatenate([det["W"].values, ens["W"].values])
-    report = compare_full_order(full, W, nom.xi, model.x)
+    report = reduced_against_full_order(s, substeps=16)[-1]
     assert report["stimulus_max_abs_diff"] < 1e-2, report
     for part in (report, report["deterministic"]):
         assert part["gramian_rel_diff_median"] < 0.02, report

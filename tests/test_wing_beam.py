@@ -6,7 +6,6 @@ import pytest
 
 from stochgram.models.wing.beam import (
     Beam,
-    BeamParams,
     beam_from_plate,
     elastica_tip,
     linear_response,
@@ -14,7 +13,12 @@ from stochgram.models.wing.beam import (
 )
 from stochgram.models.wing.fe import PlateParams
 from stochgram.models.wing.kinematics import Kinematics
-from stochgram.models.wing.nonlinearity import elastica_check
+from stochgram.models.wing.nonlinearity import (
+    ELASTICA_EI,
+    ELASTICA_LENGTH,
+    elastica_beam,
+    elastica_check,
+)
 
 
 def test_elastica_closed_form_reproduces_bisshopp_and_drucker():
@@ -36,20 +40,8 @@ def test_small_tip_load_gives_the_linear_cantilever():
     """P L^3 / (3 EI) at a load 1e-4 of the elastica's unit, within 2e-4: the O(h^2) error of
     80 linear elements with mid-point integration (measured 5e-5; shear adds P L / GA,
     4e-7 of it)."""
-    L, EI = 0.05, 1e-6
-    beam = Beam(
-        BeamParams(
-            L,
-            lambda s: 1e3 + 0 * s,
-            lambda s: 1e3 + 0 * s,
-            lambda s: EI + 0 * s,
-            1e-3,
-            1e-12,
-            1e-5,
-            0.0,
-            80,
-        )
-    )
+    L, EI = ELASTICA_LENGTH, ELASTICA_EI
+    beam = elastica_beam(80)
     P = 1e-4 * EI / L**2
     assert tip_load(beam, P, increments=1)[-1, 1] == pytest.approx(P * L**3 / (3 * EI), rel=2e-4)
 

@@ -183,9 +183,10 @@ class Beam:
         return f[3:], ab[:, 3:]
 
     def inertial(self, q, v, phidot: float, phiddot: float, drive: float = 1.0):
-        """Inertial and damping forces (ndof,) at the deformed positions, and their
-        Jacobians (3 x 3 blocks per node would be 2 x 2 on (u, w)) with respect to q and v as
-        (2, 2) matrices per unit mass: ``F = m (A r + C v) + drive * F0``."""
+        """Inertial and damping forces (ndof,) at the deformed positions and velocities, and
+        their Jacobians A, C (2, 2) per unit mass with respect to each node's (u, w) and
+        (u', w'): ``F = m (F0 + A (q - q0) + C v)``, with F0 the load on the undeformed beam
+        (its transverse part times ``drive``); theta carries none."""
         Om, dOm = frame_rates(0.0, phidot, 0.0, phiddot, 0.0)
         # wing components of a point at (X, Z) (X along the span from the root: x = -X)
         ex, ez = np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])

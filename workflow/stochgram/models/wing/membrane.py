@@ -12,6 +12,8 @@ only (their stresses act on the deflection at second order).
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import scipy.sparse as sp
 from skfem import Basis, BilinearForm, ElementQuad2, ElementVector, LinearForm, asm
@@ -146,8 +148,7 @@ class DeflectionMembrane:
     def in_dofs(self, order: np.ndarray, scale: np.ndarray) -> DeflectionMembrane:
         """The same operator for fields given on reordered, scaled free DOFs: entry i holds
         the coefficient of free DOF ``order[i]`` divided by ``scale[i]``."""
-        out = object.__new__(DeflectionMembrane)
-        out.membrane = self.membrane
+        out = copy.copy(self)
         out.coupling = tuple((C[:, order] @ sp.diags(scale)).tocsr() for C in self.coupling)
         return out
 

@@ -21,7 +21,14 @@ from dataclasses import replace
 import numpy as np
 
 from ... import encoder
-from .beam import Beam, beam_from_plate, elastica_tip, nominal_response, tip_load
+from .beam import (
+    Beam,
+    BeamParams,
+    beam_from_plate,
+    elastica_tip,
+    nominal_response,
+    tip_load,
+)
 from .fe import PlateParams
 from .kinematics import Kinematics
 from .setup import EncoderParams, SimulationParams
@@ -29,6 +36,7 @@ from .setup import EncoderParams, SimulationParams
 __all__ = [
     "ELASTICA_LOADS",
     "ROOT_REGION",
+    "elastica_beam",
     "elastica_check",
     "nonlinearity_study",
     "plate_linear_strain",
@@ -40,19 +48,19 @@ ELASTICA_LOADS = (1.0, 3.0, 10.0)
 ROOT_REGION = 5e-3
 
 
-def elastica_check(elements: int = 160) -> dict:
-    """Tip of the beam under a dead tip load against the elastica (:func:`.beam.elastica_tip`)
-    for each load of :data:`ELASTICA_LOADS`; a nearly inextensible, shear-stiff beam
-    (EA L^2 / EI = GA L^2 / EI = 2.5e6) of ``elements`` elements (the study's own)."""
-    from .beam import BeamParams
+#: Length (m), bending (N m^2) and axial and shear stiffness (N) of the elastica check's beam.
+ELASTICA_LENGTH, ELASTICA_EI, ELASTICA_EA = 0.05, 1e-6, 1e3
 
-    L, EI = 0.05, 1e-6
-    beam = Beam(
+
+def elastica_beam(elements: int) -> Beam:
+    """The elastica check's beam: uniform, nearly inextensible and shear-stiff (EA L^2 / EI =
+    GA L^2 / EI = 2.5e6): :data:`ELASTICA_LENGTH`, :data:`ELASTICA_EI`, :data:`ELASTICA_EA`."""
+    return Beam(
         BeamParams(
-            L,
-            lambda s: 1e3 + 0 * s,
-            lambda s: 1e3 + 0 * s,
-            lambda s: EI + 0 * s,
+            ELASTICA_LENGTH,
+            lambda s: ELASTICA_EA + 0 * s,
+            lambda s: ELASTICA_EA + 0 * s,
+            lambda s: ELASTICA_EI + 0 * s,
             1e-3,
             1e-12,
             1e-5,
@@ -60,6 +68,14 @@ def elastica_check(elements: int = 160) -> dict:
             elements,
         )
     )
+
+
+def elastica_check(elements: int = 160) -> dict:
+    """Tip of :func:`elastica_beam` of ``elements`` elements (the study's own) under a dead
+    tip load against the elastica (:func:`.beam.elastica_tip`) for each load of
+    :data:`ELASTICA_LOADS`."""
+    L, EI = ELASTICA_LENGTH, ELASTICA_EI
+    beam = elastica_beam(elements)
     out = []
     for alpha in ELASTICA_LOADS:
         tip = tip_load(beam, alpha * EI / L**2)[-1]
