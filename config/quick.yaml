@@ -38,6 +38,8 @@ wing:
     krylov_order: 1
   strain: total
   loads: first_order
+  nonlinear: second_order
+  second_order: {pod_modes: 6, stress_tolerance: 1.0e-4}
   stiffness: uniform
   stiffness_gradient: {orders: 2.0, chord_share: 0.5}
   kinematics:
@@ -73,7 +75,7 @@ wing:
     builds: 1
     substeps: 2
   stiffness_study: {builds: 2, r: 2}
-  nonlinearity: {elements: 40, substeps: 2, window: 0.02, delta: 0.02}
+  nonlinearity: {elements: 40, substeps: 2, window: 0.02, delta: 0.02, ladder_elements: 20}
   mesh_study:
     meshes: [small]
     builds: 2

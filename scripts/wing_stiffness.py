@@ -5,8 +5,8 @@ import numpy as np
 from stochgram import plots
 from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.fe import youngs_modulus_field
-from stochgram.models.wing.figures import stiffness_figure
 from stochgram.models.wing.model import WingModel
+from stochgram.models.wing.physics_figures import stiffness_figure
 from stochgram.models.wing.placement.sweep import case_options
 from stochgram.models.wing.setup import STIFFNESS, setup_from_config
 from stochgram.models.wing.stiffness_study import stiffness_report, stiffness_variant

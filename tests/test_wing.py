@@ -58,6 +58,8 @@ CFG = {
     ),
     "strain": "total",
     "loads": "first_order",
+    "nonlinear": "linear",  # the tests of linear theory; second order: test_wing_second_order
+    "second_order": {"pod_modes": 6, "stress_tolerance": 1e-4},
     "stiffness": "uniform",
     "stiffness_gradient": {"orders": 2.0, "chord_share": 0.5},
     "kinematics": dict(

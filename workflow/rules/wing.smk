@@ -15,6 +15,14 @@ WING_MODEL = canonical(
         "loads": WING["loads"],
         "stiffness": WING["stiffness"],
         "stiffness_gradient": WING["stiffness_gradient"],
+        "nonlinear": WING["nonlinear"],
+        "second_order": WING["second_order"],
+        # the second-order terms are built from runs of the linear model
+        **(
+            {"simulation": WING["simulation"]}
+            if WING["nonlinear"] == "second_order"
+            else {}
+        ),
     }
 )
 WING_RUN = canonical({k: v for k, v in WING.items() if k not in WING_STUDIES})
@@ -179,6 +187,7 @@ rule wing_verification:
 
 rule wing_full_order:
     input:
+        model="results/wing/model.nc",
         nominal="results/wing/nominal.nc",
         ensemble="results/wing/ensemble.nc",
         deterministic="results/wing/deterministic.nc",

@@ -280,6 +280,27 @@ properties:
         - first_order
         - undeformed
         default: first_order
+      nonlinear:
+        enum:
+        - linear
+        - second_order
+        default: second_order
+      second_order:
+        type: object
+        additionalProperties: false
+        properties:
+          pod_modes:
+            type: integer
+            minimum: 1
+            description: POD vectors of the deflection [-]
+            default: 14
+          stress_tolerance:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            description: share of the snapshot stresses each group may leave out [-]
+            default: 1.0e-4
+        default: {}
       stiffness:
         enum:
         - uniform
@@ -493,6 +514,11 @@ properties:
             exclusiveMinimum: 0
             maximum: 1
             default: 0.02
+          ladder_elements:
+            type: integer
+            minimum: 2
+            description: Hermite elements of the second-order strip [-]
+            default: 60
         default: {}
       mesh_study:
         type: object

@@ -48,6 +48,7 @@ __all__ = [
     "BeamParams",
     "beam_from_plate",
     "elastica_tip",
+    "inertial_coefficients",
     "linear_response",
     "nominal_response",
     "tip_load",
@@ -92,6 +93,30 @@ class BeamParams:
     def __post_init__(self):
         if self.elements < 2 or not self.length > 0:
             raise ValueError("need a positive length and at least 2 elements")
+
+
+def inertial_coefficients(phidot: float, phiddot: float, alpha: float = 0.0):
+    """Inertial loads per unit mass of a point of the strip in the flapping frame, linear in
+    its position (X, Z) and velocity: ``A`` (2, 2) (1/s^2) and ``C`` (2, 2) (1/s) with
+    ``F = A (X, Z) + C (X', Z')``, from ``-(Omega' x r + Omega x (Omega x r) + 2 Omega x
+    r')`` for Omega = phidot e_y (rad/s, phiddot rad/s^2); ``C`` includes the damping
+    ``-alpha Z'`` (alpha 1/s) of the deflection. X runs along the span from the root
+    (x = -X)."""
+    Om, dOm = frame_rates(0.0, phidot, 0.0, phiddot, 0.0)
+    ex, ez = np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+
+    def per_unit(vec):  # -(Omega' x r + Omega x Omega x r) in (X, Z) for r = vec
+        a = acceleration(vec, Om, dOm)
+        return np.array([a[0], -a[2]])  # X = -x: the x force -a_x is -F_X
+
+    def coriolis(vec):
+        a = 2 * np.cross(Om, vec)
+        return np.array([a[0], -a[2]])  # -(2 Omega x v) in (X, Z)
+
+    A = np.column_stack([per_unit(ex), per_unit(ez)])
+    C = np.column_stack([coriolis(ex), coriolis(ez)])
+    C[1, 1] -= alpha
+    return A, C
 
 
 class Beam:
@@ -187,21 +212,7 @@ class Beam:
         their Jacobians A, C (2, 2) per unit mass with respect to each node's (u, w) and
         (u', w'): ``F = m (F0 + A (q - q0) + C v)``, with F0 the load on the undeformed beam
         (its transverse part times ``drive``); theta carries none."""
-        Om, dOm = frame_rates(0.0, phidot, 0.0, phiddot, 0.0)
-        # wing components of a point at (X, Z) (X along the span from the root: x = -X)
-        ex, ez = np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
-
-        def per_unit(vec):  # -(Omega' x r + Omega x Omega x r) in (X, Z) for r = vec
-            a = acceleration(vec, Om, dOm)
-            return np.array([a[0], -a[2]])  # X = -x: the x force -a_x is -F_X
-
-        def coriolis(vec):
-            a = 2 * np.cross(Om, vec)
-            return np.array([a[0], -a[2]])  # -(2 Omega x v) in (X, Z)
-
-        A = np.column_stack([per_unit(ex), per_unit(ez)])  # (2, 2) per unit (X, Z)
-        C = np.column_stack([coriolis(ex), coriolis(ez)])
-        C[1, 1] -= self.p.alpha  # damping of the deflection
+        A, C = inertial_coefficients(phidot, phiddot, self.p.alpha)
         if not self.p.deflection_in_plane:
             A[0, 1] = C[0, 1] = 0.0
         Qn, Vn = q.reshape(-1, 3), v.reshape(-1, 3)

@@ -20,8 +20,6 @@ from ...plots import grid_image
 __all__ = [
     "encoder_figure",
     "noise_study_maps",
-    "nonlinearity_figure",
-    "stiffness_figure",
     "wing_convergence",
     "wing_maps",
     "wing_mesh_convergence",
@@ -295,100 +293,4 @@ def noise_study_maps(maps):
     for ax in axes[-1]:
         ax.set_xlabel("spanwise x (cm; root at 0)")
     fig.suptitle("Wing: the maps of each Gramian variant (yellow: more observable)")
-    return fig
-
-
-def stiffness_figure(variants: dict, modulus: dict):
-    """Uniform against graded stiffness: Young's modulus and the mean nu map of each
-    profile at the common points, with its optimal layouts (one marker per w_nu).
-
-    Parameters
-    ----------
-    variants : dict
-        ``{profile: (maps, cases)}`` of :func:`.stiffness_study.stiffness_variant`.
-    modulus : dict
-        ``{profile: E}`` (Pa) at each variant's common points.
-    """
-    names = list(variants)
-    e_all = np.concatenate([np.ravel(m) for m in modulus.values()]) / 1e9
-    e_range = (e_all.min(), e_all.max())
-    fig, axes = plt.subplots(
-        len(names), 2, figsize=(7.0, 2.3 * len(names)), constrained_layout=True, squeeze=False
-    )
-    styles = (  # visible on both colour maps and on the legend's white
-        {"marker": "o", "mfc": "white", "mec": "black"},
-        {"marker": "s", "mfc": "black", "mec": "white"},
-        {"marker": "^", "mfc": "red", "mec": "white"},
-    )
-    for row, name in zip(axes, names, strict=True):
-        maps, cases = variants[name]
-        x, y = maps["px"].values * 100, maps["py"].values * 100
-        nu = maps["nu"].mean("build").values
-        for ax, values, label, cmap in (
-            (row[0], modulus[name] / 1e9, "E [GPa], same scale in every row", "magma"),
-            (row[1], nu, r"mean $\nu$ [(rad/s)$^2$/s]", "viridis_r"),
-        ):
-            xs, ys, V = grid_image(x, y, values)
-            norm = LogNorm(*e_range) if ax is row[0] else LogNorm(np.nanmin(V), np.nanmax(V))
-            mesh = ax.pcolormesh(xs, ys, V, norm=norm, shading="nearest", cmap=cmap)
-            fig.colorbar(mesh, ax=ax, label=label, shrink=0.9)
-            for k, case in enumerate(cases):
-                pos = np.asarray(case["positions"]) * 100
-                ax.plot(
-                    pos[:, 0],
-                    pos[:, 1],
-                    ls="none",
-                    mew=0.8,
-                    ms=5,
-                    label=rf"$w_\nu$ = {case['w_nu']:g}",
-                    **styles[k % len(styles)],
-                )
-            ax.set_aspect("equal")
-            ax.set_xlabel("spanwise x (cm; root at 0)")
-            ax.set_ylabel("chordwise y (cm)")
-        row[0].set_title(f"{name}: Young's modulus", fontsize=8)
-        row[1].set_title(f"{name}: mean $\\nu$ and r = {cases[0]['r']} layouts", fontsize=8)
-    axes[-1, 1].legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.42), ncol=3)
-    return fig
-
-
-def nonlinearity_figure(series: dict, layouts: dict):
-    """Geometric nonlinearity along the nominal motion (:func:`.nonlinearity.nonlinearity_study`):
-    (a) the relative difference of the nonlinear beam's strain and stimulus from linear
-    theory along the span, with the spanwise positions of the layouts' sensors; (b, c) the
-    top-surface strain of both near the root and at mid-span over the window."""
-    s_mm = series["s"] * 1e3
-    fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.6), constrained_layout=True)
-    ax = axes[0]
-    ax.semilogy(s_mm, series["strain_rel_diff"], color="C0", label="strain")
-    ax.semilogy(s_mm, series["stimulus_rel_diff"], color="C1", ls="--", label="stimulus")
-    for level in (0.05, 0.10):
-        ax.axhline(level, color="0.5", lw=0.7, ls=":")
-    for k, (name, pos) in enumerate(layouts.items()):
-        d = -np.asarray(pos)[:, 0] * 1e3
-        ax.plot(
-            d,
-            np.interp(d, s_mm, series["strain_rel_diff"]),
-            ("o", "s")[k % 2],
-            ls="none",
-            ms=4,
-            mfc="none",
-            color=f"C{k + 2}",
-            label=f"sensors, {name}",
-        )
-    ax.set_xlabel("distance from the root (mm)")
-    ax.set_ylabel("max |nonlinear - linear| / max |linear|")
-    ax.set_title("(a) along the span", fontsize=8)
-    ax.legend(fontsize=6, frameon=False)
-    t_ms = series["time"] * 1e3
-    for ax, d, tag in ((axes[1], 2.0, "(b)"), (axes[2], 0.5 * s_mm.max(), "(c)")):
-        i = int(np.argmin(np.abs(s_mm - d)))
-        ax.plot(t_ms, series["linear"][:, i] * 1e6, color="C0", label="linear")
-        ax.plot(t_ms, series["nonlinear"][:, i] * 1e6, color="C3", ls="--", label="nonlinear")
-        ax.set_xlabel("time (ms)")
-        ax.set_ylabel("top-surface strain (1e-6)")
-        ax.set_title(f"{tag} {s_mm[i]:.1f} mm from the root", fontsize=8)
-        ax.legend(fontsize=6, frameon=False)
-    for ax in axes:
-        ax.grid(alpha=0.3)
     return fig

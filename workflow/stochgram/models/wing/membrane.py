@@ -66,13 +66,14 @@ class Membrane:
             :, self.free
         ].tocsr()
 
-    def _resultant(self, eps, x):
+    def resultant(self, eps, x):
+        """Stress resultants N (N/m) of the membrane strain eps at points x (m)."""
         nu = self.plate.params.poisson
         A = self._stiffness_per_E * youngs_modulus_field(self.plate.params, x)
         return A * ((1 - nu) * eps + nu * eye(trace(eps), 2))
 
     def _form(self, u, v, w):
-        return ddot(self._resultant(sym_grad(u), w.x), sym_grad(v))
+        return ddot(self.resultant(sym_grad(u), w.x), sym_grad(v))
 
     def solve(self, f: np.ndarray) -> np.ndarray:
         """Displacements on the free DOFs (free, ...) for loads f on them (free, ...)."""
@@ -83,7 +84,7 @@ class Membrane:
         u = np.zeros(self.basis.N)
         u[self.free] = u_free
         x = np.asarray(self.basis.global_coordinates())
-        return self._resultant(sym_grad(self.basis.interpolate(u)), x)
+        return self.resultant(sym_grad(self.basis.interpolate(u)), x)
 
 
 def membrane_fields(plate: Plate, fields: dict | None = None, membrane: Membrane | None = None):

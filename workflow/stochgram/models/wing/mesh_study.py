@@ -82,7 +82,7 @@ def mesh_variant(
     """
     start = time.perf_counter()
     if model is None:
-        model = build_wing_model(setup.plate, setup.basis, setup.loads)
+        model = build_wing_model(**setup.model_args)
     built = time.perf_counter() - start
     if nominal is None:
         nominal = nominal_dataset(model, setup)

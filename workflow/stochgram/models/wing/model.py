@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import logging
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 import xarray as xr
@@ -19,6 +19,7 @@ from .fe import (
 from .membrane import DeflectionMembrane, Membrane, membrane_fields
 from .modes import natural_modes
 from .reduction import BasisParams, reduction_basis
+from .second_order import SecondOrder, SecondOrderSpec, build_second_order, linear_snapshots
 
 __all__ = ["LOAD_MODELS", "WingModel", "build_wing_model"]
 #: The in-plane loads of the model: ``first_order`` adds those proportional to the
@@ -59,6 +60,8 @@ class WingModel:
         with ``loads="undeformed"``.
     loads : str
         One of :data:`LOAD_MODELS`.
+    second_order : SecondOrder or None
+        The second-order terms (:mod:`.second_order`); None is linear theory.
     """
 
     plate: PlateParams
@@ -75,6 +78,7 @@ class WingModel:
     natural_omega: np.ndarray
     deflection_strain: np.ndarray
     loads: str = "first_order"
+    second_order: SecondOrder | None = None
 
     def __post_init__(self):
         if self.loads not in LOAD_MODELS:
@@ -85,6 +89,18 @@ class WingModel:
                 f"deflection_strain of shape {self.deflection_strain.shape}, expected "
                 f"{(self.x.size, width)} for loads={self.loads!r}"
             )
+
+        if self.second_order is not None and self.loads != "first_order":
+            raise ValueError("wing.nonlinear: second_order needs wing.loads: first_order")
+
+    @property
+    def nonlinear(self) -> str:
+        """``linear`` or ``second_order`` (:data:`.second_order.NONLINEAR_MODELS`)."""
+        return "linear" if self.second_order is None else "second_order"
+
+    def linear(self) -> WingModel:
+        """The same model without its second-order terms (linear theory)."""
+        return replace(self, second_order=None)
 
     @property
     def dim(self) -> int:
@@ -146,6 +162,10 @@ class WingModel:
         ds.attrs.update({f"plate_{k}": v for k, v in asdict(self.plate).items()})
         ds.attrs.update({f"basis_{k}": v for k, v in asdict(self.basis).items()})
         ds.attrs["loads"] = self.loads
+        ds.attrs["nonlinear"] = self.nonlinear
+        if self.second_order is not None:
+            so = self.second_order
+            ds = ds.assign({f"so_{k}": (dims, getattr(so, k)) for k, dims in _SO_DIMS.items()})
         return ds
 
     @classmethod
@@ -181,15 +201,38 @@ class WingModel:
             natural_omega=2 * np.pi * ds["natural_frequency"].values,
             deflection_strain=ds["deflection_strain"].values,
             loads=str(ds.attrs["loads"]),
+            second_order=SecondOrder(**{k: ds[f"so_{k}"].values for k in _SO_DIMS})
+            if ds.attrs.get("nonlinear", "linear") == "second_order"
+            else None,
         )
 
 
+#: NetCDF dimensions of the :class:`.second_order.SecondOrder` arrays.
+_SO_DIMS = {
+    "pod": ("mode", "so_pod"),
+    "pairs": ("so_pair", "so_two"),
+    "g1": ("so_field1", "mode", "mode_2"),
+    "p1": ("so_field1", "so_raw1"),
+    "g2": ("so_field2", "mode", "mode_2"),
+    "p2": ("so_field2", "so_raw2"),
+    "tx": ("so_pair", "mode"),
+    "ty": ("so_pair", "mode"),
+    "strain": ("node", "so_field2"),
+    "zeta_max": ("so_field",),
+}
+
+
 def build_wing_model(
-    plate: PlateParams, basis: BasisParams, loads: str = "first_order", report_modes: int = 10
+    plate: PlateParams,
+    basis: BasisParams,
+    loads: str = "first_order",
+    report_modes: int = 10,
+    second_order: SecondOrderSpec | None = None,
 ) -> WingModel:
     """Assemble the plate, solve the membrane problems and reduce onto the Ritz basis.
 
-    ``loads`` is one of :data:`LOAD_MODELS`.
+    ``loads`` is one of :data:`LOAD_MODELS`; with ``second_order`` the model gets the
+    terms of :mod:`.second_order`, built from the snapshots of its linear form.
     """
     if loads not in LOAD_MODELS:
         raise ValueError(f"loads must be one of {LOAD_MODELS}, got {loads!r}")
@@ -209,7 +252,7 @@ def build_wing_model(
         Ed = np.hstack([deflection.strain(V, None), deflection.strain(None, V)])
     else:
         Ed = np.zeros((S.shape[0], 0))
-    return WingModel(
+    model = WingModel(
         plate=plate,
         basis=basis,
         omega0=omega,
@@ -225,3 +268,11 @@ def build_wing_model(
         deflection_strain=Ed,
         loads=loads,
     )
+    if second_order is None:
+        return model
+    if loads != "first_order":
+        raise ValueError("wing.nonlinear: second_order needs wing.loads: first_order")
+    snaps = linear_snapshots(model, second_order)
+    terms, info = build_second_order(fe, membrane, V, snaps, second_order.params)
+    log.info("second-order terms: %s", info)
+    return replace(model, second_order=terms)

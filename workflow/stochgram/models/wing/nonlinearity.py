@@ -31,6 +31,7 @@ from .beam import (
 )
 from .fe import PlateParams
 from .kinematics import Kinematics
+from .second_order_beam import TERMS, SecondOrderBeam
 from .setup import EncoderParams, SimulationParams
 
 __all__ = [
@@ -40,6 +41,8 @@ __all__ = [
     "elastica_check",
     "nonlinearity_study",
     "plate_linear_strain",
+    "plate_strain",
+    "term_ladder",
 ]
 
 #: Load parameters P L^2 / EI of the elastica check (small, moderate and large deflection).
@@ -96,9 +99,14 @@ def elastica_check(elements: int = 160) -> dict:
 
 
 def plate_linear_strain(model, setup) -> dict:
-    """The plate model's own linear theory along the nominal motion: the reduced model's
-    top-surface strain averaged over the chord (:func:`.simulate.chord_mean`), every output
-    interval from rest to ``t_end``.
+    """The plate model's own linear theory along the nominal motion (:func:`plate_strain`
+    of ``model.linear()``)."""
+    return plate_strain(model.linear(), setup)
+
+
+def plate_strain(model, setup) -> dict:
+    """The reduced model's top-surface strain along the nominal motion, averaged over the
+    chord (:func:`.simulate.chord_mean`), every output interval from rest to ``t_end``.
 
     Returns ``{"time": (T,), "s": (nx,) distance from the root (m), "strain": (T, nx)}``.
     """
@@ -110,6 +118,32 @@ def plate_linear_strain(model, setup) -> dict:
     strain = chord_mean(model.x, model.y, q[0] @ output_matrix(model, "total").T)
     xs = np.unique(np.round(model.x, 12))
     return {"time": sim.dt * np.arange(q.shape[1]), "s": -xs, "strain": strain}
+
+
+def term_ladder(beam: Beam, kin, t_start, times, substeps, window_mask, exact, elements):
+    """The second-order strip (:class:`.second_order_beam.SecondOrderBeam` of ``elements``
+    elements) with the terms of :data:`.second_order_beam.TERMS` added one by one, against
+    the exact beam's strain ``exact`` (T, beam elements) over the window: one entry per rung
+    with its terms and the statistics of :func:`_stats`."""
+    params = replace(beam.p, elements=elements)
+    out = []
+    for k in range(len(TERMS) + 1):
+        strip = SecondOrderBeam(params, TERMS[:k])
+        strain, _ = strip.run(kin, t_start, times, substeps, beam.mid)
+        rel = _rel(strain[window_mask], exact)
+        out.append({"terms": list(TERMS[:k]), **_stats(rel, beam.mid, "strain_")})
+    return out
+
+
+def _plate_against(plate: dict, beam, strain, times):
+    """max_t |plate chord mean - beam| / max_t |beam| per span line of the plate, with the
+    beam's strain (T, elements) interpolated to the plate's span lines."""
+    take = np.isin(np.round(plate["time"], 9), np.round(times, 9))
+    beam_at = np.array([np.interp(plate["s"], beam.mid, row) for row in strain])
+    ref = plate["strain"][take]
+    inside = plate["s"] > beam.mid[0]  # the beam's first mid-point is its first sample
+    rel = np.abs(ref - beam_at).max(0)[inside] / np.abs(beam_at).max(0)[inside]
+    return rel, plate["s"][inside]
 
 
 def _rel(nl: np.ndarray, lin: np.ndarray) -> np.ndarray:
@@ -141,7 +175,8 @@ def nonlinearity_study(
     window: float,
     delta: float,
     layouts: dict[str, np.ndarray] | None = None,
-    plate_strain: dict | None = None,
+    plate_strains: dict | None = None,
+    ladder_elements: int = 60,
 ) -> tuple[dict, dict]:
     """Nonlinear against linear strain of the beam of the plate (:func:`.beam.beam_from_plate`)
     along the nominal motion ``kin`` (flapping; from rest at the ramp's start to
@@ -154,7 +189,10 @@ def nonlinearity_study(
         ``strain_rel_diff_median``, ``strain_rel_diff_p95``, ``root_region_rel_diff`` (the
         median over s < 5 mm) and the same for the stimulus (``stimulus_...``), the tip
         deflection and rotation of both, the relative difference at the spanwise positions
-        of each layout (``layout_sites``), and the elastica check.
+        of each layout (``layout_sites``), the elastica check, for each entry ``name: (plate
+        strain of :func:`plate_strain`, "linear" or "nonlinear")`` of ``plate_strains`` the
+        plate model against that strain of the beam (``plate_<name>_vs_beam``, also at the
+        layouts' sites), and the second-order strip's ``term_ladder`` (``ladder_elements``).
     series : dict
         ``s`` (elements,) (m), ``time`` (T,) (s), ``nonlinear``/``linear`` strain (T,
         elements) over the window, and ``strain_rel_diff``, ``stimulus_rel_diff`` (elements,)
@@ -200,23 +238,39 @@ def nonlinearity_study(
             "above_10pct": bool(at.max() > 0.10),
         }
     report["layout_sites"] = sites
-    if plate_strain is not None:  # the beam's linear theory against the plate model's
-        take = np.isin(np.round(plate_strain["time"], 9), np.round(times[in_window], 9))
-        beam_at = np.array(
-            [np.interp(plate_strain["s"], beam.mid, row) for row in strain["linear"]]
-        )
-        ref = plate_strain["strain"][take]
-        rel_plate = np.abs(beam_at - ref).max(axis=0) / np.abs(ref).max(axis=0)
-        inside = plate_strain["s"] > beam.mid[0]  # the beam's first mid-point is its first sample
-        report["beam_vs_plate_linear"] = {
-            "strain_rel_diff_median": float(np.median(rel_plate[inside])),
-            "strain_rel_diff_p95": float(np.percentile(rel_plate[inside], 95)),
-            "mid_span_rel_diff": float(
-                np.interp(0.5 * plate_strain["s"].max(), plate_strain["s"][::-1], rel_plate[::-1])
-            ),
-            "what": "max_t |beam linear - plate chord mean| / max_t |plate chord mean| per "
-            "spanwise node line of the plate model",
+    plate_series = None
+    for name, (plate, kind) in (plate_strains or {}).items():
+        # the plate model against the beam: its linear theory against the beam's, and
+        # its second-order model against the exact beam
+        rel_plate, s_plate = _plate_against(plate, beam, strain[kind], times[in_window])
+        entry = _stats(rel_plate, s_plate, "strain_")
+        entry["against"] = f"the beam's {kind} strain"
+        entry["layout_sites"] = {
+            layout: float(np.interp(-np.asarray(pos, float)[:, 0], s_plate, rel_plate).max())
+            for layout, pos in (layouts or {}).items()
         }
+        report[f"plate_{name}_vs_beam"] = entry
+        if name == "second_order":
+            take = np.isin(np.round(plate["time"], 9), np.round(times[in_window], 9))
+            inside = plate["s"] > beam.mid[0]
+            plate_series = {
+                "s": s_plate,
+                "rel": rel_plate,
+                "strain": plate["strain"][take][:, inside],
+            }
+    report["term_ladder"] = {
+        "elements": ladder_elements,
+        "rungs": term_ladder(
+            beam,
+            kin,
+            k0 * sim.dt,
+            times,
+            substeps,
+            in_window,
+            strain["nonlinear"],
+            ladder_elements,
+        ),
+    }
     # the same without the span-wise loads of the deflection: how much of the difference is
     # the modulation of the tension by them (linear theory drops its effect on the bending)
     bare = Beam(replace(beam.p, deflection_in_plane=False))
@@ -231,5 +285,6 @@ def nonlinearity_study(
         **strain,
         "strain_rel_diff": rel_strain,
         "stimulus_rel_diff": rel_stim,
+        "plate_second_order": plate_series,
     }
     return report, series

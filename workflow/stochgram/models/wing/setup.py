@@ -10,6 +10,7 @@ from .fe import PlateParams
 from .kinematics import Kinematics
 from .model import LOAD_MODELS
 from .reduction import BasisParams
+from .second_order import NONLINEAR_MODELS, SecondOrderParams, SecondOrderSpec
 
 __all__ = [
     "EncoderParams",
@@ -23,6 +24,7 @@ __all__ = [
     "model_params",
     "peak_centrifugal",
     "plate_from",
+    "second_order_from",
     "setup_from_config",
     "simulation_from",
     "STIFFNESS",
@@ -116,6 +118,17 @@ class WingSetup:
     chunks: int
     noise: str = "independent"
     loads: str = "first_order"
+    second_order: SecondOrderSpec | None = None
+
+    @property
+    def model_args(self) -> dict:
+        """The keyword arguments of :func:`.model.build_wing_model` for this setup."""
+        return {
+            "plate": self.plate,
+            "basis": self.basis,
+            "loads": self.loads,
+            "second_order": self.second_order,
+        }
 
 
 def peak_centrifugal(kin: Kinematics) -> float:
@@ -170,6 +183,25 @@ def loads_from(cfg: dict) -> str:
     if cfg["loads"] not in LOAD_MODELS:
         raise ValueError(f"wing.loads must be one of {LOAD_MODELS}, got {cfg['loads']!r}")
     return cfg["loads"]
+
+
+def second_order_from(cfg: dict) -> SecondOrderSpec | None:
+    """``wing.nonlinear`` and ``wing.second_order``, validated: the spec of the second-order
+    terms (:mod:`.second_order`), or None for linear theory."""
+    model = cfg["nonlinear"]
+    if model not in NONLINEAR_MODELS:
+        raise ValueError(f"wing.nonlinear must be one of {NONLINEAR_MODELS}, got {model!r}")
+    if model == "linear":
+        return None
+    if loads_from(cfg) != "first_order":
+        raise ValueError("wing.nonlinear: second_order needs wing.loads: first_order")
+    try:
+        params = SecondOrderParams(**cfg["second_order"])
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"wing.second_order: {err}") from None
+    return SecondOrderSpec(
+        params, kinematics_from(cfg["kinematics"]), simulation_from(cfg["simulation"])
+    )
 
 
 def basis_from(cfg: dict, kin: Kinematics) -> BasisParams:
@@ -239,6 +271,7 @@ def setup_from_config(cfg: dict) -> WingSetup:
         chunks=int(s["chunks"]),
         noise=s["noise"],
         loads=loads_from(cfg),
+        second_order=second_order_from(cfg),
     )
 
 

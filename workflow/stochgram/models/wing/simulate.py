@@ -41,8 +41,8 @@ from ... import encoder
 from ...geometry import tensor_grid
 from ...gramian import gramian_from_differences
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
-from .kinematics import Kinematics, trajectory_scalars
 from .model import WingModel
+from .reduced import ReducedWing
 from .setup import EncoderParams, SimulationParams
 
 __all__ = [
@@ -70,103 +70,11 @@ def output_matrix(model: WingModel, strain: str = "total") -> np.ndarray:
     strain (coords = m + 4, plus 2m with first-order loads)."""
     if strain not in STRAINS:
         raise ValueError(f"strain must be one of {STRAINS}, got {strain!r}")
-    E = np.hstack([model.membrane_strain, model.deflection_strain])
+    E = [model.membrane_strain, model.deflection_strain]
+    if model.second_order is not None:
+        E.append(model.second_order.strain)
+    E = np.hstack(E)
     return np.hstack([model.strain_shapes, E if strain == "total" else np.zeros_like(E)])
-
-
-class ReducedWing:
-    """Right-hand side and RK4 integrator of the modal wing model, batched over trajectories."""
-
-    def __init__(self, model: WingModel, kinematics: Kinematics):
-        self.model, self.kin = model, kinematics
-        self.m = model.dim
-        self.lam = model.omega0**2
-        self.damp = model.damping
-        self.Gcat = np.concatenate(list(model.geometric), axis=1)  # (m, 4m)
-        self.fx, self.fy = model.fx, model.fy
-        self.deflection = model.deflection_strain.shape[1] > 0
-
-    @property
-    def size(self) -> int:
-        return 3 + 2 * self.m
-
-    @property
-    def coords(self) -> int:
-        """Number of output coordinates (:func:`output_matrix`)."""
-        return self.m + 4 + (2 * self.m if self.deflection else 0)
-
-    def rhs(self, t: float, z: np.ndarray, rates: np.ndarray, left: bool = False) -> np.ndarray:
-        """dz/dt for a batch ``z`` (B, 3 + 2m) with noise rates ``dW/dt`` (B, 2); ``left``
-        takes the nominal accelerations' limits from the left (see ``Kinematics.rates``)."""
-        m = self.m
-        s, phidot = trajectory_scalars(self.kin, t, z[:, :3], rates, left)
-        eta, etad = z[:, 3 : 3 + m], z[:, 3 + m :]
-        geo = (eta @ self.Gcat).reshape(-1, 4, m)
-        acc = (
-            -self.damp * etad
-            - self.lam * eta
-            - np.einsum("bi,bim->bm", s[:, :4], geo)
-            + s[:, 4:5] * eta
-            + s[:, 5:6] * self.fx
-            + s[:, 6:7] * self.fy
-        )
-        return np.concatenate([rates, phidot[:, None], etad, acc], axis=1)
-
-    def advance(self, z, t: float, dt: float, substeps: int, rates) -> np.ndarray:
-        """Integrate the batch over one output step ``[t, t + dt]`` (RK4, ``substeps`` steps)."""
-        h = dt / substeps
-        for s in range(substeps):
-            ts = t + s * h
-            k1 = self.rhs(ts, z, rates)
-            k2 = self.rhs(ts + 0.5 * h, z + 0.5 * h * k1, rates)
-            k3 = self.rhs(ts + 0.5 * h, z + 0.5 * h * k2, rates)
-            k4 = self.rhs(ts + h, z + h * k3, rates, left=True)  # the step's own end
-            z = z + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
-        if not np.all(np.isfinite(z)):
-            raise FloatingPointError(f"wing state became non-finite at t = {t + dt:.6g} s")
-        return z
-
-    def outputs(self, t: float, z: np.ndarray, rates: np.ndarray) -> np.ndarray:
-        """Output coordinates ``[eta, s1..s4, px, py]`` (B, coords) of a batch at time t (the
-        load scalars with the step that ended at t)."""
-        s, _ = trajectory_scalars(self.kin, t, z[:, :3], rates, left=True)
-        eta, parts = z[:, 3 : 3 + self.m], [z[:, 3 : 3 + self.m], s[:, :4]]
-        if self.deflection:
-            etad = z[:, 3 + self.m :]
-            parts += [s[:, 7:8] * etad + s[:, 8:9] * eta, s[:, 9:10] * etad + s[:, 10:11] * eta]
-        return np.concatenate(parts, axis=1)
-
-    def run(self, z, k_start: int, k_stop: int, sim: SimulationParams, noise=None, rates=None):
-        """Step ``z`` from output index ``k_start`` to ``k_stop``.
-
-        ``noise`` is a callable returning increments dW (B, 2) per step, or None; ``rates``
-        the noise rates of the step that ended at ``k_start`` (zero if None).
-
-        Returns
-        -------
-        z : (B, size) ndarray
-            The state at ``k_stop``.
-        q : (B, k_stop - k_start + 1, coords) ndarray
-            Output coordinates at every output time, the start included.
-        rates : (B, 2) ndarray
-            The noise rates of the last step.
-        """
-        rates = np.zeros((z.shape[0], 2)) if rates is None else rates
-        q = np.empty((z.shape[0], k_stop - k_start + 1, self.coords))
-        q[:, 0] = self.outputs(k_start * sim.dt, z, rates)
-        for j, k in enumerate(range(k_start, k_stop)):
-            if j and j % 50 == 0:
-                log.info(
-                    "batch of %d: t = %.4f s (%d of %d steps)",
-                    z.shape[0],
-                    k * sim.dt,
-                    j,
-                    k_stop - k_start,
-                )
-            rates = np.zeros((z.shape[0], 2)) if noise is None else noise() / sim.dt
-            z = self.advance(z, k * sim.dt, sim.dt, sim.substeps, rates)
-            q[:, j + 1] = self.outputs((k + 1) * sim.dt, z, rates)
-        return z, q, rates
 
 
 def _taps(enc: EncoderParams, dt: float) -> np.ndarray:

@@ -72,7 +72,7 @@ def stiffness_variant(
         :func:`.placement.sweep.run_case` per weight.
     """
     if model is None:
-        model = build_wing_model(setup.plate, setup.basis, setup.loads)
+        model = build_wing_model(**setup.model_args)
     if nominal is None:
         nominal = nominal_dataset(model, setup)
     if ensemble is None:

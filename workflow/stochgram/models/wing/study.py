@@ -3,7 +3,7 @@
 Usage without Snakemake::
 
     setup = setup_from_config(config["wing"])
-    model = build_wing_model(setup.plate, setup.basis, setup.loads)
+    model = build_wing_model(**setup.model_args)
     nominal = nominal_from_dataset(nominal_dataset(model, setup))
     ens = ensemble_dataset(model, setup, nominal, builds=40, seed=1)
     det = ensemble_dataset(model, setup, nominal, builds=1, stochastic=False)
@@ -37,16 +37,36 @@ __all__ = [
     "nominal_dataset",
     "nominal_from_dataset",
     "prepare",
+    "linear_reference",
     "required_substeps",
     "truth_dataset",
 ]
 
 
 def required_substeps(model: WingModel, sim: SimulationParams, peak: float) -> int:
-    """RK4 steps per dt that keep ``omega_max h <= 2`` (stability limit 2.83) at peak tension."""
+    """RK4 steps per dt that keep ``omega_max h <= 2`` (stability limit 2.83) at peak tension
+    (with second-order terms, their tension bounded by ``sum |zeta_l|_max |G_l|_2``)."""
     lam_g = max(0.0, float(np.linalg.eigvalsh(model.geometric[0]).max()))
-    omega_max = np.sqrt(float(np.max(model.omega0**2)) + peak * lam_g)
+    extra = 0.0  # the second-order tension at its largest along the snapshots
+    if (so := model.second_order) is not None:
+        spectral = [np.abs(np.linalg.eigvalsh(g)).max() for g in (*so.g1, *so.g2)]
+        extra = float(np.dot(so.zeta_max, spectral))
+    omega_max = np.sqrt(float(np.max(model.omega0**2)) + peak * lam_g + extra)
     return max(sim.substeps, int(np.ceil(omega_max * sim.dt / 2.0)))
+
+
+def linear_reference(model: WingModel, setup: WingSetup, builds: int, seed):
+    """Linear theory's nominal run and per-node Gramians (the noise-free build, then builds
+    ``0 .. builds - 1`` of ``seed``'s streams) of ``model``: what the full-order model, which
+    is linear, is compared with when the model has second-order terms."""
+    wing, sim = prepare(model.linear(), setup)
+    nom = nominal_run(wing, sim, setup.encoder, setup.strain)
+    kw = {"strain": setup.strain}
+    det = node_gramian_ensemble(wing, sim, setup.encoder, nom, **kw)["W"]
+    ens = node_gramian_ensemble(
+        wing, sim, setup.encoder, nom, Q=setup.Q, builds=builds, seed=seed, noise=setup.noise, **kw
+    )["W"]
+    return nom, np.concatenate([det, ens])
 
 
 def prepare(model: WingModel, setup: WingSetup) -> tuple[ReducedWing, SimulationParams]:
