@@ -5,6 +5,8 @@
 WING = config["wing"]
 # The structural model depends on the plate, its mesh and basis, and (for the tension
 # levels of the basis) the kinematics only; the ensembles on everything but the studies.
+# the keys of wing.simulation that stochgram.models.wing.setup.simulation_from reads
+SIMULATION_GRID = ("dt", "substeps", "t_end", "t0", "t1", "eps", "noise_start")
 WING_MODEL = canonical(
     {
         "plate": WING["plate"],
@@ -17,9 +19,9 @@ WING_MODEL = canonical(
         "stiffness_gradient": WING["stiffness_gradient"],
         "nonlinear": WING["nonlinear"],
         "second_order": WING["second_order"],
-        # the second-order terms are built from runs of the linear model
+        # the second-order terms are built from runs of the linear model: its time grid
         **(
-            {"simulation": WING["simulation"]}
+            {"simulation": {k: WING["simulation"][k] for k in SIMULATION_GRID}}
             if WING["nonlinear"] == "second_order"
             else {}
         ),

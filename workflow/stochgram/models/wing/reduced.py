@@ -16,7 +16,7 @@ from .model import WingModel
 from .second_order import omega_z
 from .setup import SimulationParams
 
-__all__ = ["ReducedWing"]
+__all__ = ["ReducedWing", "perturbation_offsets", "required_substeps"]
 log = logging.getLogger(__name__)
 
 
@@ -162,3 +162,21 @@ class ReducedWing:
             z = self.advance(z, k * sim.dt, sim.dt, sim.substeps, rates)
             q[:, j + 1] = self.outputs((k + 1) * sim.dt, z, rates)
         return z, q, rates
+
+
+def perturbation_offsets(eps: float) -> np.ndarray:
+    """Offsets (4, 2) of (phidot, omega) of the Gramian's simulations: +eps, -eps on phidot,
+    then on omega (rad/s)."""
+    return eps * np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+
+
+def required_substeps(model: WingModel, sim: SimulationParams, peak: float) -> int:
+    """RK4 steps per dt that keep ``omega_max h <= 2`` (stability limit 2.83) at peak tension
+    (with second-order terms, their tension bounded by ``sum |zeta_l|_max |G_l|_2``)."""
+    lam_g = max(0.0, float(np.linalg.eigvalsh(model.geometric[0]).max()))
+    extra = 0.0  # the second-order tension at its largest along the snapshots
+    if (so := model.second_order) is not None:
+        spectral = [np.abs(np.linalg.eigvalsh(g)).max() for g in (*so.g1, *so.g2)]
+        extra = float(np.dot(so.zeta_max, spectral))
+    omega_max = np.sqrt(float(np.max(model.omega0**2)) + peak * lam_g + extra)
+    return max(sim.substeps, int(np.ceil(omega_max * sim.dt / 2.0)))

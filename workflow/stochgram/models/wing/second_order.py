@@ -13,11 +13,15 @@ U the first POD vectors of the linear model's nominal and perturbed runs):
    (k1 w' + k2 w, k3 w' + k4 w)`` (:mod:`.kinematics`) of the POD shapes (2r fields).
 2. **Shortening.** The in-plane displacement ``u2`` of the quasi-static membrane under the
    von Karman prestrain ``(1/2) grad w grad w`` (root clamped), quadratic in xi: one field
-   per pair p <= q of POD shapes, ``u2 = sum Q_pq U_pq`` with ``Q_pq = xi_p xi_q``. Its
-   stretching stress (zero for a cylindrical deflection, which shortens freely), the
+   per pair p <= q of POD shapes, ``u2 = sum Q_pq U_pq`` with ``Q_pq = xi_p xi_q``. The
    membrane stress of its in-plane loads ``rho h (s1 u_x - s3 u_y + 2 Omega_z u_y' - u_x'',
    s2 u_y - s4 u_x - 2 Omega_z u_x' - u_y'')`` (centripetal, Euler, Coriolis and its own
    inertia), and its transverse loads ``rho h (cx u_x + cy u_y - k1 u_x' - k3 u_y')``.
+   Its stretching stress (von Karman's ``C : (sym grad u2 + grad w grad w / 2)``) is left
+   out: it vanishes for a cylindrical deflection, which shortens freely, and what the
+   membrane mesh leaves of it at the root's bending layer (quadratic displacements against
+   the square of a cubic slope) was as large as the strain itself and made the model
+   unstable (measured while building this).
 
 Every stress acts on the bending through its geometric stiffness. The stresses of each
 group (1 and 2) are compressed to a few fields by a POD of their snapshots in the L2 norm
@@ -102,9 +106,8 @@ def linear_snapshots(model, spec: SecondOrderSpec) -> list[dict]:
     omega from t0 over the Gramian horizon, each a dict of ``eta``, ``etad`` (B, T, m), the
     load scalars ``s`` (B, T, 11), ``oz`` (B, T) and ``dt``; B = 1 for the nominal run and
     4 for the offsets (+phidot, -phidot, +omega, -omega)."""
+    from .reduced import ReducedWing, perturbation_offsets, required_substeps
     from .setup import peak_centrifugal
-    from .simulate import ReducedWing, perturbation_offsets
-    from .study import required_substeps
 
     kin, sim = spec.kinematics, spec.simulation
     wing = ReducedWing(model, kin)
@@ -151,13 +154,12 @@ class SecondOrder:
         Modal geometric stiffness of the compressed stress fields of groups 1 and 2.
     p1 : (r1, 2r) ndarray
         Their coefficients from ``c1 = [U^T px, U^T py]``.
-    p2 : (r2, 5n) ndarray
+    p2 : (r2, 4n) ndarray
         ... and from ``c2`` (blocks :data:`GROUP2` of n entries each).
     tx, ty : (n, m) ndarray
         Modal transverse loads of ``rho h (U_pq,x, 0)`` and ``(0, U_pq,y)`` per unit rate.
     strain : (nodes, r2) ndarray
-        Spanwise membrane strain of group 2's fields at the nodes (Green strain of the
-        stretching: ``u_x,x + w_,x^2 / 2``).
+        Spanwise membrane strain ``u_x,x`` of group 2's fields at the nodes.
     zeta_max : (r1 + r2,) ndarray
         The largest |zeta| of the snapshots (for the step-size bound).
     """
@@ -178,7 +180,7 @@ class SecondOrder:
         return self.pod.shape[1]
 
     def group2_coefficients(self, xi, xid, s, oz, xidd=None):
-        """Raw coefficients c2 (B, 5n) from xi, xi' (B, r), the load scalars s (B, 11) and
+        """Raw coefficients c2 (B, 4n) from xi, xi' (B, r), the load scalars s (B, 11) and
         Omega_z (B,); without ``xidd`` the u2'' blocks hold only the ``2 xi_p' xi_q'`` part."""
         p, q = self.pairs.T
         Q = xi[:, p] * xi[:, q]
@@ -271,7 +273,7 @@ def build_second_order(
         return mem.solve(asm(load, mem.basis, bx=bx, by=by)[mem.free])
 
     grads = [pb.interpolate(Phi[:, j]).grad for j in range(r)]  # (2, E, Q) each
-    values = [pb.interpolate(Phi[:, j]).value for j in range(r)]
+    values = [np.asarray(pb.interpolate(Phi[:, j])) for j in range(r)]
     zero = np.zeros_like(values[0])
     # group 1: the body forces of the POD shapes
     u1 = [body_force_solution(values[j], zero) for j in range(r)]
@@ -288,7 +290,7 @@ def build_second_order(
         full = np.zeros(mem.basis.N)
         full[mem.free] = u
         U2.append(full)
-    disp = [mem.basis.interpolate(u).value for u in U2]  # (2, E, Q) each
+    disp = [np.asarray(mem.basis.interpolate(u)) for u in U2]  # (2, E, Q) each
     blocks = {"xx": [], "xy": [], "yx": [], "yy": []}
     for d in disp:
         blocks["xx"].append(body_force_solution(d[0], zero))

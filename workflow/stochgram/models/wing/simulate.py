@@ -18,9 +18,12 @@ nodes is ``S eta + E s + E_x px + E_y py`` (bending plus the quasi-static membra
 of the in-plane loads on the undeformed plate and of those proportional to the deflection,
 ``px = k1 eta' + k2 eta``, ``py = k3 eta' + k4 eta``, see :mod:`.kinematics`; ``px, py`` are
 absent with the model's ``loads="undeformed"``, and ``strain="bending"`` drops every
-membrane part). In linear theory the deflection loads act on the membrane only: their
-stresses load the deflection at second order. The load scalars at output time t_k are those of the
-realised motion at t_k, with the noise acceleration of the step that ends there.
+membrane part). In linear theory (``nonlinear="linear"``) the deflection loads act on the
+membrane only; with the model's second-order terms (:mod:`.second_order`) their tension and
+the shortening's act on the deflection, and the output coordinates end with the shortening's
+stress coefficients zeta2 (:class:`.reduced.ReducedWing`). The load scalars at output time
+t_k are those of the realised motion at t_k, with the noise acceleration of the step that
+ends there.
 
 Discretisation of the noise (dphidot = u1 dt + dW1, domega = u2 dt + dW2, E dW dW^T = Q dt):
 over each output step ``[t_k, t_k + dt]`` the Wiener increment ``dW_k`` is drawn once and
@@ -42,7 +45,7 @@ from ...geometry import tensor_grid
 from ...gramian import gramian_from_differences
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
 from .model import WingModel
-from .reduced import ReducedWing
+from .reduced import ReducedWing, perturbation_offsets
 from .setup import EncoderParams, SimulationParams
 
 __all__ = [
@@ -138,12 +141,6 @@ def nominal_run(
         C_xi = float(enc.C_xi)
     J = int(round(enc.N / sim.dt))
     return NominalRun(z0[0], qa[0, k0 - J :], C_xi, conv[k0 : k1 + 1] / C_xi)
-
-
-def perturbation_offsets(eps: float) -> np.ndarray:
-    """Offsets (4, 2) of (phidot, omega) of the Gramian's simulations: +eps, -eps on phidot,
-    then on omega (rad/s)."""
-    return eps * np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
 
 
 def histories(

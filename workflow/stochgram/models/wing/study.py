@@ -21,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from .model import WingModel
+from .reduced import required_substeps
 from .setup import SimulationParams, WingSetup, peak_centrifugal
 from .simulate import (
     STATES,
@@ -41,18 +42,6 @@ __all__ = [
     "required_substeps",
     "truth_dataset",
 ]
-
-
-def required_substeps(model: WingModel, sim: SimulationParams, peak: float) -> int:
-    """RK4 steps per dt that keep ``omega_max h <= 2`` (stability limit 2.83) at peak tension
-    (with second-order terms, their tension bounded by ``sum |zeta_l|_max |G_l|_2``)."""
-    lam_g = max(0.0, float(np.linalg.eigvalsh(model.geometric[0]).max()))
-    extra = 0.0  # the second-order tension at its largest along the snapshots
-    if (so := model.second_order) is not None:
-        spectral = [np.abs(np.linalg.eigvalsh(g)).max() for g in (*so.g1, *so.g2)]
-        extra = float(np.dot(so.zeta_max, spectral))
-    omega_max = np.sqrt(float(np.max(model.omega0**2)) + peak * lam_g + extra)
-    return max(sim.substeps, int(np.ceil(omega_max * sim.dt / 2.0)))
 
 
 def linear_reference(model: WingModel, setup: WingSetup, builds: int, seed):
