@@ -52,8 +52,8 @@ wing:
   loads: first_order        # in-plane loads: first_order (those of the undeformed plate plus the Coriolis, Euler and centripetal loads linear in the deflection) | undeformed (the undeformed plate's only, as 0.4)
   nonlinear: second_order   # linear (linear theory, as 0.5) | second_order: the tension of the deflection's in-plane loads and the shortening of the deflected plate with its loads and inertia (README: how far linear theory holds)
   second_order:             # sizes of the second-order terms (results/wing/nonlinearity.json)
-    pod_modes: 14           # POD vectors r of the deflection: r (r + 1) / 2 shortening fields [-] (10 -> 20 moves the median ν map 5 %, 14 -> 20 4 %)
-    stress_tolerance: 1.0e-4  # share of the snapshot stresses' squared norm each group may leave out [-] (1e-6 moves the median ν map 3 %)
+    pod_modes: 14           # POD vectors r of the deflection: r (r + 1) / 2 shortening fields [-]
+    stress_tolerance: 1.0e-4  # share of the snapshot stresses' squared norm each group may leave out [-]
   stiffness: uniform        # uniform | graded: E falls from the root's leading edge (y = +c/2) to the tip's trailing edge, mean E kept (Weber et al. 2023)
   stiffness_gradient:       # the graded profile E ∝ 10^(-orders ((1 - chord_share) s + chord_share t)), s: 0 root..1 tip, t: 0 leading..1 trailing edge
     orders: 2.0             # log10(E_max / E_min) [-] (Weber et al.'s cases: 0 and 2)

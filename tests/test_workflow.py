@@ -173,6 +173,16 @@ def test_quick_run_writes_every_output(quick_run):
     assert set(pfe["layout_id"]) <= set(layouts)
     claims = json.loads((res / "estimation/claims.json").read_text())
     assert {"best_objective_by_r", "ratio_to_paper", "resolvable", "a_optimal_gap"} <= set(claims)
+    model = read_netcdf(res / "wing/model.nc")
+    assert model.attrs["nonlinear"] == "second_order" and "so_g2" in model  # quick.yaml's
+    nl = json.loads((res / "wing/nonlinearity.json").read_text())
+    rungs = nl["term_ladder"]["rungs"]
+    assert [len(r["terms"]) for r in rungs] == [0, 1, 2, 3]
+    assert "against_linear_theory" in rungs[0]
+    for key in ("plate_linear_vs_beam", "plate_second_order_vs_beam"):
+        assert set(nl[key]["layout_sites"]) == {"w_nu = 0", "w_nu = 0.1"}, key
+    fo = json.loads((res / "wing/full_order.json").read_text())
+    assert fo["reduced_model"].startswith("linear theory of the model")
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run, tmp_path):

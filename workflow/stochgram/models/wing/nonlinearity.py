@@ -120,11 +120,12 @@ def plate_strain(model, setup) -> dict:
     return {"time": sim.dt * np.arange(q.shape[1]), "s": -xs, "strain": strain}
 
 
-def term_ladder(beam: Beam, kin, t_start, times, substeps, window_mask, exact, elements):
+def term_ladder(beam: Beam, kin, t_start, times, substeps, window_mask, exact, elements, linear):
     """The second-order strip (:class:`.second_order_beam.SecondOrderBeam` of ``elements``
     elements) with the terms of :data:`.second_order_beam.TERMS` added one by one, against
     the exact beam's strain ``exact`` (T, beam elements) over the window: one entry per rung
-    with its terms and the statistics of :func:`_stats`."""
+    with its terms and the statistics of :func:`_stats`; the rung without terms also
+    against the exact beam's linear theory ``linear`` (``against_linear_theory``)."""
     params = replace(beam.p, elements=elements)
     out = []
     for k in range(len(TERMS) + 1):
@@ -132,6 +133,9 @@ def term_ladder(beam: Beam, kin, t_start, times, substeps, window_mask, exact, e
         strain, _ = strip.run(kin, t_start, times, substeps, beam.mid)
         rel = _rel(strain[window_mask], exact)
         out.append({"terms": list(TERMS[:k]), **_stats(rel, beam.mid, "strain_")})
+        if not k:
+            rel_lin = _rel(strain[window_mask], linear)
+            out[0]["against_linear_theory"] = _stats(rel_lin, beam.mid, "strain_")
     return out
 
 
@@ -269,6 +273,7 @@ def nonlinearity_study(
             in_window,
             strain["nonlinear"],
             ladder_elements,
+            strain["linear"],
         ),
     }
     # the same without the span-wise loads of the deflection: how much of the difference is
