@@ -115,7 +115,7 @@ def test_shortening_membrane_strain_matches_the_strip_formula(plate_model):
     -1/2 int_0^X w_X^2`` from the chord-mean curvature: correlated > 0.95 at mid-span and
     the amplitudes within 15 % (the default run: 0.997 and 3 %)."""
     from stochgram.models.wing.kinematics import trajectory_scalars
-    from stochgram.models.wing.second_order import omega_z
+    from stochgram.models.wing.second_order import omega_z, shortening_coefficients
     from stochgram.models.wing.study import prepare
 
     s, model = plate_model
@@ -138,7 +138,7 @@ def test_shortening_membrane_strain_matches_the_strip_formula(plate_model):
     oz = np.array(
         [omega_z(s.kinematics, t, r[None, :3], True)[0] for t, r in zip(T, Z, strict=True)]
     )
-    c2 = so.group2_coefficients(xi, xid, S, oz, xidd)[0]
+    c2 = shortening_coefficients(so.pairs, xi, xid, S, oz, xidd)[0]
     plate = chord_mean(model.x, model.y, (c2 @ so.p2.T) @ so.strain.T)
     h, p = s.plate.thickness, s.plate
     xs = np.unique(np.round(model.x, 12))

@@ -43,6 +43,7 @@ __all__ = [
     "SCALARS",
     "Kinematics",
     "acceleration",
+    "deflection_loads",
     "frame_rates",
     "load_scalars",
     "trajectory_scalars",
@@ -163,6 +164,12 @@ class Kinematics:
         r, dr = self._ramp(t, left)
         v, dv = self._steady(t)
         return r * v, r * self.omega, dr * v + r * dv, dr * self.omega
+
+
+def deflection_loads(s, w, wd):
+    """The in-plane loads of the deflection per unit rho h, ``(k1 w' + k2 w, k3 w' + k4 w)``,
+    for load scalars s (..., 11) and deflection coordinates w, w' (..., n)."""
+    return s[..., 7:8] * wd + s[..., 8:9] * w, s[..., 9:10] * wd + s[..., 10:11] * w
 
 
 def trajectory_scalars(

@@ -40,7 +40,6 @@ __all__ = [
     "elastica_beam",
     "elastica_check",
     "nonlinearity_study",
-    "plate_linear_strain",
     "plate_strain",
     "term_ladder",
 ]
@@ -98,12 +97,6 @@ def elastica_check(elements: int = 160) -> dict:
     }
 
 
-def plate_linear_strain(model, setup) -> dict:
-    """The plate model's own linear theory along the nominal motion (:func:`plate_strain`
-    of ``model.linear()``)."""
-    return plate_strain(model.linear(), setup)
-
-
 def plate_strain(model, setup) -> dict:
     """The reduced model's top-surface strain along the nominal motion, averaged over the
     chord (:func:`.simulate.chord_mean`), every output interval from rest to ``t_end``.
@@ -141,13 +134,14 @@ def term_ladder(beam: Beam, kin, t_start, times, substeps, window_mask, exact, e
 
 def _plate_against(plate: dict, beam, strain, times):
     """max_t |plate chord mean - beam| / max_t |beam| per span line of the plate, with the
-    beam's strain (T, elements) interpolated to the plate's span lines."""
+    beam's strain (T, elements) interpolated to the plate's span lines; returns it, the span
+    lines' distances from the root and the plate's strain there at ``times``."""
     take = np.isin(np.round(plate["time"], 9), np.round(times, 9))
     beam_at = np.array([np.interp(plate["s"], beam.mid, row) for row in strain])
     ref = plate["strain"][take]
     inside = plate["s"] > beam.mid[0]  # the beam's first mid-point is its first sample
     rel = np.abs(ref - beam_at).max(0)[inside] / np.abs(beam_at).max(0)[inside]
-    return rel, plate["s"][inside]
+    return rel, plate["s"][inside], ref[:, inside]
 
 
 def _rel(nl: np.ndarray, lin: np.ndarray) -> np.ndarray:
@@ -246,7 +240,7 @@ def nonlinearity_study(
     for name, (plate, kind) in (plate_strains or {}).items():
         # the plate model against the beam: its linear theory against the beam's, and
         # its second-order model against the exact beam
-        rel_plate, s_plate = _plate_against(plate, beam, strain[kind], times[in_window])
+        rel_plate, s_plate, at = _plate_against(plate, beam, strain[kind], times[in_window])
         entry = _stats(rel_plate, s_plate, "strain_")
         entry["against"] = f"the beam's {kind} strain"
         entry["layout_sites"] = {
@@ -255,13 +249,7 @@ def nonlinearity_study(
         }
         report[f"plate_{name}_vs_beam"] = entry
         if name == "second_order":
-            take = np.isin(np.round(plate["time"], 9), np.round(times[in_window], 9))
-            inside = plate["s"] > beam.mid[0]
-            plate_series = {
-                "s": s_plate,
-                "rel": rel_plate,
-                "strain": plate["strain"][take][:, inside],
-            }
+            plate_series = {"s": s_plate, "rel": rel_plate, "strain": at}
     report["term_ladder"] = {
         "elements": ladder_elements,
         "rungs": term_ladder(

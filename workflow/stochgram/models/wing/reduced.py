@@ -11,9 +11,9 @@ import logging
 
 import numpy as np
 
-from .kinematics import Kinematics, trajectory_scalars
+from .kinematics import Kinematics, deflection_loads, trajectory_scalars
 from .model import WingModel
-from .second_order import omega_z
+from .second_order import omega_z, shortening_coefficients
 from .setup import SimulationParams
 
 __all__ = ["ReducedWing", "perturbation_offsets", "required_substeps"]
@@ -79,9 +79,10 @@ class ReducedWing:
         eta, etad = z[:, 3 : 3 + m], z[:, 3 + m :]
         U = so.pod
         xi, xid = eta @ U, etad @ U
-        px = s[:, 7:8] * etad + s[:, 8:9] * eta
-        py = s[:, 9:10] * etad + s[:, 10:11] * eta
-        c2, Q, Qd = so.group2_coefficients(xi, xid, s, omega_z(self.kin, t, z[:, :3], left))
+        px, py = deflection_loads(s, eta, etad)
+        c2, Q, Qd = shortening_coefficients(
+            so.pairs, xi, xid, s, omega_z(self.kin, t, z[:, :3], left)
+        )
         zeta = np.hstack([np.hstack([px @ U, py @ U]) @ so.p1.T, c2 @ so.p2.T])
         acc = (
             acc
@@ -116,20 +117,13 @@ class ReducedWing:
         load scalars with the step that ended at t)."""
         s, _ = trajectory_scalars(self.kin, t, z[:, :3], rates, left=True)
         eta, parts = z[:, 3 : 3 + self.m], [z[:, 3 : 3 + self.m], s[:, :4]]
+        etad = z[:, 3 + self.m :]
         if self.deflection:
-            etad = z[:, 3 + self.m :]
-            parts += [s[:, 7:8] * etad + s[:, 8:9] * eta, s[:, 9:10] * etad + s[:, 10:11] * eta]
-        if self.so is not None:
-            parts.append(self._zeta2(t, z, rates))
+            parts += [*deflection_loads(s, eta, etad)]
+        if self.so is not None:  # group 2's stress coefficients need the acceleration
+            acc = self._linear_acceleration(s, eta, etad)
+            parts.append(self._second_order(acc, t, z, s, True)[1])
         return np.concatenate(parts, axis=1)
-
-    def _zeta2(self, t, z, rates):
-        """Group 2's stress coefficients (B, r2) at time t (they need the acceleration)."""
-        m = self.m
-        s, _ = trajectory_scalars(self.kin, t, z[:, :3], rates, True)
-        eta, etad = z[:, 3 : 3 + m], z[:, 3 + m :]
-        acc = self._linear_acceleration(s, eta, etad)
-        return self._second_order(acc, t, z, s, True)[1]
 
     def run(self, z, k_start: int, k_stop: int, sim: SimulationParams, noise=None, rates=None):
         """Step ``z`` from output index ``k_start`` to ``k_stop``.

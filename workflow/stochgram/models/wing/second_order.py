@@ -40,7 +40,7 @@ from skfem import LinearForm, asm
 from skfem.helpers import ddot, sym_grad
 
 from .fe import Plate, geometric_stiffness
-from .kinematics import Kinematics, trajectory_scalars
+from .kinematics import Kinematics, deflection_loads, trajectory_scalars
 from .membrane import Membrane
 
 __all__ = [
@@ -51,6 +51,7 @@ __all__ = [
     "build_second_order",
     "linear_snapshots",
     "omega_z",
+    "shortening_coefficients",
 ]
 log = logging.getLogger(__name__)
 #: ``linear``: linear theory; ``second_order``: with the terms of this module.
@@ -114,11 +115,15 @@ def linear_snapshots(model, spec: SecondOrderSpec) -> list[dict]:
     substeps = required_substeps(model, sim, peak_centrifugal(kin))
     m, dt = wing.m, sim.dt
 
-    def record(z, k_start, k_stop, keep_from):
-        rows, ts = [], []
+    def record(z, k_start, k_stop, keep_from, state_at=None):
+        """The run from z at k_start to k_stop, kept from index keep_from, and its state
+        at index ``state_at``."""
+        rows, ts, at = [], [], z if state_at == k_start else None
         zero = np.zeros((z.shape[0], 2))
         for k in range(k_start, k_stop):
             z = wing.advance(z, k * dt, dt, substeps, zero)
+            if k + 1 == state_at:
+                at = z
             if k + 1 >= keep_from:
                 rows.append(z)
                 ts.append((k + 1) * dt)
@@ -129,11 +134,10 @@ def linear_snapshots(model, spec: SecondOrderSpec) -> list[dict]:
         )
         oz = np.stack([omega_z(kin, t, Z[:, i, :3], True) for i, t in enumerate(ts)], axis=1)
         run = {"eta": Z[..., 3 : 3 + m], "etad": Z[..., 3 + m :], "s": s, "oz": oz, "dt": dt}
-        return z, run
+        return at, run
 
     k_ramp, k0 = int(np.ceil(kin.ramp_start / dt - 1e-9)), sim.index(sim.t0)
-    z0, _ = record(np.zeros((1, wing.size)), 0, k0, k0)
-    _, nominal = record(np.zeros((1, wing.size)), 0, sim.index(sim.t_end), k_ramp)
+    z0, nominal = record(np.zeros((1, wing.size)), 0, sim.index(sim.t_end), k_ramp, k0)
     zp = np.repeat(z0, 4, axis=0)
     zp[:, :2] += perturbation_offsets(sim.eps)
     _, offsets = record(zp, k0, sim.index(sim.t0 + sim.t1), k0 + 1)
@@ -179,20 +183,6 @@ class SecondOrder:
     def r(self) -> int:
         return self.pod.shape[1]
 
-    def group2_coefficients(self, xi, xid, s, oz, xidd=None):
-        """Raw coefficients c2 (B, 4n) from xi, xi' (B, r), the load scalars s (B, 11) and
-        Omega_z (B,); without ``xidd`` the u2'' blocks hold only the ``2 xi_p' xi_q'`` part."""
-        p, q = self.pairs.T
-        Q = xi[:, p] * xi[:, q]
-        Qd = xid[:, p] * xi[:, q] + xi[:, p] * xid[:, q]
-        Qdd = 2 * xid[:, p] * xid[:, q]
-        if xidd is not None:
-            Qdd = Qdd + xidd[:, p] * xi[:, q] + xi[:, p] * xidd[:, q]
-        two_oz = 2 * oz[:, None]
-        c = [s[:, 0:1] * Q - Qdd, -s[:, 2:3] * Q + two_oz * Qd, -s[:, 3:4] * Q - two_oz * Qd]
-        c += [s[:, 1:2] * Q - Qdd]
-        return np.concatenate(c, axis=1), Q, Qd
-
     def inertia_map(self, xi):
         """d zeta2 / d xi'' (B, r2, r): the u2'' blocks' dependence on the acceleration."""
         n, r = self.pairs.shape[0], self.r
@@ -203,6 +193,22 @@ class SecondOrder:
         J[:, rows, q] += xi[:, p]
         P = -(self.p2[:, 0:n] + self.p2[:, 3 * n : 4 * n])
         return np.einsum("ln,bnr->blr", P, J)
+
+
+def shortening_coefficients(pairs, xi, xid, s, oz, xidd=None):
+    """Group 2's raw coefficients c2 (B, 4n), and Q, Q' (B, n), for the pairs (n, 2) of POD
+    vectors, from xi, xi' (B, r), the load scalars s (B, 11) and Omega_z (B,); without
+    ``xidd`` the u2'' blocks hold only the ``2 xi_p' xi_q'`` part of Q''."""
+    p, q = pairs.T
+    Q = xi[:, p] * xi[:, q]
+    Qd = xid[:, p] * xi[:, q] + xi[:, p] * xid[:, q]
+    Qdd = 2 * xid[:, p] * xid[:, q]
+    if xidd is not None:
+        Qdd = Qdd + xidd[:, p] * xi[:, q] + xi[:, p] * xidd[:, q]
+    two_oz = 2 * oz[:, None]
+    c = [s[:, 0:1] * Q - Qdd, -s[:, 2:3] * Q + two_oz * Qd, -s[:, 3:4] * Q - two_oz * Qd]
+    c += [s[:, 1:2] * Q - Qdd]
+    return np.concatenate(c, axis=1), Q, Qd
 
 
 def _pod(snapshots: list[np.ndarray], r: int) -> tuple[np.ndarray, float]:
@@ -298,19 +304,18 @@ def build_second_order(
         blocks["yx"].append(body_force_solution(zero, d[0]))
         blocks["yy"].append(body_force_solution(zero, d[1]))
     fields2 = np.array([stress_vector(mem.resultants(u)) for b in GROUP2 for u in blocks[b]])
+
     # snapshot coefficients of both groups: the nominal run's, and the differences of the
     # offset runs (the stresses of the perturbations, cross terms with the nominal included)
-    terms = SecondOrder(U, pairs, None, None, None, None, None, None, None, None)
-
     def coefficients(run):  # c1, c2 (B, T, .) of a run
         e, ed, sc = run["eta"], run["etad"], run["s"]
         xi, xid = e @ U, ed @ U
-        px = sc[..., 7:8] * ed + sc[..., 8:9] * e
-        py = sc[..., 9:10] * ed + sc[..., 10:11] * e
+        px, py = deflection_loads(sc, e, ed)
         c1 = np.concatenate([px @ U, py @ U], axis=-1)
         xidd = np.gradient(xid, run["dt"], axis=1)
         B, T, _ = xi.shape
-        c2 = terms.group2_coefficients(
+        c2 = shortening_coefficients(
+            pairs,
             *(a.reshape(B * T, -1) for a in (xi, xid, sc)),
             run["oz"].ravel(),
             xidd.reshape(B * T, -1),
@@ -323,7 +328,6 @@ def build_second_order(
     blocks2 = [n2, *(o2[0::2] - o2[1::2])]
     P1, comb1, left1 = _compress(fields1, weights, blocks1, params.stress_tolerance)
     P2, comb2, left2 = _compress(fields2, weights, blocks2, params.stress_tolerance)
-    c1, c2 = np.vstack(blocks1[:1]), np.vstack(blocks2[:1])
     log.info(
         "second order: r = %d (POD leaves %.2e), r1 = %d, r2 = %d",
         r,
@@ -362,7 +366,7 @@ def build_second_order(
         tx=transverse(0),
         ty=transverse(1),
         strain=raw_strain @ comb2.T,
-        zeta_max=np.concatenate([np.abs(c1 @ P1.T).max(0), np.abs(c2 @ P2.T).max(0)]),
+        zeta_max=np.concatenate([np.abs(n1 @ P1.T).max(0), np.abs(n2 @ P2.T).max(0)]),
     )
     info = {
         "pod_modes": r,
