@@ -100,6 +100,9 @@ wing:
     window: 0.08            # compared over the last two wingbeats of the nominal run [s]
     delta: 0.02             # drive of the ±delta runs whose central difference is linear theory [-]
     ladder_elements: 60     # Hermite elements of the second-order strip whose terms are added one by one [-]
+  pod_study:                # POD size of the second-order terms (results/wing/pod_convergence.json; not run with nonlinear: linear)
+    pod_modes: [10, 20]     # r compared with the workflow's second_order.pod_modes on its mesh, each against the largest [-]
+    builds: 8               # K per r, the same noise for every r [-]
   mesh_study:               # mesh convergence (results/wing/mesh_convergence.json)
     meshes: [paper, graded] # named meshes studied (the workflow's mesh always is) [-]
     builds: 8               # K per mesh, the same noise on every mesh [-]

@@ -76,6 +76,7 @@ wing:
     substeps: 2
   stiffness_study: {builds: 2, r: 2}
   nonlinearity: {elements: 40, substeps: 2, window: 0.02, delta: 0.02, ladder_elements: 20}
+  pod_study: {pod_modes: [4, 8], builds: 2}
   mesh_study:
     meshes: [small]
     builds: 2

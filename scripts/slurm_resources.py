@@ -4,7 +4,7 @@ Run:  python scripts/slurm_resources.py [results/benchmarks] [profiles/slurm/con
 
 Every rule's jobs write ``results/benchmarks/<rule>/<job>.tsv`` (Snakemake's ``benchmark:``).
 For each rule the largest measured peak memory (max_rss, MB) and wall time (s) of its jobs
-become ``mem_mb = max(500, 2 x max_rss)`` (capped at the node's 4000 MB where 1.25 x max_rss
+become ``mem_mb = max(500, 2 x max_rss)`` (capped at the node's 8000 MB where 1.25 x max_rss
 fits) and ``runtime = max(5, ceil(3 x s / 60))`` min.
 Rules listed in GROUPS run several jobs per cluster submission (``group-components``).
 The profile is rewritten between its BEGIN/END markers; the rest is kept.
@@ -19,7 +19,7 @@ import pandas as pd
 MEM_FACTOR, TIME_FACTOR, MIN_MEM_MB, MIN_MINUTES = 2.0, 3.0, 500, 5
 #: The node the profile assumes (README: scale-out): a request is capped at its memory where
 #: MIN_MARGIN x the measurement still fits, so that every job fits the node.
-NODE_MB, MIN_MARGIN = 4000, 1.25
+NODE_MB, MIN_MARGIN = 8000, 1.25
 #: Below this peak RSS (MB) the benchmark sampled only the job's shell, not its Python
 #: process (which needs more with NumPy loaded); such rules get the minimum memory.
 PYTHON_FLOOR_MB = 30

@@ -12,7 +12,7 @@ from stochgram.models.wing.fe import PlateParams
 from stochgram.models.wing.kinematics import Kinematics
 from stochgram.models.wing.model import WingModel, build_wing_model
 from stochgram.models.wing.nonlinearity import plate_strain
-from stochgram.models.wing.second_order import SecondOrderParams
+from stochgram.models.wing.second_order import SecondOrderParams, shortening_coefficients
 from stochgram.models.wing.second_order_beam import TERMS, SecondOrderBeam
 from stochgram.models.wing.setup import setup_from_config
 from stochgram.models.wing.simulate import chord_mean
@@ -88,6 +88,26 @@ def test_second_order_model_round_trips_through_netcdf(plate_model):
     for k in ("pod", "g1", "p1", "g2", "p2", "tx", "ty", "strain", "zeta_max"):
         assert np.array_equal(getattr(back.second_order, k), getattr(model.second_order, k)), k
     assert WingModel.from_dataset(model.linear().to_dataset()).second_order is None
+
+
+def test_inertia_map_is_the_derivative_of_the_shortening_stress_in_the_acceleration(plate_model):
+    """zeta2 = c2 p2^T is affine in xi'' (through Q''): its exact derivative, from two
+    evaluations, must be inertia_map (to round-off of the O(1) coefficients)."""
+    _, model = plate_model
+    so, rng = model.second_order, np.random.default_rng(3)
+    B, r = 3, model.second_order.r
+    xi, xid, xidd = (rng.standard_normal((B, r)) for _ in range(3))
+    s, oz = rng.standard_normal((B, 11)), rng.standard_normal(B)
+
+    def zeta2(acc):
+        return shortening_coefficients(so.pairs, xi, xid, s, oz, acc)[0] @ so.p2.T
+
+    Z = so.inertia_map(xi)  # (B, r2, r)
+    for j in range(r):
+        e = np.zeros((B, r))
+        e[:, j] = 1.0
+        column = zeta2(xidd + e) - zeta2(xidd)
+        assert np.allclose(Z[:, :, j], column, rtol=1e-10, atol=1e-12 * np.abs(so.p2).max())
 
 
 def test_second_order_terms_are_quadratic_in_the_deflection(plate_model):

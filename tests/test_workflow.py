@@ -45,6 +45,8 @@ OUTPUT_FILES = [
     "wing/verification.json",
     "wing/full_order.json",
     "wing/mesh_convergence.json",
+    "wing/pod_convergence.json",
+    "figures/wing_pod_convergence.png",
     "figures/wing_model.png",
     "figures/encoder.png",
     "figures/wing_maps.pdf",
@@ -112,6 +114,8 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_full_order": 1,
         "wing_mesh_variant": 5,  # paper and graded, each x1 and x2; graded with bending strain
         "wing_mesh_convergence": 1,
+        "wing_pod_variant": 3,  # r = 10, 20 and the workflow's 14
+        "wing_pod_convergence": 1,
         "wing_stiffness": 1,  # uniform against graded
         "wing_nonlinearity": 1,  # the beam, nonlinear against linear
         "wing_figures": 1,
@@ -183,6 +187,14 @@ def test_quick_run_writes_every_output(quick_run):
         assert set(nl[key]["layout_sites"]) == {"w_nu = 0", "w_nu = 0.1"}, key
     fo = json.loads((res / "wing/full_order.json").read_text())
     assert fo["reduced_model"].startswith("linear theory of the model")
+    pod = json.loads((res / "wing/pod_convergence.json").read_text())
+    assert (pod["default_r"], pod["reference_r"], sorted(pod["pod_sizes"])) == (
+        6,
+        8,
+        ["4", "6", "8"],
+    )
+    assert set(pod["default_vs_reference"]["layout_cost_change"]) == {"w0", "w0.1"}
+    assert isinstance(pod["converged"], bool)
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run, tmp_path):
@@ -221,6 +233,8 @@ SWEEP = {
     "placement_gap_figure": 1,
     "wing_mesh_variant": 3,
     "wing_mesh_convergence": 1,
+    "wing_pod_variant": 3,
+    "wing_pod_convergence": 1,
     "wing_nonlinearity": 1,  # the layouts' sites
     "estimation_wing": 1,
     "estimation_figures": 1,
@@ -403,6 +417,14 @@ def edited_config(root: Path, edit) -> str:
         (
             lambda c: c["wing"]["nonlinearity"].update(elements=30),
             {"all": 1, "wing_nonlinearity": 1},
+        ),
+        (
+            lambda c: c["wing"]["pod_study"].update(builds=3),
+            {"all": 1, "wing_pod_variant": 3, "wing_pod_convergence": 1},
+        ),
+        (  # a new r runs alone, then the comparison
+            lambda c: c["wing"]["pod_study"]["pod_modes"].append(9),
+            {"all": 1, "wing_pod_variant": 1, "wing_pod_convergence": 1},
         ),
     ],
 )
@@ -616,7 +638,7 @@ def test_slurm_profile_refuses_its_placeholders_and_plans_the_dag(tmp_path):
 
 
 #: The smallest node the SLURM profile is sized for (its header says so).
-NODE = {"cpus_per_task": 2, "mem_mb": 4000}
+NODE = {"cpus_per_task": 2, "mem_mb": 8000}
 
 
 def test_every_job_and_group_of_the_slurm_profile_fits_the_stated_node():

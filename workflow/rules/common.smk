@@ -117,7 +117,13 @@ check_estimation_placement()
 # problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
 SENSORS = canonical({k: config["placement"][k] for k in ("d_allowed", "sensor_size")})
 # The wing's studies: their settings change their own jobs only.
-WING_STUDIES = ("full_order", "mesh_study", "stiffness_study", "nonlinearity")
+WING_STUDIES = (
+    "full_order",
+    "mesh_study",
+    "stiffness_study",
+    "nonlinearity",
+    "pod_study",
+)
 
 
 def wing_study_params(study):
@@ -154,8 +160,32 @@ def uav_outputs():
     ]
 
 
-def wing_outputs():
+def pod_study_outputs():
+    """The POD-size study of the second-order terms (none for linear theory)."""
+    if config["wing"]["nonlinear"] != "second_order":
+        return []
     return [
+        "results/wing/pod_convergence.json",
+        "results/figures/wing_pod_convergence.pdf",
+        "results/figures/wing_pod_convergence.png",
+    ]
+
+
+def pod_variant_inputs(wc):
+    """The layouts of the sweep; for the workflow's own r its model and builds too."""
+    inputs = {
+        "cases": placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
+        "lib": lib("wing_pod_variant.py"),
+    }
+    if int(wc.r) == config["wing"]["second_order"]["pod_modes"]:
+        inputs["model"] = "results/wing/model.nc"
+        inputs["nominal"] = "results/wing/nominal.nc"
+        inputs["ensemble"] = "results/wing/ensemble.nc"
+    return inputs
+
+
+def wing_outputs():
+    return pod_study_outputs() + [
         "results/wing/model.nc",
         "results/wing/nominal.nc",
         "results/wing/ensemble.nc",

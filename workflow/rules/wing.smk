@@ -286,6 +286,68 @@ rule wing_mesh_convergence:
         "../../scripts/wing_mesh_convergence.py"
 
 
+POD_STUDY = WING["pod_study"]
+POD_SIZES = sorted(set(POD_STUDY["pod_modes"]) | {WING["second_order"]["pod_modes"]})
+if (
+    WING["nonlinear"] == "second_order"
+    and max(POD_SIZES) <= WING["second_order"]["pod_modes"]
+):
+    raise ValueError(
+        "config key 'wing.pod_study.pod_modes' needs an r above wing.second_order.pod_modes "
+        f"= {WING['second_order']['pod_modes']} to compare with, got {POD_STUDY['pod_modes']}"
+    )
+
+
+rule wing_pod_variant:
+    """The second-order terms with r POD vectors on the workflow's mesh, at the common
+    points (the workflow's own r from its model and builds)."""
+    input:
+        unpack(pod_variant_inputs),
+    output:
+        "results/wing/pod_study/r{r}.nc",
+    log:
+        "results/logs/wing/pod_r{r}.log",
+    benchmark:
+        "results/benchmarks/wing_pod_variant/pod_r{r}.tsv"
+    wildcard_constraints:
+        r="[0-9]+",
+    priority: LONG_JOB_PRIORITY
+    params:
+        wing=WING_RUN,
+        builds=POD_STUDY["builds"],  # not the list of r: a new r runs only its own job
+        sensors=SENSORS,
+        seed=config["seed"],
+    script:
+        "../../scripts/wing_pod_variant.py"
+
+
+rule wing_pod_convergence:
+    """Every POD size of the second-order terms against the largest."""
+    input:
+        variants=expand("results/wing/pod_study/r{r}.nc", r=POD_SIZES),
+        lib=lib("wing_pod_convergence.py"),
+    output:
+        json=report(
+            "results/wing/pod_convergence.json",
+            caption="../report/wing_pod_convergence.rst",
+            category="Wing",
+        ),
+        pdf="results/figures/wing_pod_convergence.pdf",
+        png=report(
+            "results/figures/wing_pod_convergence.png",
+            caption="../report/wing_pod_convergence.rst",
+            category="Wing",
+        ),
+    log:
+        "results/logs/wing/pod_convergence.log",
+    benchmark:
+        "results/benchmarks/wing_pod_convergence/pod_convergence.tsv"
+    params:
+        default=WING["second_order"]["pod_modes"],
+    script:
+        "../../scripts/wing_pod_convergence.py"
+
+
 rule wing_stiffness:
     """Uniform against graded stiffness (Weber et al. 2023): maps and r-sensor layouts of
     both profiles on the workflow's mesh, the configured one from the workflow's builds.

@@ -520,6 +520,27 @@ properties:
             description: Hermite elements of the second-order strip [-]
             default: 60
         default: {}
+      pod_study:
+        type: object
+        additionalProperties: false
+        properties:
+          pod_modes:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 1
+            description: POD sizes r compared with the workflow's [-]
+            default:
+            - 10
+            - 20
+          builds:
+            type: integer
+            minimum: 2
+            description: builds K per r, the same noise for every r [-]
+            default: 8
+        default: {}
       mesh_study:
         type: object
         additionalProperties: false

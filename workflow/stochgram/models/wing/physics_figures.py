@@ -1,5 +1,6 @@
-"""Figures of the wing's physics studies: the graded stiffness (``wing_stiffness``) and how
-far linear theory holds (``wing_nonlinearity``).
+"""Figures of the wing's physics studies: the graded stiffness (``wing_stiffness``), how far
+linear theory holds (``wing_nonlinearity``) and the POD size of the second-order terms
+(``wing_pod_convergence``).
 
 Every function returns the matplotlib Figure; :func:`stochgram.plots.save` writes it.
 """
@@ -12,7 +13,7 @@ from matplotlib.colors import LogNorm
 
 from ...plots import grid_image
 
-__all__ = ["nonlinearity_figure", "stiffness_figure"]
+__all__ = ["nonlinearity_figure", "pod_figure", "stiffness_figure"]
 
 
 def stiffness_figure(variants: dict, modulus: dict):
@@ -117,4 +118,53 @@ def nonlinearity_figure(series: dict, layouts: dict):
         ax.legend(fontsize=6, frameon=False)
     for ax in axes:
         ax.grid(alpha=0.3)
+    return fig
+
+
+def pod_figure(report: dict):
+    """POD size of the second-order terms, each r against the largest: (a) the change of
+    each stored layout's cost, with the standard error of its paired build differences and
+    the tolerance band; (b) the median change of the mean nu and kappa maps.
+
+    Parameters
+    ----------
+    report : dict
+        :func:`.pod_study.pod_report`.
+    """
+    sizes, ref = report["pod_sizes"], report["reference_r"]
+    below = sorted(int(r) for r in sizes if int(r) != ref)
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 2.6), constrained_layout=True, sharex=True)
+    tol = 100 * report["cost_tolerance"]
+    axes[0].axhspan(-tol, tol, fc="0.88", ec="0.55", lw=0.6, label=f"±{tol:g} % band")
+    for k, lay in enumerate(sizes[str(below[0])]["layout_cost_change"]):
+        entries = [sizes[str(r)]["layout_cost_change"][lay] for r in below]
+        label = rf"$w_\nu$ = {lay[1:]}" if lay.startswith("w") else lay
+        axes[0].errorbar(
+            np.array(below) + 0.15 * (k - 0.5),
+            [100 * e["change"] for e in entries],
+            yerr=[100 * e["se"] for e in entries],
+            marker="os"[k % 2],
+            ms=4,
+            capsize=2,
+            color=f"C{k}",
+            label=label,
+        )
+    axes[0].axhline(0.0, color="black", lw=0.6)
+    axes[0].set_ylabel(f"layout cost change to r = {ref} (%)")
+    axes[0].set_title("(a) the stored layouts' costs", fontsize=8)
+    for key, label, marker in (
+        ("nu_map_median_change", r"mean $\nu$ map", "o"),
+        ("kappa_map_median_change", r"mean $\kappa$ map", "s"),
+    ):
+        change = [100 * sizes[str(r)]["vs_reference"][key] for r in below]
+        axes[1].plot(below, change, marker=marker, ms=4, label=label)
+    axes[1].set_ylim(bottom=0.0)
+    axes[1].set_ylabel(f"median change to r = {ref} (%)")
+    axes[1].set_title("(b) maps", fontsize=8)
+    for ax in axes:
+        ax.axvline(report["default_r"], color="grey", lw=0.8, ls=":", label="workflow's r")
+        ax.set_xlabel("POD vectors r of the second-order terms")
+        ax.set_xticks(below)
+        ax.grid(alpha=0.3)
+        ax.legend(frameon=False, fontsize=7)
     return fig

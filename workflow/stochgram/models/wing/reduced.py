@@ -35,6 +35,7 @@ class ReducedWing:
         if self.so is not None:
             self.Gso = np.concatenate([*self.so.g1, *self.so.g2], axis=1)  # (m, (r1 + r2) m)
             self.r1 = self.so.g1.shape[0]
+            self.txy = np.vstack([self.so.tx, self.so.ty])  # (2n, m)
 
     @property
     def size(self) -> int:
@@ -86,8 +87,8 @@ class ReducedWing:
         zeta = np.hstack([np.hstack([px @ U, py @ U]) @ so.p1.T, c2 @ so.p2.T])
         acc = (
             acc
-            + (s[:, 5:6] * Q - s[:, 7:8] * Qd) @ so.tx
-            + (s[:, 6:7] * Q - s[:, 9:10] * Qd) @ so.ty
+            + np.hstack([s[:, 5:6] * Q - s[:, 7:8] * Qd, s[:, 6:7] * Q - s[:, 9:10] * Qd])
+            @ self.txy
         )
         Ge = (eta @ self.Gso).reshape(z.shape[0], -1, m)  # (B, r1 + r2, m): G_l eta
         GU = Ge @ U  # (B, r1 + r2, r)

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from skfem import LinearForm, asm
@@ -183,16 +184,21 @@ class SecondOrder:
     def r(self) -> int:
         return self.pod.shape[1]
 
-    def inertia_map(self, xi):
-        """d zeta2 / d xi'' (B, r2, r): the u2'' blocks' dependence on the acceleration."""
+    @cached_property
+    def _inertia_tensor(self) -> np.ndarray:
+        """T (r2 r, r) with ``zeta2'' = (T xi) xi''``: the u2'' blocks' coefficients of
+        ``xi_p'' xi_q + xi_p xi_q''`` gathered per (field, acceleration, deflection) index."""
         n, r = self.pairs.shape[0], self.r
         p, q = self.pairs.T
-        J = np.zeros((xi.shape[0], n, r))
-        rows = np.arange(n)
-        J[:, rows, p] += xi[:, q]
-        J[:, rows, q] += xi[:, p]
-        P = -(self.p2[:, 0:n] + self.p2[:, 3 * n : 4 * n])
-        return np.einsum("ln,bnr->blr", P, J)
+        P = -(self.p2[:, 0:n] + self.p2[:, 3 * n : 4 * n])  # (r2, n)
+        T = np.zeros((P.shape[0], r, r))
+        np.add.at(T, (slice(None), p, q), P)
+        np.add.at(T, (slice(None), q, p), P)
+        return T.reshape(-1, r)
+
+    def inertia_map(self, xi):
+        """d zeta2 / d xi'' (B, r2, r): the u2'' blocks' dependence on the acceleration."""
+        return (xi @ self._inertia_tensor.T).reshape(xi.shape[0], -1, self.r)
 
 
 def shortening_coefficients(pairs, xi, xid, s, oz, xidd=None):
