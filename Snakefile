@@ -25,6 +25,7 @@ include: "workflow/rules/wing.smk"
 include: "workflow/rules/placement.smk"
 include: "workflow/rules/noise_study.smk"
 include: "workflow/rules/estimation.smk"
+include: "workflow/rules/literature.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -36,4 +37,5 @@ rule all:
         placement_outputs(),
         noise_study_outputs(),
         estimation_outputs(),
+        literature_outputs(),
         figure_outputs(),

@@ -172,3 +172,25 @@ estimation:
     runs: 20                # Monte Carlo runs per noise level [-]
     wind_std: 0.5           # prior standard deviation of each wind component [m/s]
     heading_std: 0.3        # prior standard deviation of the heading [rad]
+
+literature:
+  # Checks against other groups' published results (issue 28).
+  mohren2018:
+    # Rotation classification of Mohren, Daniel, Brunton & Brunton 2018 (PNAS 115:10564) on
+    # this wing: flapping only against flapping with a body rotation, per-sample LDA on the
+    # encoded (or raw) strain of r sensors (results/literature/mohren2018.csv).
+    rotation: 10.0          # body rotation added in the second class [rad/s] (Mohren: 10)
+    disturbance: [0.312, 0.1]  # expected std of the band-limited disturbance on (φ̇, ω) [rad/s] (Mohren's)
+    disturbance_band: [1.0, 10.0]  # frequencies of the disturbance's sines [Hz] (Mohren's)
+    disturbance_frequencies: 15  # sines per disturbance [-] (Mohren's)
+    trials: 20              # trials per class, each its own disturbance [-]
+    settle: 0.04            # discarded after t0, at least the encoder's filter length [s]
+    window: 0.2             # recorded per trial: 5 wingbeats (Mohren: 3 s of one trial) [s]
+    sample_dt: 1.0e-3       # sample interval of the classified readings: 1 kHz, Mohren's [s]
+    folds: 10               # cross-validation folds by trial: 90 % of the trials train, as Mohren's split [-]
+    pca_modes: 30           # SSPOC's PCA modes (Mohren: 30) [-]
+    max_sensors: 30         # r = 1 .. max_sensors for SSPOC and random layouts [-]
+    random_layouts: 10      # random layouts per r, the same in every fold [-]
+    designs: [A, D]         # information designs (results/estimation/layouts.json) also judged [-]
+    design_output_model: probability  # ... of this output model [-]
+    design_horizon: 0.2     # ... and horizon [s]

@@ -135,3 +135,21 @@ estimation:
     runs: 2
     wind_std: 0.5
     heading_std: 0.3
+
+literature:
+  mohren2018:
+    rotation: 10.0
+    disturbance: [0.312, 0.1]
+    disturbance_band: [1.0, 10.0]
+    disturbance_frequencies: 15
+    trials: 4
+    settle: 0.04
+    window: 0.02
+    sample_dt: 1.0e-3
+    folds: 2
+    pca_modes: 4
+    max_sensors: 3
+    random_layouts: 2
+    designs: [A, D]
+    design_output_model: probability
+    design_horizon: 0.02

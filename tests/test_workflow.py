@@ -87,6 +87,10 @@ OUTPUT_FILES = [
     "estimation/correlations.csv",
     "figures/placement_for_estimation.pdf",
     "figures/placement_for_estimation_layouts.png",
+    "literature/mohren2018.csv",
+    "literature/mohren2018_comparison.csv",
+    "literature/mohren2018_layouts.json",
+    "figures/literature.png",
 ]
 
 
@@ -116,6 +120,9 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_mesh_convergence": 1,
         "wing_pod_variant": 3,  # r = 10, 20 and the workflow's 14
         "wing_pod_convergence": 1,
+        "literature_trials": 1,
+        "literature_mohren2018": 1,
+        "literature_figure": 1,
         "wing_stiffness": 1,  # uniform against graded
         "wing_nonlinearity": 1,  # the beam, nonlinear against linear
         "wing_figures": 1,
@@ -240,8 +247,11 @@ SWEEP = {
     "estimation_figures": 1,
     "estimation_judge": 2,  # the paper's layouts beside the designs
     "estimation_placement": 1,
+    "literature_mohren2018": 1,  # the paper's layouts and the designs
+    "literature_figure": 1,
 }
 PLACEMENT_ALL = {"placement_case": 2, **SWEEP}
+LITERATURE = {"literature_mohren2018": 1, "literature_figure": 1}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_nominal": 1,
@@ -260,6 +270,7 @@ WING_AFTER_ENCODER = {
     "estimation_designs": 2,
     "placement_node_gramians": 2,
     "placement_qr_basis": 1,
+    "literature_trials": 1,
     **PLACEMENT_ALL,
 }
 UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}
@@ -285,7 +296,20 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
         ("models/uav/tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
         ("fisher.py", {"all": 1, **UAV_STUDY}),
         ("models/wing/full_order.py", {"all": 1, "wing_full_order": 1}),
-        ("models/wing/judge.py", {"all": 1, "estimation_judge": 2, "estimation_placement": 1}),
+        (
+            "models/wing/judge.py",
+            {
+                "all": 1,
+                "estimation_judge": 2,
+                "estimation_placement": 1,
+                "literature_mohren2018": 1,  # reads the designs' table
+                "literature_figure": 1,
+            },
+        ),
+        (
+            "models/wing/classification.py",
+            {"all": 1, "literature_mohren2018": 1, "literature_figure": 1},
+        ),
         ("pipeline/logs.py", {}),  # logging only: declared by no rule
     ],
 )
@@ -371,6 +395,7 @@ def edited_config(root: Path, edit) -> str:
                 "placement_certificates": 1,
                 "placement_gap_figure": 1,
                 "estimation_placement": 1,  # the correlations' test-ensemble measures
+                **LITERATURE,  # reads the designs' table
             },
         ),
         (
@@ -381,6 +406,7 @@ def edited_config(root: Path, edit) -> str:
                 "estimation_designs": 2,
                 "estimation_judge": 2,
                 "estimation_placement": 1,
+                **LITERATURE,
             },
         ),
         (
@@ -399,6 +425,7 @@ def edited_config(root: Path, edit) -> str:
                 "estimation_designs": 2,
                 "estimation_judge": 2,
                 "estimation_placement": 1,
+                **LITERATURE,
             },
         ),
         (
@@ -421,6 +448,14 @@ def edited_config(root: Path, edit) -> str:
         (
             lambda c: c["wing"]["pod_study"].update(builds=3),
             {"all": 1, "wing_pod_variant": 3, "wing_pod_convergence": 1},
+        ),
+        (
+            lambda c: c["literature"]["mohren2018"].update(random_layouts=3),
+            {"all": 1, "literature_mohren2018": 1, "literature_figure": 1},
+        ),
+        (
+            lambda c: c["literature"]["mohren2018"].update(trials=5),
+            {"all": 1, "literature_trials": 1, "literature_mohren2018": 1, "literature_figure": 1},
         ),
         (  # a new r runs alone, then the comparison
             lambda c: c["wing"]["pod_study"]["pod_modes"].append(9),

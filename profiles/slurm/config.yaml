@@ -61,6 +61,15 @@ set-resources:
   estimation_wing:  # measured 78 s, 1072 MB (largest of 1)
     mem_mb: 2200
     runtime: 5
+  literature_figure:  # measured 4 s, 129 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  literature_mohren2018:  # measured 90 s, 1058 MB (largest of 1)
+    mem_mb: 2200
+    runtime: 5
+  literature_trials:  # measured 144 s, 373 MB (largest of 1)
+    mem_mb: 800
+    runtime: 8
   noise_study_uav:  # measured 29 s, 274 MB (largest of 2)
     mem_mb: 600
     runtime: 5

@@ -242,6 +242,16 @@ def estimation_outputs():
     ]
 
 
+def literature_outputs():
+    return [
+        "results/literature/mohren2018.csv",
+        "results/literature/mohren2018_comparison.csv",
+        "results/literature/mohren2018_layouts.json",
+        "results/figures/literature.pdf",
+        "results/figures/literature.png",
+    ]
+
+
 def figure_outputs():
     return expand(
         "results/figures/{name}.{ext}",

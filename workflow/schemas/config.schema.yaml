@@ -857,3 +857,86 @@ properties:
             default: 0.3
         default: {}
     default: {}
+  literature:
+    type: object
+    additionalProperties: false
+    properties:
+      mohren2018:
+        type: object
+        additionalProperties: false
+        description: Rotation classification of Mohren et al. 2018 on this wing.
+        properties:
+          rotation:
+            type: number
+            exclusiveMinimum: 0
+            description: body rotation added in the second class [rad/s]
+            default: 10.0
+          disturbance:
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 2
+            maxItems: 2
+            description: expected std of the disturbance on (phidot, omega) [rad/s]
+            default: [0.312, 0.1]
+          disturbance_band:
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 2
+            maxItems: 2
+            description: frequency band of the disturbance [Hz]
+            default: [1.0, 10.0]
+          disturbance_frequencies:
+            type: integer
+            minimum: 1
+            default: 15
+          trials:
+            type: integer
+            minimum: 2
+            description: trials per class [-]
+            default: 20
+          settle:
+            type: number
+            minimum: 0
+            description: discarded after t0 [s]
+            default: 0.04
+          window:
+            type: number
+            exclusiveMinimum: 0
+            description: recorded per trial [s]
+            default: 0.2
+          sample_dt:
+            type: number
+            exclusiveMinimum: 0
+            description: sample interval [s]
+            default: 0.001
+          folds:
+            type: integer
+            minimum: 2
+            default: 10
+          pca_modes:
+            type: integer
+            minimum: 1
+            default: 30
+          max_sensors:
+            type: integer
+            minimum: 1
+            default: 30
+          random_layouts:
+            type: integer
+            minimum: 1
+            default: 10
+          designs:
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            default: [A, D]
+          design_output_model:
+            type: string
+            default: probability
+          design_horizon:
+            type: number
+            exclusiveMinimum: 0
+            description: '[s]'
+            default: 0.2
+        default: {}
+    default: {}

@@ -1,0 +1,157 @@
+"""This project's results beside other groups' published ones (results/literature/).
+
+:data:`MOHREN2018` holds the cross-validated accuracies of Mohren, Daniel, Brunton & Brunton
+2018 (PNAS 115:10564), from the per-run accuracy data of their public code
+(github.com/tlmohren/Mohren_WingSparseSensors, ``accuracyData/``, 100 iterations each) as
+quoted in this project's issue 28. Their wing is the Euler-Lagrange plate of Eberle et al.
+2015 (flapping amplitude 15 degrees), not this project's; the comparison is of the method's
+behaviour, not of a number that should match.
+"""
+
+from __future__ import annotations
+
+import json
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+__all__ = ["MOHREN2018", "comparison", "literature_figure", "project_layouts"]
+
+#: (method, strain, r) -> accuracy of Mohren et al. 2018; r = 1326 is every candidate.
+MOHREN2018 = {
+    ("all", "encoded", 1326): 0.900,
+    ("all", "raw", 1326): 0.488,
+    ("sspoc", "encoded", 10): 0.85,
+    ("sspoc", "encoded", 15): 0.90,
+    ("random", "encoded", 10): 0.63,
+    ("random", "encoded", 20): 0.81,
+    ("random", "encoded", 30): 0.89,
+}
+
+
+def project_layouts(
+    cases: list[str],
+    table: pd.DataFrame,
+    layouts: dict,
+    *,
+    designs,
+    output_model: str,
+    horizon: float,
+) -> dict[str, dict[int, np.ndarray]]:
+    """This project's layouts per method and r: the paper's objective (``paper_w<w_nu>``,
+    from the placement sweep's case files) and the information designs (from
+    ``placement_for_estimation.csv`` and ``layouts.json``, at one output model and horizon).
+    """
+    out: dict[str, dict[int, np.ndarray]] = {}
+    for path in cases:
+        case = json.loads(open(path).read())
+        out.setdefault(f"paper_w{case['w_nu']:g}", {})[int(case["r"])] = np.asarray(
+            case["positions"]
+        )
+    known = set(table["objective"])
+    for name in designs:
+        if name not in known:
+            raise ValueError(
+                f"literature.mohren2018.designs: unknown design {name!r}; known: {sorted(known)}"
+            )
+        rows = table[
+            (table["objective"] == name)
+            & (table["output_model"] == output_model)
+            & np.isclose(table["horizon_s"], horizon)
+        ]
+        if rows.empty:
+            raise ValueError(
+                f"literature.mohren2018: no {name} design for output model {output_model!r} "
+                f"at horizon {horizon} s"
+            )
+        ids = rows.groupby("r")["layout_id"].first()
+        out[name] = {int(r): np.asarray(layouts[i]["positions"]) for r, i in ids.items()}
+    return out
+
+
+def comparison(table: pd.DataFrame) -> pd.DataFrame:
+    """Mohren et al.'s accuracies beside ours (same method, strain and r)."""
+    rows = []
+    for (method, strain, r), theirs in MOHREN2018.items():
+        ours = table[(table["method"] == method) & (table["strain"] == strain)]
+        ours = ours[ours["r"] == (ours["r"].max() if method == "all" else r)]
+        rows.append(
+            {
+                "method": method,
+                "strain": strain,
+                "r": r,
+                "mohren2018": theirs,
+                "ours": float(ours["accuracy"].iloc[0]) if len(ours) else np.nan,
+                "ours_se": float(ours["accuracy_se"].iloc[0]) if len(ours) else np.nan,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def literature_figure(table: pd.DataFrame):
+    """Accuracy against r, encoded (a) and raw (b) strain: SSPOC, random layouts (mean over
+    draws) and this project's layouts, with standard errors over folds; every candidate as
+    a line; Mohren et al.'s values as black open markers."""
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.3), layout="constrained", sharey=True)
+    markers = {"sspoc": "o", "random": "s"}
+    for ax, strain in zip(axes, ("encoded", "raw"), strict=True):
+        sub = table[table["strain"] == strain]
+        methods = [m for m in dict.fromkeys(sub["method"]) if m != "all"]
+        for k, method in enumerate(methods):
+            m = sub[sub["method"] == method].sort_values("r")
+            ax.errorbar(
+                m["r"],
+                m["accuracy"],
+                yerr=m["accuracy_se"],
+                color=f"C{k}",
+                lw=1.0,
+                marker=markers.get(method, "^"),
+                ms=3,
+                capsize=1.5,
+                label=method,
+            )
+        full = sub[sub["method"] == "all"]
+        if len(full):
+            ax.axhline(
+                full["accuracy"].iloc[0],
+                color="grey",
+                ls="--",
+                lw=1.0,
+                label=f"all {int(full['r'].iloc[0])} candidates",
+            )
+        for (method, s, r), acc in MOHREN2018.items():
+            if s == strain:
+                x = sub["r"][sub["method"] != "all"].max() if method == "all" else r
+                ax.plot(
+                    x,
+                    acc,
+                    ls="none",
+                    marker=markers.get(method, "D"),
+                    ms=7,
+                    mfc="none",
+                    mec="black",
+                    mew=1.2,
+                )
+        ax.axhline(0.5, color="black", lw=0.5)
+        ax.set_xlabel("sensors r")
+        ax.set_title(f"({'ab'[strain == 'raw']}) {strain} strain", fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("held-out accuracy (fraction of samples)")
+    handles, labels = axes[0].get_legend_handles_labels()
+    for method, name in (("sspoc", "SSPOC"), ("random", "random"), ("all", "all")):
+        handles.append(
+            plt.Line2D(
+                [],
+                [],
+                ls="none",
+                marker=markers.get(method, "D"),
+                ms=6,
+                mfc="none",
+                mec="black",
+                mew=1.2,
+            )
+        )
+        labels.append(f"Mohren et al. 2018: {name}")
+    fig.legend(handles, labels, loc="outside lower center", ncol=5, frameon=False, fontsize=6)
+    return fig
