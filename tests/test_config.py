@@ -47,6 +47,12 @@ def broken(edit):
             "wing.mesh_study.meshes.1",
         ),
         (lambda c: c["placement"].update(layout_r=21), "placement.layout_r"),
+        (lambda c: c["wing"]["pod_study"].update(builds=1), "wing.pod_study.builds"),
+        (lambda c: c["literature"]["mohren2018"].update(folds=1), "literature.mohren2018.folds"),
+        (
+            lambda c: c["literature"]["mohren2018"].update(disturbance=[0.3]),
+            "literature.mohren2018.disturbance",
+        ),
     ],
 )
 def test_bad_config_names_the_key(edit, key):

@@ -1,5 +1,9 @@
 # Checks against other groups' published results (issue 28).
+from stochgram.models.wing.rotation_protocol import RotationTrials
+
 MOHREN = config["literature"]["mohren2018"]
+# bad trial settings are refused here, naming the key, before any job
+RotationTrials.from_config(MOHREN, WING["simulation"]["dt"], WING["encoder"]["N"])
 
 
 rule literature_trials:
@@ -53,7 +57,11 @@ rule literature_mohren2018:
             caption="../report/literature.rst",
             category="Literature",
         ),
-        comparison="results/literature/mohren2018_comparison.csv",
+        comparison=report(
+            "results/literature/mohren2018_comparison.csv",
+            caption="../report/literature_comparison.rst",
+            category="Literature",
+        ),
         layouts="results/literature/mohren2018_layouts.json",
     log:
         "results/logs/literature/mohren2018.log",
