@@ -173,15 +173,8 @@ def pod_study_outputs():
 
 def pod_variant_inputs(wc):
     """The layouts of the sweep; for the workflow's own r its model and builds too."""
-    inputs = {
-        "cases": placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
-        "lib": lib("wing_pod_variant.py"),
-    }
-    if int(wc.r) == config["wing"]["second_order"]["pod_modes"]:
-        inputs["model"] = "results/wing/model.nc"
-        inputs["nominal"] = "results/wing/nominal.nc"
-        inputs["ensemble"] = "results/wing/ensemble.nc"
-    return inputs
+    own = int(wc.r) == config["wing"]["second_order"]["pod_modes"]
+    return variant_inputs("wing_pod_variant.py", own_model=own, own_builds=own)
 
 
 def wing_outputs():
@@ -276,18 +269,29 @@ def figure_outputs():
     )
 
 
-def mesh_variant_inputs(wc):
-    """The layouts of the sweep; for the workflow's own mesh its model and builds too."""
+def variant_inputs(script, *, own_model, own_builds):
+    """Inputs of a study variant (stochgram.models.wing.mesh_study.reused_runs): the
+    sweep's r = layout_r layouts, and the workflow's model and its nominal run and builds
+    where the variant reuses them."""
     inputs = {
         "cases": placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
-        "lib": lib("wing_mesh_variant.py"),
+        "lib": lib(script),
     }
-    if wc.mesh == config["wing"]["mesh"] and int(wc.f) == 1:
+    if own_model:
         inputs["model"] = "results/wing/model.nc"
-        if not wc.strain:
-            inputs["nominal"] = "results/wing/nominal.nc"
-            inputs["ensemble"] = "results/wing/ensemble.nc"
+    if own_builds:
+        inputs["nominal"] = "results/wing/nominal.nc"
+        inputs["ensemble"] = "results/wing/ensemble.nc"
     return inputs
+
+
+def mesh_variant_inputs(wc):
+    """The layouts of the sweep; for the workflow's own mesh its model and builds too
+    (the builds only with its strain)."""
+    own = wc.mesh == config["wing"]["mesh"] and int(wc.f) == 1
+    return variant_inputs(
+        "wing_mesh_variant.py", own_model=own, own_builds=own and not wc.strain
+    )
 
 
 # The longest jobs (full-order reference, mesh variants) and the cases whose layouts the mesh

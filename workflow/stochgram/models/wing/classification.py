@@ -93,9 +93,10 @@ class TrialFeatures:
 
 
 def _samples(values: np.ndarray, label: np.ndarray, trials: np.ndarray):
-    """Samples (n, r) and labels (n,) of the given trials."""
-    v = values[trials]
-    return v.reshape(-1, v.shape[-1]), np.repeat(label[trials], v.shape[1])
+    """Samples (..., n, r) and labels (n,) of the given trials from readings
+    (..., trial, time, r)."""
+    v = values[..., trials, :, :]
+    return v.reshape(*v.shape[:-3], -1, v.shape[-1]), np.repeat(label[trials], v.shape[-2])
 
 
 #: Eigenvalues of the within-class correlation matrix at or below this are dropped (the
@@ -153,12 +154,8 @@ def fixed_accuracy(values, label, folds) -> np.ndarray:
     label = np.asarray(label)
     out = []
     for train, test in folds:
-        ytr, yte = (
-            np.repeat(label[train], values.shape[-2]),
-            np.repeat(label[test], values.shape[-2]),
-        )
-        Xtr = values[..., train, :, :].reshape(*values.shape[:-3], -1, values.shape[-1])
-        Xte = values[..., test, :, :].reshape(*values.shape[:-3], -1, values.shape[-1])
+        Xtr, ytr = _samples(values, label, train)
+        Xte, yte = _samples(values, label, test)
         coef, b = lda_fit(Xtr, ytr)
         pred = (np.einsum("...nq,...q->...n", Xte, coef) + b[..., None]) > 0
         out.append((pred == (yte == 1)).mean(axis=-1))

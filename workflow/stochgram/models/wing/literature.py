@@ -30,6 +30,10 @@ MOHREN2018 = {
 }
 
 
+#: How Mohren et al.'s values are drawn (and their legend entries).
+MOHREN_STYLE = {"ls": "none", "mfc": "none", "mec": "black", "mew": 1.2}
+
+
 def project_layouts(
     cases: list[str],
     table: pd.DataFrame,
@@ -123,16 +127,7 @@ def literature_figure(table: pd.DataFrame):
         for (method, s, r), acc in MOHREN2018.items():
             if s == strain:
                 x = sub["r"][sub["method"] != "all"].max() if method == "all" else r
-                ax.plot(
-                    x,
-                    acc,
-                    ls="none",
-                    marker=markers.get(method, "D"),
-                    ms=7,
-                    mfc="none",
-                    mec="black",
-                    mew=1.2,
-                )
+                ax.plot(x, acc, marker=markers.get(method, "D"), ms=7, **MOHREN_STYLE)
         ax.axhline(0.5, color="black", lw=0.5)
         ax.set_xlabel("sensors r")
         ax.set_title(f"({'ab'[strain == 'raw']}) {strain} strain", fontsize=8)
@@ -140,18 +135,7 @@ def literature_figure(table: pd.DataFrame):
     axes[0].set_ylabel("held-out accuracy (fraction of samples)")
     handles, labels = axes[0].get_legend_handles_labels()
     for method, name in (("sspoc", "SSPOC"), ("random", "random"), ("all", "all")):
-        handles.append(
-            plt.Line2D(
-                [],
-                [],
-                ls="none",
-                marker=markers.get(method, "D"),
-                ms=6,
-                mfc="none",
-                mec="black",
-                mew=1.2,
-            )
-        )
+        handles.append(plt.Line2D([], [], marker=markers.get(method, "D"), ms=6, **MOHREN_STYLE))
         labels.append(f"Mohren et al. 2018: {name}")
     fig.legend(handles, labels, loc="outside lower center", ncol=5, frameon=False, fontsize=6)
     return fig

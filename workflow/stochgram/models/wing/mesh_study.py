@@ -12,6 +12,7 @@ the point value at the clamped root corners does not converge, the patch mean do
 
 from __future__ import annotations
 
+import json
 import time
 from dataclasses import replace
 
@@ -20,12 +21,20 @@ import xarray as xr
 
 from ... import measures
 from ...geometry import interpolate_nodes
+from ...io import read_netcdf
 from .model import WingModel, build_wing_model
 from .placement.domain import PlacementProblem
 from .setup import WingSetup
 from .study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
-__all__ = ["common_points", "compare_meshes", "mesh_variant", "refined"]
+__all__ = [
+    "common_points",
+    "compare_meshes",
+    "mesh_variant",
+    "refined",
+    "reused_runs",
+    "weighted_layouts",
+]
 
 
 def refined(setup: WingSetup, factor: int) -> WingSetup:
@@ -43,6 +52,29 @@ def common_points(span: float, chord: float, spacing: float = 1e-3) -> np.ndarra
     nx, ny = int(round(span / spacing)), int(round(chord / spacing))
     X, Y = np.meshgrid(np.linspace(-span, 0.0, nx + 1), np.linspace(-chord / 2, chord / 2, ny + 1))
     return np.column_stack([X.ravel(), Y.ravel()])
+
+
+def weighted_layouts(case_files) -> dict[str, list]:
+    """The layouts of placement case files, labelled ``"w<w_nu>"`` as :func:`mesh_variant`
+    reads them (positions in m)."""
+    layouts = {}
+    for path in case_files:
+        case = json.loads(open(path).read())
+        layouts[f"w{case['w_nu']:g}"] = case["positions"]
+    return layouts
+
+
+def reused_runs(inputs) -> dict:
+    """The workflow's own runs a variant reuses, as keyword arguments of
+    :func:`mesh_variant`: its ``model`` if ``inputs`` (a rule's named inputs) has one, and
+    its ``nominal`` run and ``ensemble`` if it has an ensemble."""
+    given = {}
+    if "model" in inputs.keys():
+        given["model"] = WingModel.from_dataset(read_netcdf(inputs.model))
+    if "ensemble" in inputs.keys():
+        given["nominal"] = read_netcdf(inputs.nominal)
+        given["ensemble"] = read_netcdf(inputs.ensemble)
+    return given
 
 
 def mesh_variant(

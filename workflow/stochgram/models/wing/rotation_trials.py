@@ -32,11 +32,7 @@ from .setup import WingSetup
 from .simulate import NominalRun, output_matrix
 from .study import prepare
 
-__all__ = [
-    "RotationTrials",
-    "band_limited",
-    "rotation_trials",
-]  # RotationTrials: from .rotation_protocol
+__all__ = ["RotationTrials", "band_limited", "rotation_trials"]
 
 #: Class labels: 0 flapping only, 1 flapping with the added body rotation.
 CLASSES = ("flapping", "flapping_rotation")
@@ -82,7 +78,6 @@ def rotation_trials(
     kin_fast = replace(setup.kinematics, omega=setup.kinematics.omega + trials.rotation)
     _, sim_fast = prepare(model, replace(sim_setup, kinematics=kin_fast))
     sim = replace(sim, substeps=max(sim.substeps, sim_fast.substeps))
-    nom = nominal
     n, B = trials.trials, 2 * trials.trials
     k0, k1 = sim.index(sim.t0), sim.index(sim.t0 + horizon)
     t = sim.t0 + sim.dt * np.arange(k1 - k0 + 1)
@@ -93,17 +88,17 @@ def rotation_trials(
                 rng, t, trials.disturbance[j], trials.band, trials.frequencies
             )
     label = np.repeat([0, 1], n)
-    z = np.repeat(nom.z0[None], B, axis=0)
+    z = np.repeat(nominal.z0[None], B, axis=0)
     z[:, :2] += d[:, 0]
     z[:, 1] += trials.rotation * label
     steps = iter(np.diff(d, axis=1).transpose(1, 0, 2))  # per output step: (B, 2)
     _, q, _ = wing.run(z, k0, k1, sim, noise=lambda: next(steps))
-    J = nom.before.shape[0] - 1
-    hist = np.concatenate([np.broadcast_to(nom.before[:-1], (B, J, q.shape[2])), q], axis=1)
+    J = nominal.before.shape[0] - 1
+    hist = np.concatenate([np.broadcast_to(nominal.before[:-1], (B, J, q.shape[2])), q], axis=1)
     taps = encoder.sta_taps(
         sim.dt, setup.encoder.a, setup.encoder.b, setup.encoder.omega_sta, setup.encoder.N
     )
-    u = encoder.project(hist, taps, sim.dt, nom.C_xi, axis=-2)[:, J:]
+    u = encoder.project(hist, taps, sim.dt, nominal.C_xi, axis=-2)[:, J:]
     step = round(trials.sample_dt / sim.dt)  # window / sample_dt samples, the window's end last
     keep = slice(round(trials.settle / sim.dt) + step, None, step)
     time = t[keep]
@@ -127,7 +122,7 @@ def rotation_trials(
         },
         coords={"time": ("time", time, {"units": "s"}), "rate": ["phidot", "omega"]},
         attrs={
-            "C_xi": float(nom.C_xi),
+            "C_xi": float(nominal.C_xi),
             "dt": sim.dt,
             "substeps": sim.substeps,
             "rotation": trials.rotation,
