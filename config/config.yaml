@@ -194,3 +194,29 @@ literature:
     designs: [A, D]         # information designs (results/estimation/layouts.json) also judged [-]
     design_output_model: probability  # ... of this output model [-]
     design_horizon: 0.2     # ... and horizon [s]
+  weber:
+    # Claims of Weber et al. 2021 (PLoS Comput Biol) and 2023 (J R Soc Interface) on the
+    # uniform and the graded wing (wing.stiffness_gradient), judged on held-out estimation
+    # (estimation.placement's delta, model_range, spike_bin) and on the mohren2018 trials,
+    # folds and PCA modes (results/literature/weber.json).
+    r: [1, 3, 5, 10]        # sensors of the placement-sensitivity and accuracy claims [-]
+    spike_r: 5              # where the optimal spiking sensors sit: A designs r = 1..spike_r [-]
+    horizon: 0.08           # estimation window after t0: two wingbeats [s]
+    realisations: 32        # held-out estimation realisations per profile (own seed label) [-]
+    sigma_y: 0.01           # Gaussian measurement noise on every P_fire sample [-]
+    random_layouts: 20      # random layouts per r, the same on both profiles [-]
+    bootstrap: 2000         # resamples of realisations or folds behind the SEs of ratios [-]
+  veins:
+    # Sensors constrained to veins (the seed paper's future work): the r = placement.layout_r
+    # layouts with every sensor on a vein against the free wing's (results/literature/veins.json).
+    venation: "illustrative: a leading-edge vein and radial veins fanning from one point at the root; not measured on any insect"
+    curves:                 # named polylines [[x, y], ...] in the wing frame [m]: x from 0 (root) to -span (tip), y from -chord/2 (trailing) to +chord/2 (leading); every point where a sensor's patch fits (sensor_size/2 inside the edges). A list, so that a config file of your own replaces it whole
+      - {name: leading_edge, points: [[-0.001, 0.0115], [-0.049, 0.0115]]}
+      - {name: radial_1, points: [[-0.001, 0.009], [-0.049, 0.006]]}
+      - {name: radial_2, points: [[-0.001, 0.009], [-0.049, -0.003]]}
+      - {name: radial_3, points: [[-0.001, 0.009], [-0.042, -0.0115]]}
+      - {name: radial_4, points: [[-0.001, 0.009], [-0.022, -0.0115]]}
+    spacing: 5.0e-4         # arc-length spacing of the node designs' points along every vein (each vein cut into equal arcs of at most this) [m]
+    design: A               # information design compared (A, D or E) [-]
+    horizon: 0.2            # its window, one of estimation.placement.horizons [s]
+    sigma_y: 0.01           # measurement noise of its held-out judge [-]

@@ -153,3 +153,25 @@ literature:
     designs: [A, D]
     design_output_model: probability
     design_horizon: 0.02
+  weber:
+    r: [1, 3]
+    spike_r: 2
+    horizon: 0.02
+    realisations: 4
+    sigma_y: 0.01
+    random_layouts: 3
+    bootstrap: 200
+  veins:
+    # Sensors constrained to veins (the seed paper's future work): the r = placement.layout_r
+    # layouts with every sensor on a vein against the free wing's (results/literature/veins.json).
+    venation: "illustrative: a leading-edge vein and radial veins fanning from one point at the root; not measured on any insect"
+    curves:                 # named polylines [[x, y], ...] in the wing frame [m]: x from 0 (root) to -span (tip), y from -chord/2 (trailing) to +chord/2 (leading); every point where a sensor's patch fits (sensor_size/2 inside the edges). A list, so that a config file of your own replaces it whole
+      - {name: leading_edge, points: [[-0.001, 0.0115], [-0.049, 0.0115]]}
+      - {name: radial_1, points: [[-0.001, 0.009], [-0.049, 0.006]]}
+      - {name: radial_2, points: [[-0.001, 0.009], [-0.049, -0.003]]}
+      - {name: radial_3, points: [[-0.001, 0.009], [-0.042, -0.0115]]}
+      - {name: radial_4, points: [[-0.001, 0.009], [-0.022, -0.0115]]}
+    spacing: 2.0e-3         # arc-length spacing of the node designs' points along every vein (each vein cut into equal arcs of at most this) [m]
+    design: A               # information design compared (A, D or E) [-]
+    horizon: 0.02           # its window, one of estimation.placement.horizons [s]
+    sigma_y: 0.01           # measurement noise of its held-out judge [-]

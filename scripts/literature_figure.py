@@ -1,4 +1,7 @@
-"""Rule literature_figure: accuracy against r beside Mohren et al. 2018."""
+"""Rule literature_figure: accuracy against r beside Mohren et al. 2018, and the statistics
+of Weber et al.'s claims."""
+
+import json
 
 import pandas as pd
 
@@ -7,7 +10,7 @@ from stochgram.pipeline.logs import job_logger
 from stochgram.plots import save
 
 log = job_logger(snakemake.log[0])
-save(
-    literature_figure(pd.read_csv(snakemake.input[0])), snakemake.output.pdf, snakemake.output.png
-)
+weber = json.loads(open(snakemake.input.weber).read())
+fig = literature_figure(pd.read_csv(snakemake.input.table), weber)
+save(fig, snakemake.output.pdf, snakemake.output.png)
 log.info("wrote %s", snakemake.output.png)

@@ -21,7 +21,10 @@ import pytest
 import yaml
 from workflow_helpers import ROOT, copy_project, planned, snakemake
 
+from stochgram.geometry import min_distance
 from stochgram.io import read_netcdf
+from stochgram.models.wing.weber_report import CLAIMS
+from stochgram.placement.curves import CurveNetwork
 
 pytestmark = pytest.mark.workflow
 
@@ -90,8 +93,22 @@ OUTPUT_FILES = [
     "literature/mohren2018.csv",
     "literature/mohren2018_comparison.csv",
     "literature/mohren2018_layouts.json",
+    "literature/weber/graded.json",
+    "literature/weber.json",
+    "literature/veins.json",
     "figures/literature.png",
+    "figures/veins.png",
 ]
+
+
+QUICK = yaml.safe_load((ROOT / "config/quick.yaml").read_text())
+
+
+def segment_distance(p, polyline) -> float:
+    """Distance (m) of the point p from a polyline (m, 2)."""
+    a, b = polyline[:-1], polyline[1:]
+    t = np.clip(np.einsum("sd,sd->s", p - a, b - a) / np.einsum("sd,sd->s", b - a, b - a), 0, 1)
+    return float(np.min(np.linalg.norm(a + t[:, None] * (b - a) - p, axis=1)))
 
 
 def copy_run(src: Path, dest: Path) -> Path:
@@ -122,6 +139,9 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "wing_pod_convergence": 1,
         "literature_trials": 1,
         "literature_mohren2018": 1,
+        "literature_weber_profile": 2,  # uniform and graded stiffness
+        "literature_weber": 1,
+        "literature_veins": 1,
         "literature_figure": 1,
         "wing_stiffness": 1,  # uniform against graded
         "wing_nonlinearity": 1,  # the beam, nonlinear against linear
@@ -202,6 +222,20 @@ def test_quick_run_writes_every_output(quick_run):
     )
     assert set(pod["default_vs_reference"]["layout_cost_change"]) == {"w0", "w0.1"}
     assert isinstance(pod["converged"], bool)
+    weber = json.loads((res / "literature/weber.json").read_text())
+    assert set(weber["claims"]) == set(CLAIMS) - {"five_sensors_near_peak"}  # quick r: 1, 3
+    for name, claim in weber["claims"].items():
+        assert claim["holds"] in ("holds", "does not hold"), name
+        assert np.isfinite(claim["value"]) and claim["se"] >= 0, name
+    veins = json.loads((res / "literature/veins.json").read_text())
+    veins_cfg = QUICK["literature"]["veins"]
+    network = CurveNetwork({c["name"]: c["points"] for c in veins_cfg["curves"]})
+    for entry in [*veins["paper"].values(), veins["information"]]:
+        pos = np.asarray(entry["veins"]["positions"])
+        assert len(pos) == QUICK["placement"]["layout_r"]
+        assert min_distance(pos[None])[0] >= QUICK["placement"]["d_allowed"] * (1 - 1e-9)
+        for p in pos:  # every sensor on a vein, to round-off (m)
+            assert min(segment_distance(p, c) for c in network.curves.values()) < 1e-12, p
 
 
 def test_second_dry_run_has_nothing_to_do(quick_run, tmp_path):
@@ -248,10 +282,13 @@ SWEEP = {
     "estimation_judge": 2,  # the paper's layouts beside the designs
     "estimation_placement": 1,
     "literature_mohren2018": 1,  # the paper's layouts and the designs
+    "literature_veins": 1,  # the layout_r layouts on the free wing
     "literature_figure": 1,
 }
 PLACEMENT_ALL = {"placement_case": 2, **SWEEP}
 LITERATURE = {"literature_mohren2018": 1, "literature_figure": 1}
+# Weber's claims: both stiffness profiles' studies, then the report
+WEBER = {"literature_weber_profile": 2, "literature_weber": 1, "literature_figure": 1}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_nominal": 1,
@@ -271,6 +308,7 @@ WING_AFTER_ENCODER = {
     "placement_node_gramians": 2,
     "placement_qr_basis": 1,
     "literature_trials": 1,
+    **WEBER,
     **PLACEMENT_ALL,
 }
 UAV_EST = {"estimation_uav": 1, "estimation_figures": 1}
@@ -303,13 +341,15 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
                 "estimation_judge": 2,
                 "estimation_placement": 1,
                 "literature_mohren2018": 1,  # reads the designs' table
-                "literature_figure": 1,
+                "literature_veins": 1,  # judges its design
+                **WEBER,  # judges the layouts
             },
         ),
         (
             "models/wing/classification.py",
-            {"all": 1, "literature_mohren2018": 1, "literature_figure": 1},
+            {"all": 1, "literature_mohren2018": 1, **WEBER},
         ),
+        ("placement/curves.py", {"all": 1, "literature_veins": 1}),
         ("pipeline/logs.py", {}),  # logging only: declared by no rule
     ],
 )
@@ -395,6 +435,7 @@ def edited_config(root: Path, edit) -> str:
                 "placement_certificates": 1,
                 "placement_gap_figure": 1,
                 "estimation_placement": 1,  # the correlations' test-ensemble measures
+                "literature_veins": 1,  # scores on the test builds
                 **LITERATURE,  # reads the designs' table
             },
         ),
@@ -406,6 +447,7 @@ def edited_config(root: Path, edit) -> str:
                 "estimation_designs": 2,
                 "estimation_judge": 2,
                 "estimation_placement": 1,
+                "literature_veins": 1,  # judges on the runs
                 **LITERATURE,
             },
         ),
@@ -455,7 +497,16 @@ def edited_config(root: Path, edit) -> str:
         ),
         (
             lambda c: c["literature"]["mohren2018"].update(trials=5),
-            {"all": 1, "literature_trials": 1, "literature_mohren2018": 1, "literature_figure": 1},
+            {"all": 1, "literature_trials": 1, "literature_mohren2018": 1, **WEBER},
+        ),
+        (lambda c: c["literature"]["weber"].update(random_layouts=2), {"all": 1, **WEBER}),
+        (  # the report's resampling only
+            lambda c: c["literature"]["weber"].update(bootstrap=300),
+            {"all": 1, "literature_weber": 1, "literature_figure": 1},
+        ),
+        (
+            lambda c: c["literature"]["veins"].update(spacing=1e-3),
+            {"all": 1, "literature_veins": 1},
         ),
         (  # a new r runs alone, then the comparison
             lambda c: c["wing"]["pod_study"]["pod_modes"].append(9),

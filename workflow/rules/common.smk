@@ -240,8 +240,12 @@ def literature_outputs():
         "results/literature/mohren2018.csv",
         "results/literature/mohren2018_comparison.csv",
         "results/literature/mohren2018_layouts.json",
+        "results/literature/weber.json",
+        "results/literature/veins.json",
         "results/figures/literature.pdf",
         "results/figures/literature.png",
+        "results/figures/veins.pdf",
+        "results/figures/veins.png",
     ]
 
 
@@ -282,6 +286,18 @@ def variant_inputs(script, *, own_model, own_builds):
     if own_builds:
         inputs["nominal"] = "results/wing/nominal.nc"
         inputs["ensemble"] = "results/wing/ensemble.nc"
+    return inputs
+
+
+def weber_profile_inputs(wc):
+    """The workflow's own stiffness profile reuses its model, nominal run and trials."""
+    inputs = {"lib": lib("literature_weber_profile.py")}
+    if wc.profile == config["wing"]["stiffness"]:
+        inputs |= {
+            "model": "results/wing/model.nc",
+            "nominal": "results/wing/nominal.nc",
+            "trials": "results/literature/mohren2018_trials.nc",
+        }
     return inputs
 
 

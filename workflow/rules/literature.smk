@@ -1,9 +1,35 @@
 # Checks against other groups' published results (issue 28).
-from stochgram.models.wing.rotation_protocol import RotationTrials
+from stochgram.models.wing.rotation_protocol import RotationTrials, WeberProtocol
+from stochgram.models.wing.setup import STIFFNESS
+from stochgram.models.wing.veins import vein_network
 
 MOHREN = config["literature"]["mohren2018"]
+WEBER = config["literature"]["weber"]
 # bad trial settings are refused here, naming the key, before any job
 RotationTrials.from_config(MOHREN, WING["simulation"]["dt"], WING["encoder"]["N"])
+WeberProtocol.from_config(WEBER, WING["simulation"]["dt"])
+VEINS = config["literature"]["veins"]
+vein_network(
+    VEINS["curves"],
+    WING["plate"]["span"],
+    WING["plate"]["chord"],
+    config["placement"]["sensor_size"],
+)
+if min(abs(h - VEINS["horizon"]) for h in EST_PLACEMENT["horizons"]) > 1e-12:
+    raise ValueError(
+        f"literature.veins.horizon: {VEINS['horizon']} s is not one of "
+        f"estimation.placement.horizons {EST_PLACEMENT['horizons']}"
+    )
+_TRIAL_KEYS = (
+    "rotation",
+    "disturbance",
+    "disturbance_band",
+    "disturbance_frequencies",
+    "trials",
+    "settle",
+    "window",
+    "sample_dt",
+)
 
 
 rule literature_trials:
@@ -22,21 +48,7 @@ rule literature_trials:
     priority: LONG_JOB_PRIORITY
     params:
         wing=WING_RUN,
-        protocol=canonical(
-            {
-                k: MOHREN[k]
-                for k in (
-                    "rotation",
-                    "disturbance",
-                    "disturbance_band",
-                    "disturbance_frequencies",
-                    "trials",
-                    "settle",
-                    "window",
-                    "sample_dt",
-                )
-            }
-        ),
+        protocol=canonical({k: MOHREN[k] for k in _TRIAL_KEYS}),
         seed=config["seed"],
     script:
         "../../scripts/literature_trials.py"
@@ -88,10 +100,105 @@ rule literature_mohren2018:
         "../../scripts/literature_mohren2018.py"
 
 
-rule literature_figure:
-    """Accuracy against r beside Mohren et al.'s values."""
+rule literature_weber_profile:
+    """One stiffness profile's held-out data for Weber et al.'s claims: estimation errors
+    and classification accuracies of optimal and random layouts, spiking designs."""
     input:
-        "results/literature/mohren2018.csv",
+        unpack(weber_profile_inputs),
+    output:
+        "results/literature/weber/{profile}.json",
+    log:
+        "results/logs/literature/weber_{profile}.log",
+    benchmark:
+        "results/benchmarks/literature_weber_profile/{profile}.tsv"
+    wildcard_constraints:
+        profile="|".join(STIFFNESS),
+    priority: LONG_JOB_PRIORITY
+    params:
+        wing=WING_RUN,
+        weber=canonical({k: v for k, v in WEBER.items() if k != "bootstrap"}),
+        mohren=canonical({k: MOHREN[k] for k in (*_TRIAL_KEYS, "folds", "pca_modes")}),
+        est=canonical(
+            {k: EST_PLACEMENT[k] for k in ("delta", "model_range", "spike_bin")}
+        ),
+        sensors=SENSORS,
+        seed=config["seed"],
+    script:
+        "../../scripts/literature_weber_profile.py"
+
+
+rule literature_weber:
+    """Weber et al.'s claims (2021, 2023) judged on both stiffness profiles."""
+    input:
+        profiles=expand("results/literature/weber/{profile}.json", profile=STIFFNESS),
+        lib=lib("literature_weber.py"),
+    output:
+        report(
+            "results/literature/weber.json",
+            caption="../report/literature_weber.rst",
+            category="Literature",
+        ),
+    log:
+        "results/logs/literature/weber.log",
+    benchmark:
+        "results/benchmarks/literature_weber/weber.tsv"
+    params:
+        weber=canonical({"bootstrap": WEBER["bootstrap"]}),
+        seed=config["seed"],
+    script:
+        "../../scripts/literature_weber.py"
+
+
+rule literature_veins:
+    """The r-sensor layouts with every sensor on a vein (an illustrative venation) against
+    the free wing's: the paper's objective (training and held-out test builds) and an
+    information design (its cost and held-out estimation)."""
+    input:
+        ensemble="results/wing/ensemble.nc",
+        test="results/wing/ensemble_test.nc",
+        cases=placement_cases(r=[config["placement"]["layout_r"]], stage="train"),
+        runs="results/estimation/runs.nc",
+        lib=lib("literature_veins.py"),
+    output:
+        json=report(
+            "results/literature/veins.json",
+            caption="../report/literature_veins.rst",
+            category="Literature",
+        ),
+        pdf="results/figures/veins.pdf",
+        png=report(
+            "results/figures/veins.png",
+            caption="../report/literature_veins.rst",
+            category="Literature",
+        ),
+    log:
+        "results/logs/literature/veins.log",
+    benchmark:
+        "results/benchmarks/literature_veins/veins.tsv"
+    params:
+        veins=canonical(VEINS),
+        placement=canonical(
+            {
+                **{
+                    k: config["placement"][k]
+                    for k in ("sensor_size", "d_allowed", "penalty")
+                },
+                "pso": config["placement"]["pso"],
+                "refine": config["placement"]["refine"],
+            }
+        ),
+        plate=canonical({k: WING["plate"][k] for k in ("span", "chord")}),
+        spike_bin=EST_PLACEMENT["spike_bin"],
+        seed=config["seed"],
+    script:
+        "../../scripts/literature_veins.py"
+
+
+rule literature_figure:
+    """Accuracy against r beside Mohren et al.'s values, and Weber et al.'s statistics."""
+    input:
+        table="results/literature/mohren2018.csv",
+        weber="results/literature/weber.json",
         lib=lib("literature_figure.py"),
     output:
         pdf="results/figures/literature.pdf",

@@ -939,4 +939,85 @@ properties:
             description: '[s]'
             default: 0.2
         default: {}
+      weber:
+        type: object
+        additionalProperties: false
+        description: Weber et al. 2021 and 2023's claims on the uniform and graded wing.
+        properties:
+          r:
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 1
+            uniqueItems: true
+            description: sensors of the sensitivity and accuracy claims [-]
+            default: [1, 3, 5, 10]
+          spike_r:
+            type: integer
+            minimum: 1
+            description: spiking A designs r = 1..spike_r [-]
+            default: 5
+          horizon:
+            type: number
+            exclusiveMinimum: 0
+            description: estimation window [s]
+            default: 0.08
+          realisations:
+            type: integer
+            minimum: 2
+            default: 32
+          sigma_y:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.01
+          random_layouts:
+            type: integer
+            minimum: 1
+            default: 20
+          bootstrap:
+            type: integer
+            minimum: 100
+            default: 2000
+        default: {}
+      veins:
+        type: object
+        additionalProperties: false
+        description: Sensors constrained to veins against the free wing.
+        properties:
+          venation:
+            type: string
+            description: where the curves come from (illustrative or measured)
+          curves:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, points]
+              properties:
+                name: {type: string}
+                points:
+                  type: array
+                  items:
+                    type: array
+                    items: {type: number}
+            description: named polylines [[x, y], ...] in the wing frame [m]
+          spacing:
+            type: number
+            exclusiveMinimum: 0
+            description: arc-length spacing of the node designs' points [m]
+            default: 0.0005
+          design:
+            type: string
+            enum: [A, D, E]
+            default: A
+          horizon:
+            type: number
+            exclusiveMinimum: 0
+            description: '[s]'
+            default: 0.2
+          sigma_y:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.01
+        required: [venation, curves]
     default: {}

@@ -47,6 +47,10 @@ class Domain:
         Smallest allowed spacing between sensors.
     penalty : float
         Cost of a layout that violates ``d_allowed`` (infinite by default).
+    embed : callable, optional
+        ``embed(layouts (..., r, d)) -> (..., r, q)``: the sensors' positions in the space
+        where the spacing is measured, when a layout's coordinates are parameters (a
+        :class:`~.curves.CurveNetwork`'s arc length); None: the coordinates themselves.
     """
 
     point_gramians: Callable[[np.ndarray], np.ndarray]
@@ -55,6 +59,7 @@ class Domain:
     objective: Objective
     d_allowed: float = 0.0
     penalty: float = np.inf
+    embed: Callable[[np.ndarray], np.ndarray] | None = None
 
     def __post_init__(self):
         self.lower = np.asarray(self.lower, dtype=float)
@@ -69,6 +74,11 @@ class Domain:
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         return self.lower, self.upper
+
+    def positions(self, layouts: np.ndarray) -> np.ndarray:
+        """The sensors' positions (..., r, q) of layouts (..., r, d) (:attr:`embed`)."""
+        layouts = np.asarray(layouts, dtype=float)
+        return layouts if self.embed is None else self.embed(layouts)
 
     def layout_gramians(self, layouts: np.ndarray) -> np.ndarray:
         """Layout Gramians (P, K, n, n) of layouts (P, r, d): the sum over sensors.
@@ -88,7 +98,8 @@ class Domain:
         layouts = np.asarray(layouts, dtype=float)
         J = self.objective(self.layout_gramians(layouts))
         if penalised:
-            J = np.where(far_enough(min_distance(layouts), self.d_allowed), J, self.penalty)
+            spaced = far_enough(min_distance(self.positions(layouts)), self.d_allowed)
+            J = np.where(spaced, J, self.penalty)
         return J
 
     def build_costs(self, layout: np.ndarray) -> np.ndarray:
@@ -131,8 +142,9 @@ def pso_ipm(
     Returns
     -------
     Selection
-        ``positions`` (r, d), the refined cost and per-build costs; ``info`` holds every
-        run's cost, the best run's history and layout, the evaluations and the refinement.
+        ``positions`` (r, q) (:meth:`Domain.positions`), the refined cost and per-build
+        costs; ``info`` holds every run's cost, the best run's history and layout, the
+        evaluations, the refinement and the layout's own coordinates (``layout``).
     """
     if r < 1 or not rngs:
         raise ValueError("need r >= 1 and at least one generator")
@@ -176,5 +188,6 @@ def pso_ipm(
             k: ref[k]
             for k in ("status", "message", "iterations", "evaluations", "improved", "start_cost")
         },
+        "layout": layout,
     }
-    return Selection("pso_ipm", [], layout, ref["cost"], build, info=info)
+    return Selection("pso_ipm", [], domain.positions(layout), ref["cost"], build, info=info)

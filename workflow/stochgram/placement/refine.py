@@ -10,7 +10,9 @@ at a sensible size; gradients are forward differences of ``step`` units evaluate
 batch.
 
 Any problem with the attributes of :class:`ContinuousProblem` can be refined (the wing's is
-:class:`stochgram.models.wing.placement.PlacementProblem`).
+:class:`stochgram.models.wing.placement.PlacementProblem`). A problem whose coordinates are
+parameters (an ``embed`` attribute, :class:`~.continuous.Domain`) has its spacing measured
+on the embedded positions, with finite-difference constraint gradients.
 """
 
 from __future__ import annotations
@@ -91,8 +93,18 @@ def refine(
         evals[0] += z.size + 1
         return (fz[1:] - fz[0]) / step
 
+    embed = getattr(problem, "embed", None)
     constraints = []
-    if r > 1:
+    if r > 1 and embed is not None:  # the spacing of the positions the parameters map to
+        constraints.append(
+            NonlinearConstraint(
+                lambda z: pairwise_distances(embed(z.reshape(r, dim) / scale)) * scale,
+                problem.d_allowed * scale,
+                np.inf,
+                jac="2-point",
+            )
+        )
+    elif r > 1:
         i, j = np.triu_indices(r, k=1)
 
         def dist_jac(z):
@@ -122,7 +134,8 @@ def refine(
         options={"maxiter": maxiter, "initial_tr_radius": 0.5, "verbose": 0},
     )
     cand = np.clip(res.x.reshape(r, dim) / scale, lb, ub)
-    feasible = r == 1 or bool(far_enough(min_distance(cand[None])[0], problem.d_allowed))
+    placed = cand if embed is None else embed(cand)
+    feasible = r == 1 or bool(far_enough(min_distance(placed[None])[0], problem.d_allowed))
     cost = float(problem.cost(cand[None], penalised=True)[0]) if feasible else np.inf
     improved = bool(cost < start_cost)
     return {

@@ -93,11 +93,15 @@ def comparison(table: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def literature_figure(table: pd.DataFrame):
+def literature_figure(table: pd.DataFrame, weber: dict | None = None):
     """Accuracy against r, encoded (a) and raw (b) strain: SSPOC, random layouts (mean over
     draws) and this project's layouts, with standard errors over folds; every candidate as
-    a line; Mohren et al.'s values as black open markers."""
-    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.3), layout="constrained", sharey=True)
+    a line; Mohren et al.'s values as black open markers. With ``weber``
+    (:func:`.weber_report.weber_report`), a second row: the placement sensitivity (c) and
+    SSPOC's accuracy (d) of the uniform and the graded wing."""
+    fig = plt.figure(figsize=(7.0, 6.4 if weber else 3.3), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=[1, 0.95]) if weber else (fig, None)
+    axes = top.subplots(1, 2, sharey=True)
     markers = {"sspoc": "o", "random": "s"}
     for ax, strain in zip(axes, ("encoded", "raw"), strict=True):
         sub = table[table["strain"] == strain]
@@ -137,5 +141,74 @@ def literature_figure(table: pd.DataFrame):
     for method, name in (("sspoc", "SSPOC"), ("random", "random"), ("all", "all")):
         handles.append(plt.Line2D([], [], marker=markers.get(method, "D"), ms=6, **MOHREN_STYLE))
         labels.append(f"Mohren et al. 2018: {name}")
-    fig.legend(handles, labels, loc="outside lower center", ncol=5, frameon=False, fontsize=6)
+    top.legend(handles, labels, loc="outside lower center", ncol=5, frameon=False, fontsize=6)
+    if weber:
+        _weber_panels(bottom.subplots(1, 2), weber)
     return fig
+
+
+#: Line styles of the stiffness profiles in the Weber panels.
+PROFILE_STYLE = {
+    "uniform": {"color": "C0", "marker": "o"},
+    "graded": {"color": "C3", "marker": "s"},
+}
+
+
+def _weber_panels(axes, weber: dict) -> None:
+    """(c) median-random over optimal held-out error against r, (d) SSPOC's accuracy."""
+    claims = weber["claims"]
+    ax = axes[0]
+    for judge, ls in (("estimation", "-"), ("classification", "--")):
+        per_r = claims[f"placement_sensitivity_{judge}"]["details"]["per_r"]
+        rs = [int(r) for r in per_r]
+        for name, style in PROFILE_STYLE.items():
+            ax.errorbar(
+                rs,
+                [per_r[str(r)][name]["ratio"] for r in rs],
+                yerr=[per_r[str(r)][name]["se"] for r in rs],
+                ls=ls,
+                lw=1.0,
+                ms=4,
+                capsize=1.5,
+                label=f"{judge}, {name}",
+                **style,
+            )
+    ax.axhline(1.0, color="black", lw=0.5)
+    ax.set_yscale("log")
+    ax.set_xlabel("sensors r")
+    ax.set_ylabel("median random / optimal held-out error")
+    ax.set_title("(c) placement sensitivity (Weber et al. 2023)", fontsize=8)
+    ax.legend(fontsize=6, frameon=False)
+    ax.grid(alpha=0.3)
+    ax = axes[1]
+    acc = claims["accuracy"]["details"]
+    for name, style in PROFILE_STYLE.items():
+        rs = [int(r) for r in acc[name]["sspoc"]]
+        ax.plot(
+            rs,
+            [acc[name]["sspoc"][str(r)] for r in rs],
+            lw=1.0,
+            ms=4,
+            label=f"SSPOC, {name}",
+            **style,
+        )
+        ax.plot(
+            rs,
+            [acc[name]["random_mean"][str(r)] for r in rs],
+            lw=1.0,
+            ms=4,
+            ls=":",
+            mfc="none",
+            label=f"random, {name}",
+            **style,
+        )
+    ax.axhline(0.5, color="black", lw=0.5)
+    ax.set_xlabel("sensors r")
+    ax.set_ylabel("held-out accuracy (fraction of samples)")
+    a = claims["accuracy"]
+    ax.set_title(
+        f"(d) accuracy: graded - uniform {a['value']:+.3f} ± {a['se']:.3f} ({a['holds']})",
+        fontsize=8,
+    )
+    ax.legend(fontsize=6, frameon=False)
+    ax.grid(alpha=0.3)

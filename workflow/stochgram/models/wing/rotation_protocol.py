@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["RotationTrials"]
+__all__ = ["RotationTrials", "WeberProtocol"]
 
 
 @dataclass(frozen=True)
@@ -72,5 +72,67 @@ class RotationTrials:
             raise ValueError(
                 f"{key}.settle: {out.settle} s is shorter than the encoder's filter "
                 f"(wing.encoder.N = {filter_length} s)"
+            )
+        return out
+
+
+@dataclass(frozen=True)
+class WeberProtocol:
+    """The settings of the tests of Weber et al.'s claims (``literature.weber``).
+
+    Attributes
+    ----------
+    r : tuple of int
+        Sensor counts of the placement-sensitivity and accuracy claims.
+    spike_r : int
+        Where the optimal spiking sensors sit is read from the layouts r = 1..spike_r.
+    horizon : float
+        Estimation window after t0 (s).
+    realisations : int
+        Held-out estimation realisations per stiffness profile.
+    sigma_y : float
+        Gaussian measurement noise on every P_fire sample (-).
+    random_layouts : int
+        Random layouts per r.
+    bootstrap : int
+        Resamples (of realisations or folds) behind the standard errors of ratios.
+    """
+
+    r: tuple[int, ...] = (1, 3, 5, 10)
+    spike_r: int = 5
+    horizon: float = 0.08
+    realisations: int = 32
+    sigma_y: float = 0.01
+    random_layouts: int = 20
+    bootstrap: int = 2000
+
+    @classmethod
+    def from_config(cls, cfg: dict, dt: float) -> WeberProtocol:
+        """Validated settings from ``literature.weber`` (keys as in the config; a missing
+        ``bootstrap`` takes its default: the per-profile jobs do not read it)."""
+        key = "literature.weber"
+        out = cls(
+            r=tuple(int(r) for r in cfg["r"]),
+            spike_r=int(cfg["spike_r"]),
+            horizon=float(cfg["horizon"]),
+            realisations=int(cfg["realisations"]),
+            sigma_y=float(cfg["sigma_y"]),
+            random_layouts=int(cfg["random_layouts"]),
+            bootstrap=int(cfg.get("bootstrap", cls.bootstrap)),
+        )
+        if not out.r or min(out.r) < 1 or len(set(out.r)) != len(out.r):
+            raise ValueError(f"{key}.r must be distinct sensor counts >= 1, got {cfg['r']}")
+        for name, low in (("spike_r", 1), ("realisations", 2), ("random_layouts", 1)):
+            if getattr(out, name) < low:
+                raise ValueError(f"{key}.{name} must be >= {low}, got {getattr(out, name)}")
+        if out.bootstrap < 100:
+            raise ValueError(f"{key}.bootstrap must be >= 100, got {out.bootstrap}")
+        if not out.sigma_y > 0:
+            raise ValueError(f"{key}.sigma_y must be > 0, got {out.sigma_y}")
+        steps = out.horizon / dt
+        if not out.horizon > 0 or abs(steps - round(steps)) > 1e-9 * max(steps, 1):
+            raise ValueError(
+                f"{key}.horizon: {out.horizon} s is not a positive multiple of "
+                f"wing.simulation.dt = {dt} s"
             )
         return out
