@@ -16,7 +16,7 @@ from stochgram.models.wing.judge_report import (
 )
 from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 e, sensors, out = snakemake.params.est, snakemake.params.sensors, snakemake.output

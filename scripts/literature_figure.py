@@ -7,7 +7,7 @@ import pandas as pd
 
 from stochgram.models.wing.literature import literature_figure
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 weber = json.loads(open(snakemake.input.weber).read())

@@ -6,15 +6,11 @@ import json
 from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.design import EstimationProblem
 from stochgram.models.wing.placement.domain import PlacementProblem
+from stochgram.models.wing.protocols import vein_network
 from stochgram.models.wing.readout import Readout
-from stochgram.models.wing.veins import (
-    information_on_veins,
-    paper_on_veins,
-    vein_network,
-    veins_figure,
-)
+from stochgram.models.wing.veins import information_on_veins, paper_on_veins, veins_figure
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 v, p, plate = snakemake.params.veins, snakemake.params.placement, snakemake.params.plate

@@ -6,7 +6,7 @@ from stochgram.io import write_json
 from stochgram.models.uav.figures import noise_study_figure
 from stochgram.models.uav.noise_study import variant_summary
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 table = pd.concat([pd.read_csv(p) for p in snakemake.input.tables], ignore_index=True)

@@ -5,7 +5,7 @@ from stochgram.models.wing.figures import noise_study_maps
 from stochgram.models.wing.noise_study import variant_report
 from stochgram.models.wing.placement.domain import PlacementProblem
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 variables = ["xi_center", "xi_halfdiff"]

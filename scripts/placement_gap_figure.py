@@ -2,10 +2,11 @@
 
 import pandas as pd
 
-from stochgram import plots
+from stochgram.models.wing.placement.figures import placement_gap
 from stochgram.pipeline.logs import job_logger
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
-fig = plots.placement_gap(pd.read_csv(snakemake.input.certificates))
-plots.save(fig, snakemake.output.pdf, snakemake.output.png)
+fig = placement_gap(pd.read_csv(snakemake.input.certificates))
+save(fig, snakemake.output.pdf, snakemake.output.png)
 log.info("wrote %s", snakemake.output.png)

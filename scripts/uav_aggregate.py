@@ -2,8 +2,8 @@
 
 import pandas as pd
 
-from stochgram.ensemble import measures_frame
 from stochgram.io import atomic_path, read_netcdf, write_json, write_text
+from stochgram.models.uav.ensemble import measures_frame
 from stochgram.models.uav.summary import cost_frame, noise_shares, uav_summary
 from stochgram.models.uav.tables import cost_table_tex
 from stochgram.pipeline.logs import job_logger

@@ -2,10 +2,11 @@
 
 import pandas as pd
 
-from stochgram import plots
+from stochgram.models.uav.figures import uav_measures
 from stochgram.pipeline.logs import job_logger
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
-fig = plots.uav_measures(pd.read_csv(snakemake.input.measures))
-plots.save(fig, snakemake.output.pdf, snakemake.output.png)
+fig = uav_measures(pd.read_csv(snakemake.input.measures))
+save(fig, snakemake.output.pdf, snakemake.output.png)
 log.info("wrote %s, %s", snakemake.output.pdf, snakemake.output.png)

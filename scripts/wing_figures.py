@@ -3,7 +3,7 @@
 from stochgram.io import read_netcdf
 from stochgram.models.wing import figures
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 out = snakemake.output

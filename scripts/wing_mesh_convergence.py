@@ -4,7 +4,7 @@ from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.figures import wing_mesh_convergence
 from stochgram.models.wing.mesh_study import mesh_report
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 variants = {

@@ -7,7 +7,7 @@ from stochgram.models.wing import figures
 from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.simulate import output_matrix
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 out, cfg = snakemake.output, snakemake.params.wing

@@ -2,13 +2,13 @@
 
 import json
 
-from stochgram import plots
 from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.nonlinearity import nonlinearity_study, plate_strain
 from stochgram.models.wing.physics_figures import nonlinearity_figure
 from stochgram.models.wing.setup import setup_from_config
 from stochgram.pipeline.logs import job_logger
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 cfg = snakemake.params.wing
@@ -37,5 +37,5 @@ report, series = nonlinearity_study(
     ladder_elements=int(study["ladder_elements"]),
 )
 write_json(report, snakemake.output.json)
-plots.save(nonlinearity_figure(series, layouts), snakemake.output.pdf, snakemake.output.png)
+save(nonlinearity_figure(series, layouts), snakemake.output.pdf, snakemake.output.png)
 log.info("%s", report)

@@ -4,7 +4,7 @@ from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.physics_figures import pod_figure
 from stochgram.models.wing.pod_study import pod_report
 from stochgram.pipeline.logs import job_logger
-from stochgram.plots import save
+from stochgram.plotting import save
 
 log = job_logger(snakemake.log[0])
 variants = {int(d.attrs["pod_modes"]): d for d in map(read_netcdf, snakemake.input.variants)}

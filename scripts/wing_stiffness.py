@@ -2,7 +2,6 @@
 
 import numpy as np
 
-from stochgram import plots
 from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.fe import youngs_modulus_field
 from stochgram.models.wing.model import WingModel
@@ -11,6 +10,7 @@ from stochgram.models.wing.placement.sweep import case_options
 from stochgram.models.wing.setup import STIFFNESS, setup_from_config
 from stochgram.models.wing.stiffness_study import stiffness_report, stiffness_variant
 from stochgram.pipeline.logs import job_logger
+from stochgram.plotting import save
 from stochgram.seeds import job_seed
 
 log = job_logger(snakemake.log[0])
@@ -46,5 +46,5 @@ for profile in STIFFNESS:
 report = stiffness_report(variants, span=cfg["plate"]["span"])
 report["builds"] = int(study["builds"])
 write_json(report, snakemake.output.json)
-plots.save(stiffness_figure(variants, modulus), snakemake.output.pdf, snakemake.output.png)
+save(stiffness_figure(variants, modulus), snakemake.output.pdf, snakemake.output.png)
 log.info("%s", report.get("graded_vs_uniform"))

@@ -7,8 +7,9 @@ import numba
 import numpy as np
 import pytest
 
-from stochgram import compiled, compiled_normals
-from stochgram.simulate import NoiseSource, noise_streams
+from stochgram import compiled
+from stochgram.compiled import normals as compiled_normals
+from stochgram.noise_sources import NoiseSource, noise_streams
 
 # P(|z| > r = 3.654) = 2.6e-4 (the tail strip) and about 1 % rejection tests: 2e6 values
 # hold about 500 tail draws and 2e4 wedge tests.

@@ -53,6 +53,12 @@ def broken(edit):
             lambda c: c["literature"]["mohren2018"].update(disturbance=[0.3]),
             "literature.mohren2018.disturbance",
         ),
+        (lambda c: c["literature"]["weber"].update(r=[]), "literature.weber.r"),
+        (lambda c: c["literature"]["veins"].update(design="F"), "literature.veins.design"),
+        (
+            lambda c: c["literature"]["veins"]["curves"].append({"name": "x"}),
+            "literature.veins.curves.5.points",
+        ),
     ],
 )
 def test_bad_config_names_the_key(edit, key):

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from stochgram import encoder
+from stochgram.models.wing import encoder
 
 A, B, W, N, DT = 0.005, 0.004, 1000.0, 0.04, 5e-4
 

@@ -2,7 +2,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from stochgram.ensemble import mean_cost, measures_frame, pearson
+from stochgram.models.uav.ensemble import mean_cost, measures_frame, pearson
 from stochgram.models.uav.summary import cost_frame, uav_summary
 from stochgram.models.uav.tables import cost_table_tex
 

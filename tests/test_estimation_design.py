@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from stochgram import encoder
 from stochgram.fisher import gaussian_information
 from stochgram.gramian import gramian_from_differences
+from stochgram.models.wing import encoder
 from stochgram.models.wing.design import EstimationProblem, design_layouts, random_population
 from stochgram.models.wing.judge import error_stats, estimate, noise_free_error, paired_ratio
 from stochgram.models.wing.readout import JUDGE_LABEL, Readout
+from stochgram.noise_sources import noise_streams
 from stochgram.seeds import job_seed
-from stochgram.simulate import noise_streams
 
 DT, EPS, C, D = 1e-3, 0.01, 10.0, 0.5
 

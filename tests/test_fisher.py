@@ -156,7 +156,7 @@ def compiled_models():
 
 @pytest.mark.parametrize("substeps", [1, 2])
 def test_compiled_filter_equals_the_dense_fisher_information(substeps):
-    """The compiled Kalman filter (stochgram.compiled_kalman) on a compiled linear model: the
+    """The compiled Kalman filter (stochgram.compiled.kalman) on a compiled linear model: the
     same closed form and tolerance as the NumPy filter."""
     (A, C, f, h), _ = compiled_models()
     G = np.array([[1.0, 0.0], [0.0, 1.0], [0.5, -0.3]])

@@ -10,6 +10,7 @@ ROOT = Path(__file__).resolve().parents[1]
 LIB = ROOT / "workflow" / "stochgram"
 CORE = (
     "simulate",
+    "noise_sources",
     "gramian",
     "measures",
     "io",
@@ -17,7 +18,9 @@ CORE = (
     "noise",
     "fisher",
     "geometry",
-    "compiled",
+    "compiled/core",
+    "compiled/kalman",
+    "compiled/normals",
     "perturbations",
     "checks",
     "spikes",
@@ -31,7 +34,7 @@ def test_core_modules_import_only_the_core(module):
 
 
 def test_generic_placement_imports_no_experiment():
-    for module in ("select", "candidates", "objectives", "relax", "pso"):
+    for module in ("select", "candidates", "objectives", "relax", "pso", "continuous", "curves"):
         used = library_modules(LIB / "placement" / f"{module}.py", LIB)
         assert not any("models" in Path(p).parts for p in used), (module, used)
 
@@ -40,3 +43,16 @@ def test_the_wing_model_does_not_depend_on_the_measures():
     """So that editing measures.py does not rebuild the wing model (reruns follow imports)."""
     used = library_modules(ROOT / "scripts" / "wing_model.py", LIB)
     assert not any(Path(p).name == "measures.py" for p in used), used
+
+
+#: The longest a library module may be (lines): one job each (the developers' guide).
+MAX_LINES = 400
+
+
+def test_no_library_module_exceeds_the_line_limit():
+    long = {
+        str(p.relative_to(LIB)): n
+        for p in LIB.rglob("*.py")
+        if (n := len(p.read_text().splitlines())) > MAX_LINES
+    }
+    assert not long, long

@@ -4,8 +4,8 @@ known optima, and the objective on a real (small) wing ensemble."""
 import numpy as np
 import pytest
 
-from stochgram.encoder import p_fire
 from stochgram.geometry import min_distance
+from stochgram.models.wing.encoder import p_fire
 from stochgram.models.wing.placement.baselines import (
     greedy,
     grid,

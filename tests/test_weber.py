@@ -6,7 +6,7 @@ import pytest
 from test_wing import small_cfg
 
 from stochgram.models.wing.model import build_wing_model
-from stochgram.models.wing.rotation_protocol import RotationTrials, WeberProtocol
+from stochgram.models.wing.protocols import RotationTrials, WeberProtocol
 from stochgram.models.wing.rotation_trials import rotation_trials
 from stochgram.models.wing.setup import setup_from_config
 from stochgram.models.wing.study import nominal_dataset, nominal_from_dataset

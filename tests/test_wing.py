@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from skfem import LinearForm, asm
 
-from stochgram.encoder import p_fire
 from stochgram.geometry import mirror_nodes
 from stochgram.models.wing import verify
+from stochgram.models.wing.encoder import p_fire
 from stochgram.models.wing.fe import (
     PlateParams,
     build_plate,
@@ -238,7 +238,7 @@ def test_reduced_model_matches_the_full_order_model_on_a_short_window():
 def test_full_order_time_stepping_converges_at_second_order():
     """BDF2: halving h divides the error of the nominal stimulus by about 4 (the trapezoidal
     rule, by comparison, converges at first order here: the tensioned plate is stiff)."""
-    from stochgram.encoder import project, sta_taps
+    from stochgram.models.wing.encoder import project, sta_taps
     from stochgram.models.wing.full_order import FullOrderWing
 
     s = setup_from_config(short_window_cfg())

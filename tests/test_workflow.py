@@ -318,7 +318,7 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
 @pytest.mark.parametrize(
     "module, expected",
     [
-        ("encoder.py", WING_AFTER_ENCODER),
+        ("models/wing/encoder.py", WING_AFTER_ENCODER),
         (
             "models/uav/model.py",
             {
@@ -757,3 +757,29 @@ def test_every_rule_has_resources_in_the_slurm_profile():
     assert rules - set(profile["set-resources"]) == set()
     for name, res in profile["set-resources"].items():
         assert res["mem_mb"] >= 500 and res["runtime"] >= 5, name
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (
+            lambda c: c["literature"]["veins"]["curves"].append(
+                {"name": "stray", "points": [[-0.001, 0.0], [-0.06, 0.0]]}
+            ),
+            "literature.veins.curves: curve 'stray' leaves the wing",
+        ),
+        (
+            lambda c: c["literature"]["veins"].update(horizon=0.03),
+            "literature.veins.horizon: 0.03 s is not one of",
+        ),
+        (
+            lambda c: c["literature"]["weber"].update(horizon=0.01005),
+            "literature.weber.horizon",
+        ),
+    ],
+)
+def test_bad_literature_settings_are_refused_when_the_config_is_read(tmp_path, edit, message):
+    """Before any job runs: the workflow's parse names the key (and the curve)."""
+    root = copy_project(tmp_path)
+    with pytest.raises(AssertionError, match=re.escape(message)):
+        planned(root, "--configfile", edited_config(root, edit))

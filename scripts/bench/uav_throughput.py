@@ -115,7 +115,7 @@ BLOCK_VALUES = 64 * 6 * 2
 
 
 def normal_draw_ns() -> float:
-    """Nanoseconds per standard normal drawn as :class:`stochgram.simulate.NoiseSource`
+    """Nanoseconds per standard normal drawn as :class:`stochgram.noise_sources.NoiseSource`
     draws them for one UAV build (a block, one call per stream). Every compiled or plain
     path consumes these same numbers."""
     g, z = np.random.default_rng(1), np.empty(BLOCK_VALUES)
@@ -130,10 +130,10 @@ def uniform_draw_ns() -> float:
 
 
 def compiled_draw_ns(streams: int = 100) -> float:
-    """Nanoseconds per standard normal from :func:`stochgram.compiled_normals.filler` (the
+    """Nanoseconds per standard normal from :func:`stochgram.compiled.normals.filler` (the
     same numbers as :func:`normal_draw_ns`'s), one call per block of ``streams`` builds as
     the compiled path draws them."""
-    from stochgram.compiled_normals import filler
+    from stochgram.compiled.normals import filler
 
     fill = filler([np.random.default_rng(i) for i in range(streams)])
     z = np.empty((streams, BLOCK_VALUES))
@@ -145,7 +145,7 @@ def trig_ns(n: int = 1_000_000) -> tuple[float, float]:
     :func:`stochgram.compiled.sincos` in a compiled loop (headings near pi/6)."""
     import math
 
-    from stochgram import compiled
+    from stochgram.compiled import core as compiled
 
     numba, sincos = compiled._numba(), compiled.sincos()
 

@@ -986,6 +986,7 @@ properties:
           venation:
             type: string
             description: where the curves come from (illustrative or measured)
+            default: "illustrative: a leading-edge vein and radial veins fanning from one point at the root; not measured on any insect"
           curves:
             type: array
             minItems: 1
@@ -1001,6 +1002,12 @@ properties:
                     type: array
                     items: {type: number}
             description: named polylines [[x, y], ...] in the wing frame [m]
+            default:
+              - {name: leading_edge, points: [[-0.001, 0.0115], [-0.049, 0.0115]]}
+              - {name: radial_1, points: [[-0.001, 0.009], [-0.049, 0.006]]}
+              - {name: radial_2, points: [[-0.001, 0.009], [-0.049, -0.003]]}
+              - {name: radial_3, points: [[-0.001, 0.009], [-0.042, -0.0115]]}
+              - {name: radial_4, points: [[-0.001, 0.009], [-0.022, -0.0115]]}
           spacing:
             type: number
             exclusiveMinimum: 0
@@ -1019,5 +1026,5 @@ properties:
             type: number
             exclusiveMinimum: 0
             default: 0.01
-        required: [venation, curves]
+        default: {}
     default: {}

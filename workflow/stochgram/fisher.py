@@ -29,18 +29,13 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
-from . import compiled, compiled_kalman
 from .checks import integer, positive
+from .compiled import core as compiled
+from .compiled import kalman as compiled_kalman
 from .gramian import output_differences
+from .noise_sources import NoiseSource, diffusion_factor, noise_streams
 from .perturbations import perturbations
-from .simulate import (
-    Dynamics,
-    NoiseSource,
-    _input_at,
-    array_input,
-    diffusion_factor,
-    noise_streams,
-)
+from .simulate import Dynamics, _input_at, array_input
 
 __all__ = ["fisher_information", "gaussian_information"]
 
@@ -198,7 +193,7 @@ def _numpy_update(f, h, t, u, substeps, noise, steps, LLt, Rm):
 
 def _compiled_update(f, h, t, u, substeps, noise, step, LLt, Rm):
     """The same update for a compiled model: one jitted call per block
-    (:mod:`stochgram.compiled_kalman`); the linearisation path takes the block's noise at
+    (:mod:`stochgram.compiled.kalman`); the linearisation path takes the block's noise at
     once (:meth:`NoiseSource.take`, the same draws as step by step)."""
     kern = compiled_kalman.kalman_kernel(f, h)
     u = array_input(u, t)

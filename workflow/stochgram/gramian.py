@@ -26,11 +26,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import compiled
 from .checks import integer
+from .compiled import core as compiled
 from .noise import noise_floor
+from .noise_sources import noise_streams
 from .perturbations import Perturbations, perturbations, perturbed_initial_states
-from .simulate import Dynamics, iterate, noise_streams
+from .simulate import Dynamics, iterate
 
 if TYPE_CHECKING:
     import xarray as xr

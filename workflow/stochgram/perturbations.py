@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .checks import integer
-from .simulate import diffusion_factor
+from .noise_sources import diffusion_factor
 
 __all__ = ["Perturbations", "perturbations", "perturbed_initial_states"]
 

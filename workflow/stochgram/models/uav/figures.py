@@ -1,4 +1,5 @@
-"""Figures of the UAV study: the noise study (the paper's Fig. 2 for every Gramian variant)."""
+"""Figures of the UAV study: the paper's Fig. 2 (:func:`uav_measures`), the noise study (the
+same for every Gramian variant) and the filter's wind errors (:func:`estimation_uav`)."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-__all__ = ["noise_study_figure"]
+__all__ = ["estimation_uav", "noise_study_figure", "uav_measures"]
 
 _STYLE = {
     "independent": ("tab:blue", "independent (paper)"),
@@ -15,7 +16,7 @@ _STYLE = {
 }
 
 
-def _boxes(ax, table: pd.DataFrame, column: str, levels) -> None:
+def _variant_boxes(ax, table: pd.DataFrame, column: str, levels) -> None:
     width = 0.8 / len(_STYLE)
     singular = []
     for k, (variant, (color, label)) in enumerate(_STYLE.items()):
@@ -73,8 +74,8 @@ def noise_study_figure(table: pd.DataFrame):
     )
     for row, scenario in zip(axes, scenarios, strict=True):
         g = table[table.scenario == scenario]
-        _boxes(row[0], g, "nu", levels)
-        _boxes(row[1], g, "inv_det_root", levels)
+        _variant_boxes(row[0], g, "nu", levels)
+        _variant_boxes(row[1], g, "inv_det_root", levels)
         pos = {q: i for i, q in enumerate(levels)}
         f = g[(g.variant == "fisher") & np.isfinite(g.nu)]
         if len(f):
@@ -124,4 +125,73 @@ def noise_study_figure(table: pd.DataFrame):
     axes[0][0].legend(frameon=False, fontsize=6, loc="upper right")
     axes[0][2].set_title("Fisher information, worst direction", fontsize=8)
     fig.suptitle("UAV: what each Gramian variant says about the noise (paper's Fig. 2)")
+    return fig
+
+
+def _level_boxes(ax, groups, labels, color):
+    ax.boxplot(
+        groups,
+        tick_labels=labels,
+        widths=0.55,
+        showmeans=True,
+        meanprops={"marker": "+", "markeredgecolor": "k", "markersize": 7},
+        medianprops={"color": color, "linewidth": 1.6},
+        flierprops={"marker": ".", "markersize": 3, "markeredgecolor": "0.5"},
+    )
+    ax.set_yscale("log")
+    ax.grid(True, which="major", axis="y", alpha=0.3)
+
+
+def uav_measures(measures: pd.DataFrame):
+    """The paper's Fig. 2: box plots of nu and 1/det(W)^(1/n) per noise level.
+
+    Parameters
+    ----------
+    measures : DataFrame
+        Tidy ``q, build, nu, inv_det_root`` (``results/uav/measures.csv``).
+    """
+    levels = sorted(measures["q"].unique())
+    labels = [f"{q:g}$I_2$" for q in levels]
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 2.8), constrained_layout=True)
+    for ax, col, color, ylabel in (
+        (axes[0], "nu", "tab:blue", r"$\nu(W) = 1/\lambda_{\min}(W)$"),
+        (axes[1], "inv_det_root", "tab:orange", r"$1/\det(W)^{1/n}$"),
+    ):
+        groups = [measures.loc[measures["q"] == q, col].to_numpy() for q in levels]
+        _level_boxes(ax, groups, labels, color)
+        ax.set_xlabel(r"process noise covariance $Q$ (m$^2$/s)")
+        ax.set_ylabel(ylabel + r"  (1/[W])")
+    handles = [
+        plt.Line2D([], [], color="k", marker="+", linestyle="none", markersize=7, label="mean"),
+        plt.Line2D([], [], color="0.3", linewidth=1.6, label="median"),
+    ]
+    axes[1].legend(handles=handles, loc="upper right", frameon=False)
+    k = int(measures.groupby("q").size().iloc[0])
+    fig.suptitle(f"Unobservability measures of the UAV Gramian ensembles (K = {k} builds)")
+    fig.text(
+        0.5,
+        -0.04,
+        r"[W] = m$^2$ s per unit$^2$ of the states of interest ($\theta$ in rad, wind in m/s)",
+        ha="center",
+        fontsize=7,
+    )
+    return fig
+
+
+def estimation_uav(table: pd.DataFrame):
+    """UAV: EKF wind RMSE and filter covariance vs noise level, with the mean nu."""
+    fig, ax = plt.subplots(figsize=(3.6, 2.8), constrained_layout=True)
+    q = table["q"].to_numpy()
+    ax.plot(q, table["rmse_Wx"], "o-", label=r"RMSE $W_x$")
+    ax.plot(q, table["rmse_Wy"], "s-", label=r"RMSE $W_y$")
+    ax.plot(q, np.sqrt(table["cov_trace"]), "k--", label=r"$\sqrt{\mathrm{tr}\,P_W}$ (filter)")
+    ax.set_xlabel(r"process noise $q$ (m$^2$/s)")
+    ax.set_ylabel("wind error (m/s)")
+    ax2 = ax.twinx()
+    ax2.semilogy(
+        q[1:], table["nu_mean"].to_numpy()[1:], "^:", color="tab:red", label=r"mean $\nu$"
+    )
+    ax2.set_ylabel(r"mean $\nu$ (1/[W])", color="tab:red")
+    ax.legend(frameon=False, fontsize=7, loc="center right")
+    ax.set_title("UAV: EKF wind estimates vs noise", fontsize=8)
     return fig

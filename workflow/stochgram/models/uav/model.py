@@ -81,7 +81,7 @@ def compiled_model(V: float):
     them :func:`stochgram.empirical_gramian` steps whole blocks in compiled code.
     Memoised per airspeed: the first call compiles (a few seconds).
     """
-    from ... import compiled
+    from ...compiled import core as compiled
 
     numba = compiled._numba()
     V = _airspeed(V)

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from ... import measures
-from ...ensemble import mean_cost, pearson
+from .ensemble import mean_cost, pearson
 
 __all__ = ["cost_frame", "noise_shares", "uav_summary"]
 

@@ -2,7 +2,7 @@
 
 Each sample is the vector of the sensors' readings at one time of a trial
 (:mod:`.rotation_trials`): their firing probability ``P_fire`` (``encoded``: the STA filter
-and the sigmoid of :mod:`stochgram.encoder`) or their strain (``raw``). A linear
+and the sigmoid of :mod:`.encoder`) or their strain (``raw``). A linear
 discriminant (:func:`lda_fit`, scikit-learn's rule batched over layouts) learns the class
 from the training trials' samples and labels every sample of the held-out trials; the
 accuracy is the fraction labelled right. The same discriminant judges every method's
@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 from sklearn.discriminant_analysis import LinearDiscriminantAnalysis
 
-from ... import encoder
+from . import encoder
 from .mesh_study import common_points
 from .readout import Readout
 

@@ -35,11 +35,11 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ... import encoder
 from ...checks import integer, positive
 from ...geometry import far_enough, min_distance
 from ...placement.objectives import DESIGNS
 from ...placement.select import select
+from . import encoder
 from .readout import Readout
 
 __all__ = [

@@ -26,8 +26,9 @@ import numpy as np
 import pandas as pd
 from scipy.stats import spearmanr
 
-from ... import encoder, measures
+from ... import measures
 from ...geometry import interpolate_nodes
+from . import encoder
 from .placement.domain import PlacementProblem
 
 __all__ = [

@@ -1,7 +1,7 @@
 """Figures of the placement-for-estimation study (results/figures/placement_for_estimation*).
 
 Lengths in cm, errors in (rad/s)^2. Every function returns the matplotlib Figure;
-:func:`stochgram.plots.save` writes it.
+:func:`stochgram.plotting.save` writes it.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.patches import Rectangle
 
-__all__ = ["STYLES", "estimation_layouts", "mse_against_r"]
+__all__ = ["STYLES", "estimation_layouts", "estimation_wing", "mse_against_r"]
 
 #: Objective -> (label, colour, marker, line style).
 STYLES = {
@@ -106,4 +106,24 @@ def estimation_layouts(layouts: dict, span: float, chord: float, sensor_size: fl
         ax.set_ylabel("y [cm]")
         ax.set_title(f"{label} (root at x = 0)", fontsize=8, loc="left")
     axes[-1, 0].set_xlabel("x [cm]")
+    return fig
+
+
+def estimation_wing(table: pd.DataFrame):
+    """Estimation error of each layout (simulated measurements) against candidate measures."""
+    panels = (
+        ("independent/nu", r"mean $\nu$, independent noise (paper)"),
+        ("deterministic/nu", r"$\nu$, noise-free"),
+        ("crb_trace", r"tr CRB, measurement noise only"),
+        ("fisher/trace_inv", r"tr $F^{-1}$, with process noise"),
+    )
+    fig, axes = plt.subplots(1, 4, figsize=(7.0, 2.5), constrained_layout=True, sharey=True)
+    for ax, (col, label) in zip(axes, panels, strict=True):
+        for k, (m, g) in enumerate(table.groupby("method")):
+            ax.loglog(g[col], g["err_trace"], ".", ms=3, color=f"C{k}", label=m)
+        ax.set_xlabel(label, fontsize=7)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel(r"LS error tr $E[ee^T]$ [(rad/s)$^2$]")
+    axes[-1].legend(frameon=False, fontsize=5)
+    fig.suptitle("Wing: estimation error on simulated measurements vs each layout's measures")
     return fig

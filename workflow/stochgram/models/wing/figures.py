@@ -1,7 +1,7 @@
 """Figures of the wing study: the model (paper Fig. 1), the encoder (Fig. 3), the maps
 (Fig. 4), the convergence of the ensemble means and the mesh study.
 
-Every function returns the matplotlib Figure; :func:`stochgram.plots.save` writes it.
+Every function returns the matplotlib Figure; :func:`stochgram.plotting.save` writes it.
 Lengths are drawn in cm (the wing is 5 x 2.5 cm), times in ms.
 """
 
@@ -12,10 +12,10 @@ import numpy as np
 from matplotlib.colors import LogNorm
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
-from ...encoder import p_fire, sta
 from ...geometry import tensor_grid
 from ...measures import condition_number, unobservability_index
-from ...plots import grid_image
+from .encoder import p_fire, sta
+from .placement.figures import grid_image
 
 __all__ = [
     "encoder_figure",

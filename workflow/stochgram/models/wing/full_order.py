@@ -39,8 +39,8 @@ import numpy as np
 import scipy.linalg as sl
 import scipy.sparse as sp
 
-from ... import encoder
-from ...simulate import NoiseSource, diffusion_factor, noise_streams
+from ...noise_sources import NoiseSource, diffusion_factor, noise_streams
+from . import encoder
 from .fe import (
     bending_strain_operator,
     build_plate,

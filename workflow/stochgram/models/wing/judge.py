@@ -25,8 +25,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import encoder
 from ...spikes import bernoulli_ml
+from . import encoder
 from .design import EstimationProblem, stimulus_model
 
 __all__ = ["ESTIMATORS", "error_stats", "estimate", "noise_free_error", "paired_ratio"]

@@ -20,7 +20,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ... import encoder
+from . import encoder
 from .beam import (
     Beam,
     BeamParams,

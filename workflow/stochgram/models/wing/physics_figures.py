@@ -2,7 +2,7 @@
 linear theory holds (``wing_nonlinearity``) and the POD size of the second-order terms
 (``wing_pod_convergence``).
 
-Every function returns the matplotlib Figure; :func:`stochgram.plots.save` writes it.
+Every function returns the matplotlib Figure; :func:`stochgram.plotting.save` writes it.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from ...plots import grid_image
+from .placement.figures import grid_image
 
 __all__ = ["nonlinearity_figure", "pod_figure", "stiffness_figure"]
 

@@ -31,8 +31,8 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
-from ... import encoder
 from ...geometry import grid_order, patch_domain, patch_weights
+from . import encoder
 from .model import WingModel
 from .setup import WingSetup
 from .simulate import STATES, histories, nominal_run, output_matrix, perturbation_offsets

@@ -24,10 +24,10 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
-from ... import encoder
-from ...simulate import noise_streams
+from ...noise_sources import noise_streams
+from . import encoder
 from .model import WingModel
-from .rotation_protocol import RotationTrials
+from .protocols import RotationTrials
 from .setup import WingSetup
 from .simulate import NominalRun, output_matrix
 from .study import prepare
@@ -60,7 +60,7 @@ def rotation_trials(
         The workflow's nominal run: the state at t0, the filter history and C_xi.
     trials : RotationTrials
     seed : SeedSequence or int
-        Trial i's disturbance: stream i (:func:`stochgram.simulate.noise_streams`); trials
+        Trial i's disturbance: stream i (:func:`stochgram.noise_sources.noise_streams`); trials
         0..n-1 are class 0, n..2n-1 class 1.
 
     Returns

@@ -11,6 +11,7 @@ from .kinematics import Kinematics
 from .model import LOAD_MODELS
 from .reduction import BasisParams
 from .second_order import NONLINEAR_MODELS, SecondOrderParams, SecondOrderSpec
+from .stiffness_profiles import STIFFNESS
 
 __all__ = [
     "EncoderParams",
@@ -29,9 +30,6 @@ __all__ = [
     "simulation_from",
     "STIFFNESS",
 ]
-
-#: The stiffness profiles of ``wing.stiffness``.
-STIFFNESS = ("uniform", "graded")
 
 
 @dataclass(frozen=True)

@@ -40,10 +40,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ... import encoder
 from ...geometry import tensor_grid
 from ...gramian import gramian_from_differences
 from ...simulate import NoiseSource, diffusion_factor, noise_streams
+from . import encoder
 from .model import WingModel
 from .reduced import ReducedWing, perturbation_offsets
 from .setup import EncoderParams, SimulationParams

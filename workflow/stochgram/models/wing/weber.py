@@ -36,8 +36,8 @@ from .design import DESIGN_OBJECTIVES, EstimationProblem, design_layouts, random
 from .judge import estimate
 from .mesh_study import common_points
 from .model import WingModel
+from .protocols import WeberProtocol
 from .readout import Readout, estimation_runs
-from .rotation_protocol import WeberProtocol
 from .setup import WingSetup
 
 __all__ = ["SEED_LABEL", "profile_study"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from . import measures
+from ... import measures
 
 __all__ = ["mean_cost", "measures_frame", "pearson"]
 

@@ -26,7 +26,7 @@ functions and wraps them:
 model accepts them). :func:`stochgram.gramian.empirical_gramian` with
 ``method="euler"`` and ``u`` None or an array then steps whole blocks of output samples in
 one compiled call. The noise comes from the same per-build streams, in the same order
-(:meth:`stochgram.simulate.NoiseSource.take`), so builds and chunking behave exactly as in
+(:meth:`stochgram.noise_sources.NoiseSource.take`), so builds and chunking behave exactly as in
 the plain path. The input ``u`` reaches ``f1`` as a 1-D float array (empty without
 input), shared by every trajectory.
 
@@ -40,8 +40,9 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
-from . import compiled_normals
-from .simulate import NoiseSource, _check_f, array_input, diffusion_factor
+from ..noise_sources import NoiseSource, diffusion_factor
+from ..simulate import _check_f, array_input
+from . import normals
 
 __all__ = [
     "CompiledDynamics",
@@ -321,13 +322,13 @@ def fused(f, h, method: str, u) -> bool:
 def gramian_differences(f, h, plan, X0, u, G, Q, rngs, substeps: int, block: int, noise: str):
     """The compiled counterpart of the stepping in :func:`stochgram.gramian.output_differences`:
     the same checks and noise source (blocks of ``NOISE_BLOCK`` steps per stream, as
-    ``iterate``), its normals drawn by :mod:`stochgram.compiled_normals` (NumPy's numbers)."""
+    ``iterate``), its normals drawn by :mod:`stochgram.compiled.normals` (NumPy's numbers)."""
     t = plan.t
     u = array_input(u, t)
     _check_f(f, X0, None if u is None else u[0], t[0])
     factor = diffusion_factor(Q, G, X0.shape[-1])
     source = None
     if factor is not None:
-        fill = compiled_normals.filler(rngs)
+        fill = normals.filler(rngs)
         source = NoiseSource(factor, X0.shape[:-1], rngs, common=noise == "common", fill=fill)
     return euler_differences(f, h, X0, t, u=u, substeps=substeps, noise=source, block=block)

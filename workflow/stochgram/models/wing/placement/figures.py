@@ -1,109 +1,21 @@
-"""Figures of the paper, redrawn from the workflow's tables and NetCDF files.
-
-Every function returns the matplotlib Figure; :func:`save` writes it atomically to
-each path given (PDF and PNG). Sizes are for a single paper column (about 3.4 in) or
-a full width (about 7 in), with fonts readable at that size.
-"""
+"""Figures of the wing's placement sweep: the paper's Fig. 5 (cost against r, the layouts
+over the mean nu map) and the certified gaps; :func:`grid_image` puts node values on the
+mesh's tensor grid for any map."""
 
 from __future__ import annotations
-
-import os
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from .io import atomic_path
-from .placement.select import REGISTRY
+from ....geometry import tensor_grid
+from ....placement.select import REGISTRY
 
-__all__ = [
-    "estimation_uav",
-    "estimation_wing",
-    "grid_image",
-    "placement_cost",
-    "placement_gap",
-    "placement_layouts",
-    "save",
-    "uav_measures",
-]
-
-plt.rcParams.update(
-    {
-        "font.size": 9,
-        "axes.labelsize": 9,
-        "axes.titlesize": 9,
-        "legend.fontsize": 8,
-        "xtick.labelsize": 8,
-        "ytick.labelsize": 8,
-        "savefig.dpi": 200,
-        "savefig.bbox": "tight",
-    }
-)
-
-
-def save(fig, *paths: str | os.PathLike) -> None:
-    """Save ``fig`` to every path (format from the suffix), atomically, then close it."""
-    for path in paths:
-        fmt = os.path.splitext(str(path))[1].lstrip(".") or "png"
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=fmt)
-    plt.close(fig)
-
-
-def _boxes(ax, groups, labels, color):
-    ax.boxplot(
-        groups,
-        tick_labels=labels,
-        widths=0.55,
-        showmeans=True,
-        meanprops={"marker": "+", "markeredgecolor": "k", "markersize": 7},
-        medianprops={"color": color, "linewidth": 1.6},
-        flierprops={"marker": ".", "markersize": 3, "markeredgecolor": "0.5"},
-    )
-    ax.set_yscale("log")
-    ax.grid(True, which="major", axis="y", alpha=0.3)
-
-
-def uav_measures(measures: pd.DataFrame):
-    """The paper's Fig. 2: box plots of nu and 1/det(W)^(1/n) per noise level.
-
-    Parameters
-    ----------
-    measures : DataFrame
-        Tidy ``q, build, nu, inv_det_root`` (``results/uav/measures.csv``).
-    """
-    levels = sorted(measures["q"].unique())
-    labels = [f"{q:g}$I_2$" for q in levels]
-    fig, axes = plt.subplots(1, 2, figsize=(7.0, 2.8), constrained_layout=True)
-    for ax, col, color, ylabel in (
-        (axes[0], "nu", "tab:blue", r"$\nu(W) = 1/\lambda_{\min}(W)$"),
-        (axes[1], "inv_det_root", "tab:orange", r"$1/\det(W)^{1/n}$"),
-    ):
-        groups = [measures.loc[measures["q"] == q, col].to_numpy() for q in levels]
-        _boxes(ax, groups, labels, color)
-        ax.set_xlabel(r"process noise covariance $Q$ (m$^2$/s)")
-        ax.set_ylabel(ylabel + r"  (1/[W])")
-    handles = [
-        plt.Line2D([], [], color="k", marker="+", linestyle="none", markersize=7, label="mean"),
-        plt.Line2D([], [], color="0.3", linewidth=1.6, label="median"),
-    ]
-    axes[1].legend(handles=handles, loc="upper right", frameon=False)
-    k = int(measures.groupby("q").size().iloc[0])
-    fig.suptitle(f"Unobservability measures of the UAV Gramian ensembles (K = {k} builds)")
-    fig.text(
-        0.5,
-        -0.04,
-        r"[W] = m$^2$ s per unit$^2$ of the states of interest ($\theta$ in rad, wind in m/s)",
-        ha="center",
-        fontsize=7,
-    )
-    return fig
+__all__ = ["grid_image", "placement_cost", "placement_gap", "placement_layouts"]
 
 
 def grid_image(x, y, v):
     """Nodes on a tensor grid -> (xs, ys, V) with V (ny, nx) (x along columns, y along rows)."""
-    from .geometry import tensor_grid
-
     xs, ys, ix, iy = tensor_grid(x, y)
     V = np.full((ys.size, xs.size), np.nan)
     V[iy, ix] = v
@@ -257,43 +169,4 @@ def placement_gap(certs: pd.DataFrame, methods=None):
         "solid: test builds",
         fontsize=8,
     )
-    return fig
-
-
-def estimation_wing(table: pd.DataFrame):
-    """Estimation error of each layout (simulated measurements) against candidate measures."""
-    panels = (
-        ("independent/nu", r"mean $\nu$, independent noise (paper)"),
-        ("deterministic/nu", r"$\nu$, noise-free"),
-        ("crb_trace", r"tr CRB, measurement noise only"),
-        ("fisher/trace_inv", r"tr $F^{-1}$, with process noise"),
-    )
-    fig, axes = plt.subplots(1, 4, figsize=(7.0, 2.5), constrained_layout=True, sharey=True)
-    for ax, (col, label) in zip(axes, panels, strict=True):
-        for k, (m, g) in enumerate(table.groupby("method")):
-            ax.loglog(g[col], g["err_trace"], ".", ms=3, color=f"C{k}", label=m)
-        ax.set_xlabel(label, fontsize=7)
-        ax.grid(alpha=0.3)
-    axes[0].set_ylabel(r"LS error tr $E[ee^T]$ [(rad/s)$^2$]")
-    axes[-1].legend(frameon=False, fontsize=5)
-    fig.suptitle("Wing: estimation error on simulated measurements vs each layout's measures")
-    return fig
-
-
-def estimation_uav(table: pd.DataFrame):
-    """UAV: EKF wind RMSE and filter covariance vs noise level, with the mean nu."""
-    fig, ax = plt.subplots(figsize=(3.6, 2.8), constrained_layout=True)
-    q = table["q"].to_numpy()
-    ax.plot(q, table["rmse_Wx"], "o-", label=r"RMSE $W_x$")
-    ax.plot(q, table["rmse_Wy"], "s-", label=r"RMSE $W_y$")
-    ax.plot(q, np.sqrt(table["cov_trace"]), "k--", label=r"$\sqrt{\mathrm{tr}\,P_W}$ (filter)")
-    ax.set_xlabel(r"process noise $q$ (m$^2$/s)")
-    ax.set_ylabel("wind error (m/s)")
-    ax2 = ax.twinx()
-    ax2.semilogy(
-        q[1:], table["nu_mean"].to_numpy()[1:], "^:", color="tab:red", label=r"mean $\nu$"
-    )
-    ax2.set_ylabel(r"mean $\nu$ (1/[W])", color="tab:red")
-    ax.legend(frameon=False, fontsize=7, loc="center right")
-    ax.set_title("UAV: EKF wind estimates vs noise", fontsize=8)
     return fig

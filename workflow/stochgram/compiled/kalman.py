@@ -1,5 +1,5 @@
 """The Kalman filter of :func:`stochgram.fisher.fisher_information`, compiled for a compiled
-model (:mod:`stochgram.compiled`).
+model (:mod:`stochgram.compiled.core`).
 
 The NumPy filter steps all builds together, one Python iteration per step and about twenty
 small batched matrix products in each; for the UAV (n = 5, p = 2, m = 3) that overhead is
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .compiled import CompiledDynamics, CompiledOutput, _kernel
+from .core import CompiledDynamics, CompiledOutput, _kernel
 
 __all__ = ["kalman_kernel"]
 
