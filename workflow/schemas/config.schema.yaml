@@ -968,7 +968,7 @@ properties:
           sigma_y:
             type: number
             exclusiveMinimum: 0
-            default: 0.01
+            default: 0.001
           random_layouts:
             type: integer
             minimum: 1

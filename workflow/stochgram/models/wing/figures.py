@@ -96,9 +96,9 @@ def wing_convergence(ensemble, probes=((-0.5, 0.0), (-2.5, 0.0), (-4.5, 0.0))):
     return fig
 
 
-def _arrow(ax, start, end, text, **kw):
+def _arrow(ax, start, end, text, offset=(3, 3), **kw):
     ax.add_patch(FancyArrowPatch(start, end, arrowstyle="-|>", mutation_scale=10, lw=1.2, **kw))
-    ax.annotate(text, end, textcoords="offset points", xytext=(3, 3), fontsize=8)
+    ax.annotate(text, end, textcoords="offset points", xytext=offset, fontsize=8, va="top")
 
 
 def wing_model_figure(x, y, strain, t: float):
@@ -122,7 +122,9 @@ def wing_model_figure(x, y, strain, t: float):
     ax = fig.add_subplot(grid[0, 0])
     ax.add_patch(Rectangle((-L, Y[0]), L, c, fc="0.9", ec="k"))
     ax.add_patch(Rectangle((0, Y[0]), 0.25, c, fc="none", ec="k", hatch="////"))
-    _arrow(ax, (0.6, Y[0] - 0.2), (0.6, Y[-1] + 0.7), r"$y$: flapping $\dot\phi$", color="C0")
+    _arrow(  # the label right of the arrow's tip, clear of the title and of "clamped"
+        ax, (0.6, Y[0] - 0.2), (0.6, Y[-1] + 0.7), r"$y$: flapping $\dot\phi$", (5, 2), color="C0"
+    )
     _arrow(ax, (-L - 0.1, Y[0] - 0.45), (-L + 1.6, Y[0] - 0.45), "", color="k")
     ax.text(-L + 1.7, Y[0] - 0.45, "span x (root at 0)", va="center", fontsize=7)
     ax.plot([0.6], [0.0], "o", mfc="none", mec="C3", ms=9)
@@ -135,7 +137,7 @@ def wing_model_figure(x, y, strain, t: float):
         fontsize=7,
         color="C3",
     )
-    ax.text(0.3, Y[-1] + 0.15, "clamped", fontsize=7)
+    ax.text(0.2, Y[-1] + 0.15, "clamped", fontsize=7, ha="right")
     ax.text(-L / 2, 0, "free edges\nh = 12.7 µm", ha="center", va="center", fontsize=7)
     ax.set_xlim(-L - 0.3, 2.6)
     ax.set_ylim(Y[0] - 0.8, Y[-1] + 1.2)
@@ -199,7 +201,7 @@ def encoder_figure(a, b, omega_sta, N, c, d, xi):
     axes[0].set_ylabel(r"STA($\tau$)")
     axes[0].set_title(
         rf"(a) STA filter: a = {a * 1e3:g} ms, b = {b * 1e3:g} ms, "
-        rf"$\omega$ = {omega_sta:g} rad/s",
+        rf"$\omega_{{\mathrm{{STA}}}}$ = {omega_sta:g} rad/s",
         fontsize=8,
     )
     axes[0].grid(alpha=0.3)

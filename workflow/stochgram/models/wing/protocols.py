@@ -107,7 +107,7 @@ class WeberProtocol:
     spike_r: int = 5
     horizon: float = 0.08
     realisations: int = 32
-    sigma_y: float = 0.01
+    sigma_y: float = 0.001
     random_layouts: int = 20
     bootstrap: int = 2000
 

@@ -110,7 +110,10 @@ def placement_layouts(maps, cases: list[dict]):
     ax.set_aspect("equal")
     ax.set_xlabel("spanwise x (cm; root at 0)")
     ax.set_ylabel("chordwise y (cm)")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2, frameon=False)
+    # a grey legend face, so that the white and the red open markers both show
+    ax.legend(
+        loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2, facecolor="0.6", edgecolor="none"
+    )
     ax.set_title("Optimal sensor layouts over the mean unobservability index")
     return fig
 
