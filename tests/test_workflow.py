@@ -707,7 +707,10 @@ def test_html_report_builds(quick_run, tmp_path):
     snakemake(root, "--configfile", "config/quick.yaml", "--report", "results/report.html")
     html = (root / "results/report.html").read_text(errors="ignore")
     assert len(html) > 10_000
-    for word in ("uav_measures.png", "wing_maps.png", "UAV", "Wing"):
+    for word in ("uav_measures.png", "wing_maps.png", "UAV", "Wing", "veins.png"):
+        assert word in html, word
+    # the home page names the config that made the run, and says a quick run is not the paper's
+    for word in ("config/quick.yaml", "tiny test variant", "(seed 7)"):
         assert word in html, word
 
 

@@ -1,7 +1,9 @@
 # Shared helpers: config validation, library-module inputs, wildcard labels.
+import datetime
 import functools
 import os
 import sys
+import tomllib
 from pathlib import Path
 
 # The checkout holding this workflow (this file is workflow/rules/common.smk), also when it
@@ -14,6 +16,13 @@ from stochgram.pipeline.deps import code_stamp, library_modules  # noqa: E402
 from stochgram.pipeline.provenance import use_checkout  # noqa: E402
 
 validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
+# What made this run, for the HTML report's home page (workflow/report/workflow.rst); added
+# after validation and read by no rule, so it reruns nothing.
+config["made_by"] = {
+    "configfiles": [os.path.relpath(f, ROOT) for f in workflow.configfiles],
+    "version": tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"],
+    "date": datetime.date.today().isoformat(),
+}
 refuse_placeholders(getattr(workflow.resource_settings.default_resources, "args", None))
 
 # The jobs import the library of this checkout, the code whose stamps are their inputs,
