@@ -4,8 +4,8 @@
 usage:
   mandatory-flags:
     desc: >-
-      None beyond the cores: `snakemake -j2` reproduces every result into results/ (about an
-      hour on 2 cores); add `--configfile config/quick.yaml` for the tiny test variant (a few
+      None beyond the cores: `snakemake -j2` reproduces every result into results/ (the README states the
+      run's cost); add `--configfile config/quick.yaml` for the tiny test variant (a few
       minutes). Install first with `pip install -r environment.txt` in a Python >= 3.11 venv.
     flags: ""
   software-stack-deployment:
