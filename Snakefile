@@ -27,6 +27,7 @@ include: "workflow/rules/noise_study.smk"
 include: "workflow/rules/estimation.smk"
 include: "workflow/rules/literature.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/docs.smk"
 
 
 rule all:
@@ -39,3 +40,4 @@ rule all:
         estimation_outputs(),
         literature_outputs(),
         figure_outputs(),
+        docs_outputs(),

@@ -143,6 +143,7 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "literature_weber": 1,
         "literature_veins": 1,
         "literature_figure": 1,
+        "docs_results": 1,  # the docs' results pages
         "wing_stiffness": 1,  # uniform against graded
         "wing_nonlinearity": 1,  # the beam, nonlinear against linear
         "wing_figures": 1,
@@ -257,6 +258,7 @@ def test_new_noise_level_schedules_only_its_job_and_the_aggregates(quick_run, tm
         "noise_study_uav_summary": 1,
         "estimation_uav": 1,
         "estimation_figures": 1,
+        "docs_results": 1,  # the cost table
     }
 
 
@@ -284,11 +286,18 @@ SWEEP = {
     "literature_mohren2018": 1,  # the paper's layouts and the designs
     "literature_veins": 1,  # the layout_r layouts on the free wing
     "literature_figure": 1,
+    "docs_results": 1,  # the docs' tables of the summary and the figures
 }
 PLACEMENT_ALL = {"placement_case": 2, **SWEEP}
-LITERATURE = {"literature_mohren2018": 1, "literature_figure": 1}
+LITERATURE = {"literature_mohren2018": 1, "literature_figure": 1, "docs_results": 1}
 # Weber's claims: both stiffness profiles' studies, then the report
-WEBER = {"literature_weber_profile": 2, "literature_weber": 1, "literature_figure": 1}
+WEBER = {
+    "literature_weber_profile": 2,
+    "literature_weber": 1,
+    "literature_figure": 1,
+    "docs_results": 1,
+}
+DOCS = {"docs_results": 1}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_nominal": 1,
@@ -329,9 +338,13 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
                 "uav_figure": 1,
                 **UAV_STUDY,
                 **UAV_EST,
+                **DOCS,
             },
         ),
-        ("models/uav/tables.py", {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST}),
+        (
+            "models/uav/tables.py",
+            {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST, **DOCS},
+        ),
         ("fisher.py", {"all": 1, **UAV_STUDY}),
         ("models/wing/full_order.py", {"all": 1, "wing_full_order": 1}),
         (
@@ -349,7 +362,7 @@ UAV_STUDY = {"noise_study_uav": 2, "noise_study_uav_summary": 1}
             "models/wing/classification.py",
             {"all": 1, "literature_mohren2018": 1, **WEBER},
         ),
-        ("placement/curves.py", {"all": 1, "literature_veins": 1}),
+        ("placement/curves.py", {"all": 1, "literature_veins": 1, **DOCS}),
         ("pipeline/logs.py", {}),  # logging only: declared by no rule
     ],
 )
@@ -400,11 +413,12 @@ def edited_config(root: Path, edit) -> str:
                 "uav_figure": 1,
                 **UAV_STUDY,
                 **UAV_EST,
+                **DOCS,
             },
         ),
         (
             lambda c: c["uav"]["paper"].update(corr_nu_invdet=0.5),
-            {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST},
+            {"all": 1, "uav_aggregate": 1, "uav_figure": 1, **UAV_EST, **DOCS},
         ),
         (lambda c: c["estimation"]["uav"].update(runs=3), {"all": 1, **UAV_EST}),
         (lambda c: c["noise_study"]["uav"].update(heading_noise=2e-3), {"all": 1, **UAV_STUDY}),
@@ -493,7 +507,7 @@ def edited_config(root: Path, edit) -> str:
         ),
         (
             lambda c: c["literature"]["mohren2018"].update(random_layouts=3),
-            {"all": 1, "literature_mohren2018": 1, "literature_figure": 1},
+            {"all": 1, **LITERATURE},
         ),
         (
             lambda c: c["literature"]["mohren2018"].update(trials=5),
@@ -502,11 +516,11 @@ def edited_config(root: Path, edit) -> str:
         (lambda c: c["literature"]["weber"].update(random_layouts=2), {"all": 1, **WEBER}),
         (  # the report's resampling only
             lambda c: c["literature"]["weber"].update(bootstrap=300),
-            {"all": 1, "literature_weber": 1, "literature_figure": 1},
+            {"all": 1, "literature_weber": 1, "literature_figure": 1, **DOCS},
         ),
         (
             lambda c: c["literature"]["veins"].update(spacing=1e-3),
-            {"all": 1, "literature_veins": 1},
+            {"all": 1, "literature_veins": 1, **DOCS},
         ),
         (  # a new r runs alone, then the comparison
             lambda c: c["wing"]["pod_study"]["pod_modes"].append(9),
@@ -786,3 +800,31 @@ def test_bad_literature_settings_are_refused_when_the_config_is_read(tmp_path, e
     root = copy_project(tmp_path)
     with pytest.raises(AssertionError, match=re.escape(message)):
         planned(root, "--configfile", edited_config(root, edit))
+
+
+def test_docs_render_the_runs_results_with_warnings_as_errors(quick_run, tmp_path):
+    """The results pages come from the run's files (a number on them is the file's), and the
+    site builds with warnings as errors (the API reference is left to the full build)."""
+    pytest.importorskip("sphinx")
+    pages = quick_run / "results/docs"
+    weber = json.loads((quick_run / "results/literature/weber.json").read_text())
+    text = (pages / "literature.md").read_text()
+    claim = weber["claims"]["accuracy"]
+    assert f"{claim['value']:.3g} ± {claim['se']:.2g}" in text
+    summary = pd.read_csv(quick_run / "results/placement/summary.csv")
+    row = summary[(summary["r"] == QUICK["placement"]["layout_r"])].iloc[0]
+    assert f"{row['cost_train']:.4g}" in (pages / "placement.md").read_text()
+    env = {**os.environ, "STOCHGRAM_RESULTS": str(quick_run / "results")}
+    env["STOCHGRAM_DOCS_NO_API"] = "1"
+    out = tmp_path / "html"
+    proc = subprocess.run(
+        [sys.executable, "-m", "sphinx", "-W", "-E", "-q", "-b", "html", "docs", str(out)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    html = (out / "results/literature.html").read_text()
+    assert "Weber" in html and (out / "_images").is_dir()

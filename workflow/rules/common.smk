@@ -258,6 +258,16 @@ def literature_outputs():
     ]
 
 
+def docs_figures():
+    """The figures the docs' results pages show (results/figures/, PNG)."""
+    names = ["uav_measures", "placement_cost", f"placement_r{config['placement']['layout_r']}"]
+    return [f"results/figures/{n}.png" for n in (*names, "literature", "veins")]
+
+
+def docs_outputs():
+    return [f"results/docs/{page}.md" for page in ("uav", "placement", "literature")]
+
+
 def figure_outputs():
     return expand(
         "results/figures/{name}.{ext}",

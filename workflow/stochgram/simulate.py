@@ -223,7 +223,7 @@ def simulate(
 
     Returns
     -------
-    ndarray, shape (N + 1, *batch, n)
+    ndarray, shape ``(N + 1, *batch, n)``
         States at the output times (memory grows with the horizon; use
         :func:`iterate` to stream instead).
     """

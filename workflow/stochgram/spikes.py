@@ -95,7 +95,7 @@ def bernoulli_ml(
     max_iter : int
         Scoring steps at most.
     tol : float
-        Stop when every realisation's step is below ``tol`` times (1 + |theta|).
+        Stop when every realisation's step is below ``tol`` times ``(1 + |theta|)``.
     se_tol : float, optional
         Also count a realisation as converged when its step is below ``se_tol`` times its
         standard error (the square root of the diagonal of F^-1): far enough for any

@@ -38,9 +38,9 @@ import scipy.linalg as sl
 
 from .kinematics import Kinematics, acceleration, frame_rates
 
-#: Newton's method stops when the update is below NEWTON_TOL of |q| plus NEWTON_FLOOR (m or
+#: Newton's method stops when the update is below NEWTON_TOL of ``|q|`` plus NEWTON_FLOOR (m or
 #: rad): round-off of the residual, whose stiff shear terms are ~1e6 times the bending
-#: ones, limits the update to about 1e-13 of |q|.
+#: ones, limits the update to about 1e-13 of ``|q|``.
 NEWTON_TOL, NEWTON_FLOOR = 1e-11, 1e-16
 
 __all__ = [

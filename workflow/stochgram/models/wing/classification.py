@@ -20,7 +20,7 @@ Methods:
   points, as Mohren's);
 - ``sspoc``: PySensors' SSPOC (PCA basis of ``pca_modes`` modes, LDA, then the sparse
   vector s with Psi^T s = w; PySensors 0.4 solves it for two classes by orthogonal
-  matching pursuit, where Mohren used an elastic net); the r candidates of largest |s|,
+  matching pursuit, where Mohren used an elastic net); the r candidates of largest ``|s|``,
   with the LDA refit on them;
 - ``random``: ``draws`` random r-subsets of the candidates per r (the same in every fold),
   the accuracy averaged over them;
@@ -176,7 +176,7 @@ def _sspoc(Xtr, ytr, pca_modes: int, svd_seed: int):
 
 
 def _select(model, r: int, Xtr, ytr) -> np.ndarray:
-    """The r candidates of largest |s|, with the model's LDA refit on them."""
+    """The r candidates of largest ``|s|``, with the model's LDA refit on them."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         model.update_sensors(n_sensors=int(r), xy=(Xtr, ytr), quiet=True)

@@ -16,8 +16,9 @@ damp their errors: measured on the test mesh, its stimulus converged at first or
 phi) and the noise increments are the reduced model's (same streams, same piecewise-linear
 noise), so both see the same load scalars up to the integration error of phi.
 
-Linear solves: the effective stiffness ``K_eff = (1/b^2 + alpha/b - s5) M + (1 + beta/b) K
-+ sum_i s_i K_G^(i)`` (b = 2h/3) changes every step (the tension follows phidot^2) and
+Linear solves: the effective stiffness
+``K_eff = (1/b^2 + alpha/b - s5) M + (1 + beta/b) K + sum_i s_i K_G^(i)`` (b = 2h/3)
+changes every step (the tension follows phidot^2) and
 differs between trajectories. Each step factorises it once, as a banded Cholesky factor of
 the symmetrically scaled matrix (nodes ordered along the chord, so the band is about
 4 (n_y + 2) wide), for the mean load scalars of the batch, and solves every trajectory's own
@@ -280,7 +281,7 @@ def full_order_ensemble(
     extrapolate: bool = True,
 ) -> dict:
     """Full-order stimuli and per-node Gramians of the nominal run, the noise-free build
-    and builds ``0 .. builds - 1`` (noise from t0, the reduced model's noise streams);
+    and builds 0 to ``builds - 1`` (noise from t0, the reduced model's noise streams);
     ``extrapolate`` as in :class:`FullOrderWing`.
 
     Returns
@@ -351,7 +352,7 @@ def compare_full_order(
     xi_nominal : (T, nodes) ndarray
         The reduced model's nominal stimulus over the window.
     x : (nodes,) ndarray
-        Spanwise node coordinates (m); ``root`` (m) delimits the root region |x| < root.
+        Spanwise node coordinates (m); ``root`` (m) delimits the root region ``|x| < root``.
 
     Returns
     -------

@@ -6,7 +6,7 @@ Linear theory is that beam's own linearisation (:func:`.beam.linear_response`), 
 difference is the geometric nonlinearity alone, not a difference of discretisation or of
 plate against beam. It is read at every element along the span as
 
-    rel(s) = max_t |eps_nl(s, t) - eps_lin(s, t)| / max_t |eps_lin(s, t)|
+    rel(s) = max_t abs(eps_nl(s, t) - eps_lin(s, t)) / max_t abs(eps_lin(s, t))
 
 over the comparison window (the last ``window`` seconds of the nominal run), for the
 top-surface strain and for the encoder's STA-filtered strain (the stimulus, up to C_xi),

@@ -128,7 +128,7 @@ def estimation_runs(
         The number of unperturbed noisy realisations for the design (0: none) and their
         seed, which must differ from ``seed``.
     model_range : (2,) array_like, optional
-        Steps D (rad/s) of the curvature runs (default: twice |delta|, at least eps).
+        Steps D (rad/s) of the curvature runs (default: twice ``|delta|``, at least eps).
 
     Returns
     -------

@@ -166,7 +166,7 @@ class SecondOrder:
     strain : (nodes, r2) ndarray
         Spanwise membrane strain ``u_x,x`` of group 2's fields at the nodes.
     zeta_max : (r1 + r2,) ndarray
-        The largest |zeta| of the snapshots (for the step-size bound).
+        The largest ``|zeta|`` of the snapshots (for the step-size bound).
     """
 
     pod: np.ndarray

@@ -23,7 +23,7 @@ from .study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
 __all__ = ["ROOT_REGION", "stiffness_report", "stiffness_variant"]
 
-#: Half-width of the root region |x| < ROOT_REGION (m), as in the mesh study.
+#: Half-width of the root region ``|x| < ROOT_REGION`` (m), as in the mesh study.
 ROOT_REGION = 5e-3
 
 

@@ -9,8 +9,8 @@ Usage without Snakemake::
     det = ensemble_dataset(model, setup, nominal, builds=1, stochastic=False)
     maps = maps_dataset(ens, det)
 
-(``setup_from_config`` from :mod:`.config`, ``build_wing_model`` from :mod:`.model`,
-``maps_dataset`` from :mod:`.maps`.)
+(``setup_from_config`` from :mod:`.setup`, ``build_wing_model`` from
+:mod:`stochgram.models.wing.model`, ``maps_dataset`` from :mod:`.maps`.)
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ __all__ = [
 
 def linear_reference(model: WingModel, setup: WingSetup, builds: int, seed):
     """Linear theory's nominal run and per-node Gramians (the noise-free build, then builds
-    ``0 .. builds - 1`` of ``seed``'s streams) of ``model``: what the full-order model, which
+    0 to ``builds - 1`` of ``seed``'s streams) of ``model``: what the full-order model, which
     is linear, is compared with when the model has second-order terms."""
     wing, sim = prepare(model.linear(), setup)
     nom = nominal_run(wing, sim, setup.encoder, setup.strain)

@@ -45,7 +45,8 @@ def _lambda(plate, k=5):
 
 
 def frequencies(p: PlateParams, refine: int = 2) -> dict:
-    """Nondimensional frequencies vs the reference, and their change on a ``refine``x mesh."""
+    """Nondimensional frequencies vs the reference, and their change on a mesh ``refine``
+    times finer."""
     lam = _lambda(build_plate(p))
     fine = replace(
         p, elements_span=refine * p.elements_span, elements_chord=refine * p.elements_chord

@@ -69,7 +69,7 @@ def firing_difference(E, q):
 
 def exp_reduce(x):
     """``(k, q)`` of float32 x <= 0: ``x = k ln 2 + r`` (x clamped at -87) and ``q =
-    expm1(r)`` to r^7 (remainder below 1.5e-8 |r|), so that with ``s = 2^k``: ``exp(x) = s
+    expm1(r)`` to r^7 (remainder below 1.5e-8 ``|r|``), so that with ``s = 2^k``: ``exp(x) = s
     + s q`` and ``expm1(x) = s q + (s - 1)``, each one rounding after exact scalings.
 
     Plain arithmetic (arrays, or scalars in compiled code).

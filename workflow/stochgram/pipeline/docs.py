@@ -1,0 +1,149 @@
+"""The documentation's results pages, rendered from the result files (rule ``docs_results``).
+
+Each page is Markdown (MyST) with tables built from the workflow's JSON and CSV files and the
+figures it drew, so that no number on a results page is copied by hand. The pages and the
+figures they show go to ``results/docs/``; ``docs/conf.py`` copies them into the docs' source
+when the site is built.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+
+import pandas as pd
+
+__all__ = ["PAGES", "literature_page", "markdown_table", "placement_page", "uav_page"]
+
+
+def markdown_table(rows: Sequence[Sequence], header: Sequence[str]) -> str:
+    """A Markdown table of rows (cells formatted with ``str``)."""
+    lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+def _figure(name: str, caption: str) -> str:
+    return f"```{{figure}} figures/{name}.png\n:width: 100%\n\n{caption}\n```\n"
+
+
+def _read(path) -> dict:
+    return json.loads(Path(path).read_text())
+
+
+def _pm(value: float, se: float, digits: int = 3) -> str:
+    """``value ± se``; a dash where the run has no value (e.g. an r the quick run skips)."""
+    if value != value:  # NaN
+        return "—"
+    return f"{value:.{digits}g} ± {se:.2g}"
+
+
+def uav_page(cost_table: pd.DataFrame, made_by: str) -> str:
+    """The UAV results: the ensemble-mean cost per noise level and weight."""
+    wide = cost_table.pivot(index="q", columns="w_nu", values="cost")
+    rows = [[f"{q:g}", *(f"{v:.4g}" for v in wide.loc[q])] for q in wide.index]
+    return (
+        f"# UAV wind estimation (paper Sec. 6.1)\n\n{made_by}\n\n"
+        "Ensemble-mean cost j = κ + w_ν ν of the UAV's stochastic Gramians per process-noise "
+        "level q (m²/s), from `results/uav/cost_table.csv`.\n\n"
+        + markdown_table(rows, ["q (m²/s)", *(f"w_ν = {w:g}" for w in wide.columns)])
+        + "\n"
+        + _figure("uav_measures", "ν and 1/det(W)^(1/n) per noise level (the paper's Fig. 2).")
+    )
+
+
+def placement_page(summary: pd.DataFrame, r: int, made_by: str) -> str:
+    """The placement sweep at ``r`` sensors: training and held-out test cost per method."""
+    sub = summary[summary["r"] == r].sort_values(["w_nu", "cost_test"])
+    rows = [
+        [m, f"{w:g}", f"{tr:.4g}", _pm(te, se, 4)]
+        for m, w, tr, te, se in sub[
+            ["method", "w_nu", "cost_train", "cost_test", "cost_test_se"]
+        ].itertuples(index=False)
+    ]
+    return (
+        f"# Sensor placement (paper Sec. 5 and 6.2)\n\n{made_by}\n\n"
+        f"Layouts of r = {r} sensors by every method, scored by the ensemble-mean cost on the "
+        "training builds and on held-out test builds (± one standard error), from "
+        "`results/placement/summary.csv`.\n\n"
+        + markdown_table(rows, ["method", "w_ν", "training cost", "test cost"])
+        + "\n"
+        + _figure("placement_cost", "Test (filled) and training (open) cost against r.")
+        + "\n"
+        + _figure(f"placement_r{r}", "The optimal layouts over the mean ν map.")
+    )
+
+
+def literature_page(comparison: pd.DataFrame, weber: dict, veins: dict, made_by: str) -> str:
+    """Against the literature: Mohren et al. 2018 side by side, Weber et al.'s claims with
+    their verdicts, and the layouts on veins against the free wing."""
+    mohren = [
+        [m, s, r, f"{t:.3g}", _pm(o, se)]
+        for m, s, r, t, o, se in comparison[
+            ["method", "strain", "r", "mohren2018", "ours", "ours_se"]
+        ].itertuples(index=False)
+    ]
+    claims = [
+        [
+            name,
+            c["source"],
+            c["claim"],
+            _pm(c["value"], c["se"]),
+            f"{c['direction']} {c['threshold']:.3g}",
+            f"{c['holds']} ({c['note']})",
+        ]
+        for name, c in weber["claims"].items()
+    ]
+    vein_rows = [
+        [
+            f"κ + {e['w_nu']:g} ν",
+            f"{e['veins']['test_cost']:.4g}",
+            f"{e['free']['test_cost']:.4g}",
+            _pm(e["test_cost_ratio"]["ratio"], e["test_cost_ratio"]["se"]),
+        ]
+        for e in veins["paper"].values()
+    ]
+    info = veins["information"]
+    vein_rows.append(
+        [
+            f"{info['objective']} design (held-out MSE, (rad/s)²)",
+            _pm(info["veins"]["mse"], info["veins"]["mse_se"]),
+            _pm(info["free"]["mse"], info["free"]["mse_se"]),
+            _pm(info["mse_ratio"]["ratio"], info["mse_ratio"]["se"]),
+        ]
+    )
+    return (
+        f"# Against the literature\n\n{made_by}\n\n"
+        "## Mohren et al. 2018: rotation classification\n\n"
+        "Cross-validated accuracy (± SE over folds) on this project's wing beside Mohren et "
+        "al.'s on theirs, from `results/literature/mohren2018_comparison.csv`.\n\n"
+        + markdown_table(mohren, ["method", "strain", "r", "Mohren 2018", "ours"])
+        + "\n## Weber et al. 2021 and 2023: the claims\n\n"
+        "One statistic per claim with its standard error; *holds* only when it lies on the "
+        "claim's side of the threshold by more than two SE (`results/literature/weber.json`).\n\n"
+        + markdown_table(claims, ["claim", "source", "says", "ours", "threshold", "verdict"])
+        + "\n"
+        + _figure("literature", "Accuracy against r (a, b); Weber's statistics (c, d).")
+        + f"\n## Sensors on veins\n\nVenation: {veins['venation']}. r = {veins['r']} sensors on "
+        "the veins against the free wing, held-out scores and their paired ratio (veins over "
+        "free), from `results/literature/veins.json`.\n\n"
+        + markdown_table(vein_rows, ["objective", "on veins", "free wing", "ratio"])
+        + "\n"
+        + _figure("veins", "The layouts on the veins (filled) and on the free wing (open).")
+    )
+
+
+#: page name -> (the result files it reads, the figures it shows)
+PAGES = {
+    "uav": (["uav/cost_table.csv"], ["uav_measures"]),
+    "placement": (["placement/summary.csv"], ["placement_cost"]),
+    "literature": (
+        [
+            "literature/mohren2018_comparison.csv",
+            "literature/weber.json",
+            "literature/veins.json",
+        ],
+        ["literature", "veins"],
+    ),
+}
