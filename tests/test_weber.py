@@ -3,6 +3,7 @@ profile's study on a small wing."""
 
 import numpy as np
 import pytest
+from test_literature import PROTOCOL
 from test_wing import small_cfg
 
 from stochgram.models.wing.model import build_wing_model
@@ -122,16 +123,7 @@ def test_profile_study_on_a_small_wing_is_paired_and_reproducible():
     setup = setup_from_config(cfg)
     model = build_wing_model(**setup.model_args)
     nominal = nominal_dataset(model, setup)
-    trials_cfg = {
-        "rotation": 10.0,
-        "disturbance": [0.312, 0.1],
-        "disturbance_band": [1.0, 10.0],
-        "disturbance_frequencies": 15,
-        "trials": 4,
-        "settle": 0.04,
-        "window": 0.01,
-        "sample_dt": 1e-3,
-    }
+    trials_cfg = PROTOCOL
     trials = rotation_trials(
         model,
         setup,

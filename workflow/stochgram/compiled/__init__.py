@@ -6,24 +6,5 @@ The library's own modules import the submodules (so that the workflow tracks the
 this package re-exports the user-facing names.
 """
 
-from .core import (
-    CompiledDynamics,
-    CompiledOutput,
-    dynamics,
-    euler_differences,
-    fused,
-    gramian_differences,
-    output,
-    sincos,
-)
-
-__all__ = [
-    "CompiledDynamics",
-    "CompiledOutput",
-    "dynamics",
-    "euler_differences",
-    "fused",
-    "gramian_differences",
-    "output",
-    "sincos",
-]
+from .core import *  # noqa: F403 (the user-facing names)
+from .core import __all__  # noqa: F401
