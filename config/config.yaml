@@ -203,7 +203,7 @@ literature:
     spike_r: 5              # where the optimal spiking sensors sit: A designs r = 1..spike_r [-]
     horizon: 0.08           # estimation window after t0: two wingbeats [s]
     realisations: 32        # held-out estimation realisations per profile (own seed label) [-]
-    sigma_y: 0.001          # Gaussian measurement noise on every P_fire sample [-]: 0.001, where the A designs resolve delta from r = 3 (SNR > 1 in weber.json; at 0.01 no r did at two wingbeats)
+    sigma_y: 0.001          # Gaussian measurement noise on every P_fire sample [-]: at 0.01 the A designs' SNR stayed below 0.5 at every r (uniform wing, two wingbeats); at 0.001 it exceeds 1 for φ̇ from r = 1 and for ω from r = 5 (weber.json snr_A_design)
     random_layouts: 20      # random layouts per r, the same on both profiles [-]
     bootstrap: 2000         # resamples of realisations or folds behind the SEs of ratios [-]
   veins:
