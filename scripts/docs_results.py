@@ -9,11 +9,8 @@ from stochgram.pipeline.docs import literature_page, placement_page, uav_page
 from stochgram.pipeline.logs import job_logger
 
 log = job_logger(snakemake.log[0])
-inp, made = snakemake.input, snakemake.params.made_by
-made_by = (
-    f"*Rendered from the files of a run with `{'`, `'.join(made['configfiles'])}` "
-    f"(stochgram {made['version']}).*"
-)
+inp = snakemake.input
+made_by = f"*Rendered from the result files of a run by stochgram {snakemake.params.version}.*"
 pages = {
     "uav": uav_page(pd.read_csv(inp.uav), made_by),
     "placement": placement_page(pd.read_csv(inp.placement), snakemake.params.r, made_by),

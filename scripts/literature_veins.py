@@ -6,8 +6,8 @@ import json
 from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.design import EstimationProblem
 from stochgram.models.wing.placement.domain import PlacementProblem
-from stochgram.models.wing.protocols import vein_network
 from stochgram.models.wing.readout import Readout
+from stochgram.models.wing.vein_network import vein_network
 from stochgram.models.wing.veins import information_on_veins, paper_on_veins, veins_figure
 from stochgram.pipeline.logs import job_logger
 from stochgram.plotting import save

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from stochgram.geometry import min_distance
-from stochgram.models.wing.protocols import vein_network
+from stochgram.models.wing.vein_network import vein_network
 from stochgram.placement import Domain, Objective, pso_ipm
 from stochgram.placement.curves import CurveNetwork
 from stochgram.placement.select import select

@@ -21,7 +21,7 @@ QUICK = ("--configfile", "config/quick.yaml")
 def copy_project(dest: Path) -> Path:
     """The tracked parts of the project, copied to ``dest`` (a second clone)."""
     dest.mkdir(parents=True, exist_ok=True)
-    for item in ("Snakefile", "workflow", "scripts", "config", "profiles"):
+    for item in ("Snakefile", "pyproject.toml", "workflow", "scripts", "config", "profiles"):
         src = ROOT / item
         if src.is_dir():
             shutil.copytree(src, dest / item, ignore=shutil.ignore_patterns("__pycache__"))

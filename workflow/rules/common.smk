@@ -17,10 +17,12 @@ from stochgram.pipeline.provenance import use_checkout  # noqa: E402
 
 validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 # What made this run, for the HTML report's home page (workflow/report/workflow.rst); added
-# after validation and read by no rule, so it reruns nothing.
+# after validation; no rule reads it but docs_results (the version), so it reruns nothing.
 config["made_by"] = {
     "configfiles": [os.path.relpath(f, ROOT) for f in workflow.configfiles],
-    "version": tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"],
+    "version": tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
+        "version"
+    ],
     "date": datetime.date.today().isoformat(),
 }
 refuse_placeholders(getattr(workflow.resource_settings.default_resources, "args", None))
@@ -260,7 +262,11 @@ def literature_outputs():
 
 def docs_figures():
     """The figures the docs' results pages show (results/figures/, PNG)."""
-    names = ["uav_measures", "placement_cost", f"placement_r{config['placement']['layout_r']}"]
+    names = [
+        "uav_measures",
+        "placement_cost",
+        f"placement_r{config['placement']['layout_r']}",
+    ]
     return [f"results/figures/{n}.png" for n in (*names, "literature", "veins")]
 
 

@@ -20,7 +20,7 @@ rule docs_results:
     benchmark:
         "results/benchmarks/docs_results/results.tsv"
     params:
-        made_by={k: config["made_by"][k] for k in ("configfiles", "version")},
+        version=config["made_by"]["version"],
         r=config["placement"]["layout_r"],
     script:
         "../../scripts/docs_results.py"

@@ -1,17 +1,13 @@
 """The settings of the checks against the literature, validated from the config without
 importing the wing model, so that the workflow refuses bad input when it reads the config:
-the rotation-classification trials (:mod:`.rotation_trials`), the tests of Weber et al.'s
-claims (:mod:`.weber`) and the veins (:mod:`.veins`)."""
+the rotation-classification trials (:mod:`.rotation_trials`) and the tests of Weber et al.'s
+claims (:mod:`.weber`); the veins' are in :mod:`.vein_network`."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
-from ...placement.curves import CurveNetwork
-
-__all__ = ["RotationTrials", "WeberProtocol", "vein_network", "wing_box"]
+__all__ = ["RotationTrials", "WeberProtocol"]
 
 
 @dataclass(frozen=True)
@@ -141,33 +137,3 @@ class WeberProtocol:
                 f"wing.simulation.dt = {dt} s"
             )
         return out
-
-
-def wing_box(span: float, chord: float, sensor_size: float) -> tuple[np.ndarray, np.ndarray]:
-    """Where a sensor's centre may sit (m): the wing shrunk by half the sensor size."""
-    h = sensor_size / 2
-    return np.array([-span + h, -chord / 2 + h]), np.array([-h, chord / 2 - h])
-
-
-def vein_network(curves: list, span: float, chord: float, sensor_size: float) -> CurveNetwork:
-    """The veins of ``literature.veins.curves`` (a list of ``{name, points}``), refused
-    (naming the key and the curve) if a name repeats, a polyline has fewer than two points
-    or it leaves the part of the wing where a sensor fits."""
-    key = "literature.veins.curves"
-    if not isinstance(curves, list) or not curves:
-        raise ValueError(f"{key} must list at least one polyline")
-    named = {}
-    for i, c in enumerate(curves):
-        if not isinstance(c, dict) or set(c) != {"name", "points"}:
-            raise ValueError(f"{key}[{i}] must have exactly the keys name and points")
-        if c["name"] in named:
-            raise ValueError(f"{key}: the name {c['name']!r} is used twice")
-        named[c["name"]] = c["points"]
-    try:
-        network = CurveNetwork(named)
-        if next(iter(network.curves.values())).shape[1] != 2:
-            raise ValueError("the curves' points must be [x, y] pairs (m)")
-        network.check_inside(*wing_box(span, chord, sensor_size), "the wing")
-    except ValueError as err:
-        raise ValueError(f"{key}: {err}") from None
-    return network
