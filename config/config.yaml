@@ -219,4 +219,4 @@ literature:
     spacing: 5.0e-4         # arc-length spacing of the node designs' points along every vein (each vein cut into equal arcs of at most this) [m]
     design: A               # information design compared (A, D or E) [-]
     horizon: 0.2            # its window, one of estimation.placement.horizons [s]
-    sigma_y: 0.01           # measurement noise of its held-out judge [-]
+    sigma_y: 0.001          # measurement noise of its held-out judge [-]: where the free A design resolves both states (SNR in veins.json)

@@ -1025,6 +1025,6 @@ properties:
           sigma_y:
             type: number
             exclusiveMinimum: 0
-            default: 0.01
+            default: 0.001
         default: {}
     default: {}

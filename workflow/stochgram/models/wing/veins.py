@@ -134,7 +134,8 @@ def information_on_veins(
     seed,
 ) -> dict:
     """The information design ``design`` on the points along the veins and on the free
-    wing's candidates, by its cost and by held-out estimation (paired noise)."""
+    wing's candidates, by its cost and by held-out estimation (paired noise): MSE of
+    (phidot, omega) summed, its SE, and each state's SNR ``|delta| / RMSE``."""
     objective = {design: DESIGN_OBJECTIVES[design]}
     found = {}
     for name, pts in (("veins", network.sample(spacing)[0]), ("free", problem.candidates)):
@@ -145,13 +146,20 @@ def information_on_veins(
         rng = np.random.default_rng(job_seed(seed, "literature", "veins", "noise", design))
         pos = np.asarray(d["positions"])
         est = estimate(problem, truth, pos, "probability", horizon, rng, sigma_y=sigma_y)
-        err[name] = ((est["ml"] - problem.delta) ** 2).sum(axis=1)
+        err[name] = (est["ml"] - problem.delta) ** 2  # (realisation, state)
     out = {
         name: {
             "positions": d["positions"],
             "design_cost": float(d["cost"]),
-            "mse": float(err[name].mean()),
-            "mse_se": float(err[name].std(ddof=1) / np.sqrt(err[name].size)),
+            "mse": float(err[name].sum(axis=1).mean()),
+            "mse_se": float(err[name].sum(axis=1).std(ddof=1) / np.sqrt(err[name].shape[0])),
+            "snr": dict(
+                zip(
+                    ("phidot", "omega"),
+                    (np.abs(problem.delta) / np.sqrt(err[name].mean(axis=0))).tolist(),
+                    strict=True,
+                )
+            ),
         }
         for name, d in found.items()
     }
@@ -160,7 +168,7 @@ def information_on_veins(
         "horizon_s": horizon,
         "sigma_y": sigma_y,
         "mse_units": "(rad/s)^2, phidot and omega summed",
-        "mse_ratio": _paired(err["veins"], err["free"]),
+        "mse_ratio": _paired(err["veins"].sum(axis=1), err["free"].sum(axis=1)),
         "realisations": int(truth.shape[0]),
     }
 
