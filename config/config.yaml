@@ -6,9 +6,9 @@ seed: 20240601
 
 uav:
   # Planar nonholonomic aircraft in wind (paper Sec. 3 and 6.1).
-  airspeed: 10.0          # V, flow-relative airspeed [m/s] (not stated in the paper; see README)
-  eps: 1.0e-3             # ε, perturbation of each state of interest [rad for θ, m/s for W_x, W_y] (not stated; see README)
-  dt: 0.01                # Δt, output sample interval and Gramian quadrature step [s] (not stated; see README)
+  airspeed: 10.0          # V, flow-relative airspeed [m/s] (not stated in the paper; docs/studies/uav.md)
+  eps: 1.0e-3             # ε, perturbation of each state of interest [rad for θ, m/s for W_x, W_y] (not stated; docs/studies/uav.md)
+  dt: 0.01                # Δt, output sample interval and Gramian quadrature step [s] (not stated; docs/studies/uav.md)
   substeps: 1             # Euler–Maruyama steps per Δt [-]
   t1: 150.0               # Gramian horizon [s]
   builds: 100             # K, stochastic Gramian builds per noise level [-]
@@ -42,15 +42,15 @@ wing:
   mesh: graded              # the mesh of every result: a name from `meshes`
   meshes:                   # elements_span, elements_chord: uniform elements [-]; root_zone: root-side elements halved along the span [-]; root_refinement: further bisections of the root element [-]
     paper: {elements_span: 50, elements_chord: 25, root_refinement: 0, root_zone: 0, edge_zone: 0}   # the paper's 25 x 50 mesh (1 mm elements)
-    graded: {elements_span: 75, elements_chord: 25, root_refinement: 3, root_zone: 5, edge_zone: 2}  # 0.67 x 1 mm elements, halved in the 3.3 mm at the root (down to 42 µm at it) and the 2 mm at each free edge (README: mesh convergence)
-  basis:                    # Ritz reduction basis (README: reduction basis, full-order check)
+    graded: {elements_span: 75, elements_chord: 25, root_refinement: 3, root_zone: 5, edge_zone: 2}  # 0.67 x 1 mm elements, halved in the 3.3 mm at the root (down to 42 µm at it) and the 2 mm at each free edge (docs/studies/wing.md: mesh)
+  basis:                    # Ritz reduction basis (docs/studies/wing.md: reduction basis, full-order check)
     modes_per_level: 160    # stressed modes per tension level [-]
     tension_fractions: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0]  # levels σ, as fractions of the peak nominal φ̇² [-]
     static_vectors: true    # static responses to the transverse loads at each level
     krylov_order: 1         # orders of load-dependent Ritz vectors A⁻¹ K_G v per level [-]
   strain: total             # output strain: total (membrane + bending) | bending (the bending part only)
   loads: first_order        # in-plane loads: first_order (those of the undeformed plate plus the Coriolis, Euler and centripetal loads linear in the deflection) | undeformed (the undeformed plate's only, as 0.4)
-  nonlinear: second_order   # linear (linear theory, as 0.5) | second_order: the tension of the deflection's in-plane loads and the shortening of the deflected plate with its loads and inertia (README: how far linear theory holds)
+  nonlinear: second_order   # linear (linear theory, as 0.5) | second_order: the tension of the deflection's in-plane loads and the shortening of the deflected plate with its loads and inertia (docs/studies/wing.md: how far linear theory holds)
   second_order:             # sizes of the second-order terms (results/wing/nonlinearity.json)
     pod_modes: 14           # POD vectors r of the deflection: r (r + 1) / 2 shortening fields [-]
     stress_tolerance: 1.0e-4  # share of the snapshot stresses' squared norm each group may leave out [-]

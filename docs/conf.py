@@ -14,14 +14,14 @@ import shutil
 import sys
 from pathlib import Path
 
-import tomllib
-
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "workflow"))
 
 project = "stochgram"
-version = release = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+version = release = re.search(
+    r'^version = "([^"]+)"', (ROOT / "pyproject.toml").read_text(), flags=re.M
+).group(1)
 author = "the stochgram maintainers"
 copyright = "2026, " + author
 

@@ -17,8 +17,8 @@ from pathlib import Path
 import pandas as pd
 
 MEM_FACTOR, TIME_FACTOR, MIN_MEM_MB, MIN_MINUTES = 2.0, 3.0, 500, 5
-#: The node the profile assumes (README: scale-out): a request is capped at its memory where
-#: MIN_MARGIN x the measurement still fits, so that every job fits the node.
+#: The node the profile assumes (docs/running.md: scale-out): a request is capped at its
+#: memory where MIN_MARGIN x the measurement still fits, so that every job fits the node.
 NODE_MB, MIN_MARGIN = 8000, 1.25
 #: Below this peak RSS (MB) the benchmark sampled only the job's shell, not its Python
 #: process (which needs more with NumPy loaded); such rules get the minimum memory.

@@ -5,6 +5,7 @@ import runpy
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -20,12 +21,27 @@ def test_cantilever_example_chooses_gauges_within_its_certificate():
     assert out["relaxation"].gap < 0.1
 
 
-def test_readme_library_snippet_runs(capsys):
+@pytest.mark.parametrize("page", ["README.md", "docs/usage.md"])
+def test_every_python_block_of_the_readme_and_the_usage_page_runs(page, capsys):
+    """All blocks, in order, each in a fresh namespace: a block that needs another's names
+    fails here (the quickstart is copied block by block)."""
+    text = (ROOT / page).read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert len(blocks) >= 2, page
+    for k, code in enumerate(blocks):
+        namespace: dict = {}
+        exec(compile(code, f"{page}, block {k + 1}", "exec"), namespace)
+        assert capsys.readouterr().out.strip(), (page, k)  # each block prints its result
+
+
+def test_quickstart_gramian_and_selection_hold():
     text = (ROOT / "README.md").read_text()
-    section = text.split("## Using the library on your own system", 1)[1]
-    code = re.search(r"```python\n(.*?)```", section, flags=re.S).group(1)
-    namespace: dict = {}
-    exec(compile(code, "README.md", "exec"), namespace)
-    W = namespace["W"]
+    first, second = re.findall(r"```python\n(.*?)```", text, flags=re.S)[:2]
+    ns: dict = {}
+    exec(compile(first, "README.md, block 1", "exec"), ns)
+    W = ns["W"]
     assert W.dims == ("build", "row", "col") and np.all(np.isfinite(W.values))
-    assert capsys.readouterr().out.strip()
+    ns = {}
+    exec(compile(second, "README.md, block 2", "exec"), ns)
+    res = ns["res"]
+    assert len(res.outputs) == 2 and res.bound <= res.cost * (1 + 1e-9) and res.gap < 1e-3

@@ -624,7 +624,7 @@ def interrupt(root: Path, sig: int, started: str) -> None:
                 f"snakemake did not end within 60 s of signal {sig}:\n{ps}"
             ) from err
         # Snakemake 9.27's SIGTERM handler takes the scheduler's non-reentrant lock: if the
-        # main thread holds it when the signal lands, the run hangs (README: Faults). The
+        # main thread holds it when the signal lands, the run hangs (docs/running.md: Faults). The
         # run is then killed, as a user would; what is tested is what that leaves behind.
         warnings.warn(f"snakemake hung after SIGTERM (its lock), killed:\n{ps}", stacklevel=2)
 

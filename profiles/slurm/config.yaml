@@ -34,7 +34,7 @@ slurm-init-seconds-before-status-checks: 2
 # core, with margins (memory x2 up to the node's 8 GB, runtime x3, at least 500 MB and 5 min); regenerate with
 # `python scripts/slurm_resources.py` after a run. They are per job, so they hold for a
 # larger Monte Carlo as long as the builds per wing chunk and per UAV level stay as in
-# config/config.yaml (README: scale-out).
+# config/config.yaml (docs/running.md: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
   docs_results:  # measured 2 s, 77 MB (largest of 1)

@@ -2,8 +2,8 @@
 import datetime
 import functools
 import os
+import re
 import sys
-import tomllib
 from pathlib import Path
 
 # The checkout holding this workflow (this file is workflow/rules/common.smk), also when it
@@ -20,9 +20,9 @@ validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 # after validation; no rule reads it but docs_results (the version), so it reruns nothing.
 config["made_by"] = {
     "configfiles": [os.path.relpath(f, ROOT) for f in workflow.configfiles],
-    "version": tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
-        "version"
-    ],
+    "version": re.search(
+        r'^version = "([^"]+)"', (ROOT / "pyproject.toml").read_text(), flags=re.M
+    ).group(1),
     "date": datetime.date.today().isoformat(),
 }
 refuse_placeholders(getattr(workflow.resource_settings.default_resources, "args", None))

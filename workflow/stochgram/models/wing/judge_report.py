@@ -207,7 +207,7 @@ def correlation_measures(table, layouts, problems, horizon, sigma_y):
 
 
 def markdown(table: pd.DataFrame, r_values=(1, 2, 5, 12, 20)) -> str:
-    """The README's summary of the study, from ``placement_for_estimation.csv``: held-out
+    """The study page's summary, from ``placement_for_estimation.csv``: held-out
     MSE trace (rad/s)^2 per objective at the first horizon, for each sigma_y of the
     probability output and for spikes."""
     t = table.assign(trace=table["mse_phidot"] + table["mse_omega"])
