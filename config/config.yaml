@@ -121,7 +121,7 @@ placement:
   test_builds: 100          # held-out wing builds (own seed) that score every layout and nothing else [-]
   pso:
     runs: 1                 # PSO runs per case; run 1 is seeded with the grid and the best random layout, more runs start from random swarms [-]
-    # (python scripts/bench/pso_convergence.py: unseeded runs never beat the seeded one, e.g. r = 12: 5.70, 4.66 vs 4.636 at w_nu = 0; 2039, 2212 vs 969 at w_nu = 0.1)
+    # (python benchmarks/pso_convergence.py: unseeded runs never beat the seeded one, e.g. r = 12: 5.70, 4.66 vs 4.636 at w_nu = 0; 2039, 2212 vs 969 at w_nu = 0.1)
     particles: 40           # swarm size [-]
     iterations: 100         # iterations per run [-]
     inertia: 0.7298         # Clerc-Kennedy constriction [-]

@@ -7,7 +7,7 @@
 #    one-node slurm.conf without accounting (the case that used to hang), starts munged,
 #    slurmctld and slurmd unless they run already.
 # 2. Runs the quick config locally (-j2) and through profiles/slurm, and compares every
-#    result file by value (scripts/bench/compare_results.py; run times excepted).
+#    result file by value (benchmarks/compare_results.py; run times excepted).
 # 3. Recomputes the training ensemble's first chunk through the profile, cancels its SLURM
 #    job once it runs, and checks that the retry completes with the same values.
 # 4. Stops the daemons it started. Prints the wall time of both runs and the SLURM job count.
@@ -71,7 +71,7 @@ t0=$(date +%s); (cd "$work/local" && snakemake -j2 --configfile config/quick.yam
 jobs=$(grep -c "has been submitted with SLURM jobid" "$work/slurm.log")
 echo "local -j2: $((t1 - t0)) s; SLURM profile: $((t2 - t1)) s, $jobs SLURM jobs"
 compare() {
-  python "$checkout/scripts/bench/compare_results.py" "$work/local/results" "$work/slurm/results" \
+  python "$checkout/benchmarks/compare_results.py" "$work/local/results" "$work/slurm/results" \
     | tee "$work/compare.txt" | awk 'NF && $2 != "equal" {bad = 1; print "DIFFERS: " $0} END {exit bad}'
 }
 compare && echo "every result file equals the local run's by value"

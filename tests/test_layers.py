@@ -56,3 +56,17 @@ def test_no_library_module_exceeds_the_line_limit():
         if (n := len(p.read_text().splitlines())) > MAX_LINES
     }
     assert not long, long
+
+
+def test_scripts_hold_only_the_rule_scripts():
+    """One thin script per rule in scripts/ (plus the SLURM helpers); benchmarks live in
+    benchmarks/."""
+    import re
+
+    used = set()
+    for smk in (ROOT / "workflow" / "rules").glob("*.smk"):
+        used |= set(re.findall(r'"\.\./\.\./scripts/([\w.]+)"', smk.read_text()))
+    present = {p.name for p in (ROOT / "scripts").iterdir() if p.name != "__pycache__"}
+    helpers = {"slurm_resources.py", "slurm_smoke.sh"}
+    assert present - helpers == used, (present - helpers) ^ used
+    assert (ROOT / "benchmarks" / "workflow_cost.py").is_file()

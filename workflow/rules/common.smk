@@ -34,7 +34,7 @@ use_checkout(ROOT / "workflow" / "stochgram")
 # glibc's malloc gives freed temporaries above its dynamic mmap threshold back to the
 # system and page-faults the next ones in; with the threshold fixed at 64 MiB (and trimming
 # from 256 MiB) the placement evaluation runs 13-17 % faster (python
-# scripts/bench/malloc.py). Allocation changes no number. The jobs inherit it; a value the
+# benchmarks/malloc.py). Allocation changes no number. The jobs inherit it; a value the
 # user set is kept; other C libraries ignore it.
 os.environ.setdefault(
     "GLIBC_TUNABLES",

@@ -63,7 +63,7 @@ def eigenvalues(W) -> np.ndarray:
     already loaded (or for very many matrices), the 2 x 2 form runs as one compiled loop
     (:func:`_eig2_loop`): the same numbers bit for bit, in one pass instead of about ten
     temporaries (1.6-2.8 times faster for 252 000 matrices, ``python
-    scripts/bench/measures.py``).
+    benchmarks/measures.py``).
     """
     W = _as_gramian(W)
     if W.shape[-1] == 2:

@@ -133,7 +133,7 @@ def sincos():
 
     The C library's ``sincos`` (one argument reduction for both; on an AMD EPYC 12.1 ns
     against 18.9 for ``math.sin`` and ``math.cos``, ``python
-    scripts/bench/uav_throughput.py``), used only where it gives the same bits
+    benchmarks/uav_throughput.py``), used only where it gives the same bits
     as ``math.sin`` and ``math.cos`` on a sample of arguments; otherwise those two. Either
     way the values are those of ``math.sin`` and ``math.cos``. It writes into an array the
     caller has (a model's ``dx``, say) because an array allocated per call would cost more

@@ -4,7 +4,7 @@
 generator's 64-bit integers. Its C loop negates half of the values behind a branch that
 the processor cannot predict (the sign is a random bit); that costs more than the draw
 (on an AMD EPYC about 12 ns per value against 3.6 ns for a uniform double, ``python
-scripts/bench/uav_throughput.py``). The loop here is
+benchmarks/uav_throughput.py``). The loop here is
 the same algorithm with the sign applied by a multiplication by +-1.0 (exact) and one
 compiled call for all streams of a block. It reads the integers through the bit
 generator's ctypes interface, so the generators advance exactly as NumPy's own draws

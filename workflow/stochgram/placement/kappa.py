@@ -21,7 +21,7 @@ check in floating point that it is below the minimum (``min sum gamma (q - lambd
 All builds and directions are vectorised; with numba installed, one compiled loop runs the
 iteration of every (build, direction) (:mod:`.kappa_compiled`: the same steps, bounds equal
 to NumPy's to round-off and verified in the same way; ``python
-scripts/bench/certificates.py``).
+benchmarks/certificates.py``).
 
 Larger Gramians: ``min t`` subject to ``I <= W(g) <= t I`` over the homogenised designs, a
 linear matrix inequality program per build (cvxpy), lowered by its tolerance.

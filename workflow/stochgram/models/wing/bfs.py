@@ -5,7 +5,7 @@ basis by inverting a Vandermonde matrix of the bicubic monomials in global coord
 Where elements are small against their distance from the origin that inverse loses digits:
 on the wing's graded mesh refined twice (42 um root elements 50 mm from the tip) the
 assembled mass matrix is mirror-symmetric about the chord's mid-line only to 3.4e-4
-(``python scripts/bench/wing_fe_symmetry.py``), which also makes results differ between
+(``python benchmarks/wing_fe_symmetry.py``), which also makes results differ between
 machines.
 
 On a rectangle the BFS space (bicubics, with w, w_x, w_y, w_xy at the corners) has the

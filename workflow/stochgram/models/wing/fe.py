@@ -271,7 +271,7 @@ def factorise(A) -> sla.SuperLU:
     SuperLU's default column ordering (COLAMD, for unsymmetric matrices) fills the plate's
     stiffness twice as much as a minimum-degree ordering of A^T + A with diagonal pivots
     (symmetric mode), whose solves are 3-7 times faster here (``python
-    scripts/bench/wing_factorisation.py``). The solutions agree to round-off.
+    benchmarks/wing_factorisation.py``). The solutions agree to round-off.
     """
     return sla.splu(
         sp.csc_matrix(A),

@@ -28,7 +28,7 @@ iterations reach the tolerance. CG starts from w extrapolated along the BDF2 his
 ``w + h (3 v - v_prev) / 2``: on the workflow's check (13 trajectories, 8 substeps) 6471
 iterations in all against 9794 from ``w`` itself, the same stimuli to 1.4e-8 of their
 maximum and Gramians to 6.6e-6 (the solver's tolerance, far below the reduced model's
-differences of order 1e-3; ``python scripts/bench/full_order_guess.py``).
+differences of order 1e-3; ``python benchmarks/full_order_guess.py``).
 """
 
 from __future__ import annotations
@@ -82,7 +82,7 @@ class FullOrderWing:
         of the error of w) relative to ``|w|``.
     extrapolate : bool
         CG's first guess: w extrapolated along the BDF2 history (default), or the last
-        step's w (as 0.3.4; ``python scripts/bench/full_order_guess.py`` compares them).
+        step's w (as 0.3.4; ``python benchmarks/full_order_guess.py`` compares them).
     """
 
     def __init__(

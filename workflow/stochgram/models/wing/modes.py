@@ -132,7 +132,7 @@ def natural_modes(
     eigenvalue lies below the k-th lowest of both (it may hold more of the lowest k), that
     half is solved again with more. The result is the lowest k of the union, as the
     unsplit problem's (eigenvalues equal to its own to 3e-8 on the least well-conditioned
-    modes of the x2 mesh, with the same residuals; ``python scripts/bench/wing_modes.py``).
+    modes of the x2 mesh, with the same residuals; ``python benchmarks/wing_modes.py``).
     """
     n = plate.free.size
     if not 1 <= k < n:

@@ -16,7 +16,7 @@ of two written into the exponent bits), within 2 ulp of float32 (``tests/test_pl
 Two implementations of the same IEEE operations in the same order, hence the same bits
 (tested): NumPy, and one compiled loop (numba, cached on disk) that keeps everything in
 cache and that the compiler vectorises, where NumPy's passes and calls of libm would not
-be (``python scripts/bench/sigmoid.py``). :func:`exp_reduce` and :func:`firing_difference`
+be (``python benchmarks/sigmoid.py``). :func:`exp_reduce` and :func:`firing_difference`
 are plain arithmetic shared by both. numba is optional; like
 :func:`stochgram.measures.eigenvalues`, the compiled loop is used where numba is already
 loaded or the call is large enough to pay for loading it (:data:`JIT_SAMPLES`). With no

@@ -9,7 +9,7 @@ process, alternating the default thresholds and ``GLIBC_TUNABLES`` with a fixed 
 threshold of 64 MiB and a trim threshold of 256 MiB (what the workflow sets for its jobs,
 ``workflow/rules/common.smk``), and prints each time, the means and their ratio.
 
-Run:  python scripts/bench/malloc.py [results] [--r 16] [--pairs 4]
+Run:  python benchmarks/malloc.py [results] [--r 16] [--pairs 4]
 """
 
 import argparse

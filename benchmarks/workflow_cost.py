@@ -13,7 +13,7 @@ upper bound. ``long_jobs`` counts the jobs of a rule that ran past the 15 s. The
 time of a whole run is the user + system time of ``/usr/bin/time snakemake`` (Snakemake's
 own process included).
 
-Run:  python scripts/bench/workflow_cost.py [results/benchmarks] [--json out.json]
+Run:  python benchmarks/workflow_cost.py [results/benchmarks] [--json out.json]
 """
 
 from __future__ import annotations

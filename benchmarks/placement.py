@@ -1,7 +1,7 @@
 """Benchmark: placement objective throughput (batched vs per-layout loop) and our PSO vs
 pymoo's PSO at the same evaluation budget.
 
-Run:  python scripts/bench/placement.py [results/wing/ensemble.nc]
+Run:  python benchmarks/placement.py [results/wing/ensemble.nc]
 pymoo is optional (pip install pymoo); without it only our PSO is measured.
 """
 

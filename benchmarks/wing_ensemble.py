@@ -1,6 +1,6 @@
 """Benchmark: wing model build, nominal run, ensemble throughput, full-order stage, memory.
 
-Run:  python scripts/bench/wing_ensemble.py [config/config.yaml] [--full-order]
+Run:  python benchmarks/wing_ensemble.py [config/config.yaml] [--full-order]
 Uses the config's wing section on one core (BLAS threads pinned to 1). With
 ``--full-order`` it also times the full-order stage and checks its time step: the same
 stage at twice the configured BDF2 steps per dt, and the differences between the two

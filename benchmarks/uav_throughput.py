@@ -1,6 +1,6 @@
 """Benchmark: UAV simulation throughput, batching ratio and peak memory vs horizon.
 
-Prints figures (not a test). Run:  python scripts/bench/uav_throughput.py
+Prints figures (not a test). Run:  python benchmarks/uav_throughput.py
 [--compiled-rate: only the compiled path's rate, best of 5, to compare two checkouts;
 --profile: where one compiled level's time goes]
 Single core: set OMP_NUM_THREADS=1 etc. (done below before NumPy is imported).

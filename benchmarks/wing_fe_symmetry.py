@@ -12,7 +12,7 @@ named mesh and its refinements it prints both elements' asymmetry of a bending f
 (``w_,ij v_,ij``) and of the mass form (``w v``), where scikit-fem's largest mass entry
 difference sits, and the difference of the two assemblies relative to the library's.
 
-Run:  python scripts/bench/wing_fe_symmetry.py [--refine 1 2]
+Run:  python benchmarks/wing_fe_symmetry.py [--refine 1 2]
 """
 
 from __future__ import annotations

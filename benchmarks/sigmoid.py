@@ -16,7 +16,7 @@ each Gramian's largest entry; and whether the compiled loop and its NumPy twin a
 bit. With ``--case R W`` it also times the placement case (r, w_nu) of the default config
 under cProfile and prints the share of the compiled loop.
 
-Run:  python scripts/bench/sigmoid.py [results/wing/ensemble.nc] [--points 480] [--case 20 0]
+Run:  python benchmarks/sigmoid.py [results/wing/ensemble.nc] [--points 480] [--case 20 0]
 """
 
 from __future__ import annotations

@@ -20,7 +20,7 @@ emgr centres each trajectory's output on a constant (steady state, last or mean 
 not on the nominal trajectory, so on the moving UAV its Gramian is dominated by the nominal
 output and is not the Gramian of ``y^{+i} - y^{-i}``.
 
-Run:  python scripts/bench/emgr_comparison.py /path/to/emgr.py [--states 16] [--uav]
+Run:  python benchmarks/emgr_comparison.py /path/to/emgr.py [--states 16] [--uav]
 """
 
 import os

@@ -10,7 +10,7 @@ the run: ``certify.certificates`` (all bounds on both ensembles, the rounding of
 relaxed design and the scoring of every design), on the stored node Gramians
 (``results/placement/nodes/``) and the run's scored cases.
 
-Run:  python scripts/bench/certificates.py [results] [--all] [--json out.json]
+Run:  python benchmarks/certificates.py [results] [--all] [--json out.json]
 """
 
 import os

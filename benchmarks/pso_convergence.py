@@ -10,8 +10,8 @@ where a seeded run with early stopping (``patience``) would stop and what it los
 CPU time of each part. The PSO budget in config/config.yaml (``runs``, ``patience``) is set
 from this table and from the histories of a full sweep (``pso_history`` in the case files).
 
-Run:  python scripts/bench/pso_convergence.py [results/wing/ensemble.nc] [--cases 2:0,12:0.1]
-      python scripts/bench/pso_convergence.py --histories results/placement  (replay only)
+Run:  python benchmarks/pso_convergence.py [results/wing/ensemble.nc] [--cases 2:0,12:0.1]
+      python benchmarks/pso_convergence.py --histories results/placement  (replay only)
 """
 
 import os

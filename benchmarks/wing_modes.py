@@ -8,7 +8,7 @@ factorisation included), alternating, best of ``--repeat``, and prints CPU secon
 ratio, the largest relative difference of the eigenvalues and each solve's largest relative
 residual.
 
-Run:  python scripts/bench/wing_modes.py [--refine 1 2] [--repeat 2]
+Run:  python benchmarks/wing_modes.py [--refine 1 2] [--repeat 2]
 """
 
 import os

@@ -7,7 +7,7 @@ fill (nonzeros of L + U) and the relative residual of a solve, and the ratio of 
 library's choice (:func:`stochgram.models.wing.fe.factorise`: minimum degree on A^T + A,
 symmetric mode) to SuperLU's default (COLAMD).
 
-Run:  python scripts/bench/wing_factorisation.py [--refine 1 2]
+Run:  python benchmarks/wing_factorisation.py [--refine 1 2]
 """
 
 import os

@@ -1,6 +1,6 @@
 """Benchmark: which placement strategy generalises to held-out builds (prints test costs).
 
-Run:  python scripts/bench/placement_generalisation.py [results] [r ...]
+Run:  python benchmarks/placement_generalisation.py [results] [r ...]
 Needs a finished workflow run (``results/wing/ensemble.nc``, ``ensemble_test.nc`` and the
 sweep's case files). For each r and w_nu it prints the held-out test cost (mean +- standard
 error over the test builds) of:

@@ -13,7 +13,7 @@ scaled by the measured exponent of the quantity it depends on (the placement cas
 certificates by the objective's exponent in K, the wing chunks and merges linearly in their
 builds, the UAV levels linearly in their number); the stages that do not depend on K stay.
 
-Run:  python scripts/bench/scaling.py [results] [--json out.json]
+Run:  python benchmarks/scaling.py [results] [--json out.json]
 """
 
 import os

@@ -1,6 +1,6 @@
 """Benchmark: the reduced wing model's step with and without its second-order terms.
 
-Run:  python scripts/bench/second_order_cost.py [results/wing/model.nc] [config/config.yaml]
+Run:  python benchmarks/second_order_cost.py [results/wing/model.nc] [config/config.yaml]
 One core (BLAS threads pinned to 1). From the model of a run (``wing.nonlinear:
 second_order``), one RK4 output step of a batch of B trajectories at the nominal state at
 t0, linear theory and second order alternating, three rounds each; prints ms per step per

@@ -16,7 +16,7 @@ noise-free one, the same ratio for the paper's independent-noise Gramian, and ho
 pybounds' answer moves with ``delta`` (the trap). Also the noise-free check: pybounds'
 deterministic Gramian with R = 1/dt against our empirical Gramian W.
 
-Run:  python scripts/bench/fisher_pybounds.py [--json out.json]
+Run:  python benchmarks/fisher_pybounds.py [--json out.json]
 """
 
 import os

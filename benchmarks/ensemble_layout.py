@@ -7,7 +7,7 @@ the whole field. This times both on the same data (in memory, C-contiguous, best
 ``--repeat``), checks that they give the same arrays, and times the merge of chunks that
 arrive in order (no reordering) against out of order (``sortby`` copies every field).
 
-Run:  python scripts/bench/ensemble_layout.py [results/wing/ensemble.nc ...]
+Run:  python benchmarks/ensemble_layout.py [results/wing/ensemble.nc ...]
 """
 
 from __future__ import annotations

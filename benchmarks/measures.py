@@ -8,7 +8,7 @@ and times NumPy's ``hypot`` (the closed form's costly step) against ``sqrt(x^2 +
 The NumPy form makes about ten temporaries of 2 MB, so its time depends on the allocator's
 state (see ``malloc.py``): it is timed in four blocks, each on a fresh copy of the array.
 
-Run:  python scripts/bench/measures.py [results/placement/nodes/ensemble_test.nc]
+Run:  python benchmarks/measures.py [results/placement/nodes/ensemble_test.nc]
 """
 
 import os

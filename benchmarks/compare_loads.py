@@ -1,6 +1,6 @@
 """What the first-order in-plane loads change: two workflow result trees side by side.
 
-Run:  python scripts/bench/compare_loads.py OLD NEW [r [sensor_size]]
+Run:  python benchmarks/compare_loads.py OLD NEW [r [sensor_size]]
 
 OLD and NEW are the working directories of two default runs (``results/`` inside), e.g. one
 with ``wing.loads: undeformed`` (or the 0.4 release) and one with ``first_order``. Prints a

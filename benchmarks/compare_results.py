@@ -7,7 +7,7 @@ every value is the same, ``missing`` where the second tree lacks the file. Run t
 (fields and columns whose names contain ``runtime`` or end in ``_s``) are skipped. A changed
 string or flag counts as an infinite difference.
 
-Run:  python scripts/bench/compare_results.py OLD_RESULTS NEW_RESULTS
+Run:  python benchmarks/compare_results.py OLD_RESULTS NEW_RESULTS
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ Prints the CG iterations in all, the largest per step and the CPU time of each, 
 and how far the two results are apart: the stimuli relative to their largest magnitude and
 the per-node Gramians (largest entry difference relative to the node's largest entry).
 
-Run:  python scripts/bench/full_order_guess.py [results/wing/nominal.nc]
+Run:  python benchmarks/full_order_guess.py [results/wing/nominal.nc]
 """
 
 import os
