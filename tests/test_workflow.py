@@ -726,6 +726,8 @@ def test_html_report_builds(quick_run, tmp_path):
     # the home page names the config that made the run, and says a quick run is not the paper's
     for word in ("config/quick.yaml", "tiny test variant", "(seed 7)"):
         assert word in html, word
+    # a caption says what the run drew: the quick run's two r get no polynomial fit
+    assert "placement_cost.png" in html and "fourth-degree polynomial" not in html
 
 
 def test_slurm_profile_refuses_its_placeholders_and_plans_the_dag(tmp_path):
