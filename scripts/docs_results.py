@@ -4,7 +4,7 @@ import json
 
 import pandas as pd
 
-from stochgram.io import atomic_path
+from stochgram.io import write_text
 from stochgram.pipeline.docs import literature_page, placement_page, uav_page
 from stochgram.pipeline.logs import job_logger
 
@@ -22,6 +22,5 @@ pages = {
     ),
 }
 for name, text in pages.items():
-    with atomic_path(getattr(snakemake.output, name)) as tmp:
-        open(tmp, "w").write(text)
+    write_text(text, getattr(snakemake.output, name))
     log.info("wrote %s (%d characters)", name, len(text))

@@ -8,13 +8,11 @@ when the site is built.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
-from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["PAGES", "literature_page", "markdown_table", "placement_page", "uav_page"]
+__all__ = ["literature_page", "markdown_table", "placement_page", "uav_page"]
 
 
 def markdown_table(rows: Sequence[Sequence], header: Sequence[str]) -> str:
@@ -26,10 +24,6 @@ def markdown_table(rows: Sequence[Sequence], header: Sequence[str]) -> str:
 
 def _figure(name: str, caption: str) -> str:
     return f"```{{figure}} figures/{name}.png\n:width: 100%\n\n{caption}\n```\n"
-
-
-def _read(path) -> dict:
-    return json.loads(Path(path).read_text())
 
 
 def _pm(value: float, se: float, digits: int = 3) -> str:
@@ -132,18 +126,3 @@ def literature_page(comparison: pd.DataFrame, weber: dict, veins: dict, made_by:
         + "\n"
         + _figure("veins", "The layouts on the veins (filled) and on the free wing (open).")
     )
-
-
-#: page name -> (the result files it reads, the figures it shows)
-PAGES = {
-    "uav": (["uav/cost_table.csv"], ["uav_measures"]),
-    "placement": (["placement/summary.csv"], ["placement_cost"]),
-    "literature": (
-        [
-            "literature/mohren2018_comparison.csv",
-            "literature/weber.json",
-            "literature/veins.json",
-        ],
-        ["literature", "veins"],
-    ),
-}

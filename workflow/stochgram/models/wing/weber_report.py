@@ -111,14 +111,13 @@ def _sensitivity(profiles: dict, judge: str, rng: np.random.Generator, B: int) -
     idx = rng.integers(0, units, (B, units))
     per_r, logs, logs_boot = {}, [], []
     for r in rs:
-        entry = {}
+        entry, boots = {}, {}
         for name in _PROFILES:
             d, rand = errors[name][r]
-            point, boot = _ratios(d, rand, full)[0], _ratios(d, rand, idx)
-            entry[name] = {"ratio": float(point), "se": float(np.nanstd(boot, ddof=1))}
-            entry[name]["boot"] = boot
+            point, boots[name] = _ratios(d, rand, full)[0], _ratios(d, rand, idx)
+            entry[name] = {"ratio": float(point), "se": float(np.nanstd(boots[name], ddof=1))}
         lr = np.log(entry["graded"]["ratio"] / entry["uniform"]["ratio"])
-        lb = np.log(entry["graded"].pop("boot") / entry["uniform"].pop("boot"))
+        lb = np.log(boots["graded"] / boots["uniform"])
         entry["log_graded_over_uniform"] = {"value": float(lr), "se": float(np.nanstd(lb, ddof=1))}
         per_r[r] = entry
         logs.append(lr)
