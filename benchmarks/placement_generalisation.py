@@ -78,9 +78,9 @@ def main(results: str = "results", *rs: str) -> None:
 
             start = time.perf_counter()
             g = grid(fw, r)
-            cands = pso_runs(fw, r, 11, g["layout"].ravel()[None])
+            cands = pso_runs(fw, r, 11, g.positions.ravel()[None])
             best = min(cands, key=lambda L: fw.cost(L[None])[0])
-            cands += [refine(fw, best)["layout"], g["layout"]]
+            cands += [refine(fw, best)["layout"], g.positions]
             choice = cands[int(np.argmin([vw.cost(L[None])[0] for L in cands]))]
             print(f"r = {r:2d}, w_nu = {w:g} ({time.perf_counter() - start:.0f} s)")
             print(f"  {'sweep: PSO + IPM on all training builds':48s} {score(case['positions'])}")

@@ -68,7 +68,7 @@ def case(problem, r, seed, cfg):
         return dom.cost(X.reshape(X.shape[0], r, 2))
 
     t = time.process_time()
-    init = grid(problem, r, problem.node_gramians())["layout"]
+    init = grid(problem, r, problem.node_gramians()).positions
     t_grid = time.process_time() - t
     rngs = case_seeds(seed, r, problem.w_nu)[0].spawn(RUNS)
     runs, t = [], time.process_time()

@@ -14,12 +14,12 @@ log = job_logger(snakemake.log[0])
 r = int(snakemake.wildcards.r)
 train = PlacementProblem.from_file(snakemake.input.ensemble, **snakemake.params.sensors)
 qr = read_arrays(snakemake.input.basis, ["basis", "pivots"], mmap=False).data
-nodes = qr_ranking(train, r, snakemake.params.qr_modes, qr["basis"], qr["pivots"])["nodes"]
+nodes = qr_ranking(train, r, snakemake.params.qr_modes, qr["basis"], qr["pivots"]).outputs
 cases = {}
 for src in snakemake.input.cases:
     case = json.loads(open(src).read())
-    base = node_layout(train.with_weight(case["w_nu"]), nodes)
-    cases[case["w_nu"]] = add_baseline(case, "pysensors_qr", base)
-    log.info("r=%d w_nu=%g pysensors_qr: %.6g (nodes %s)", r, case["w_nu"], base["cost"], nodes)
+    base = node_layout(train.with_weight(case["w_nu"]), nodes, method="pysensors_qr")
+    cases[case["w_nu"]] = add_baseline(case, base)
+    log.info("r=%d w_nu=%g pysensors_qr: %.6g (nodes %s)", r, case["w_nu"], base.cost, nodes)
 for dst in snakemake.output:
     write_json(cases[case_weight(dst)], dst)

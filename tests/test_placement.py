@@ -117,13 +117,14 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
     for name, b in out["baselines"].items():
         assert out["cost"] <= b["cost"] * (1 + 1e-5), name
     g = greedy(p, 2)
-    assert sorted(map(tuple, g["layout"].astype(int))) == [(1, 3), (7, 1)]
-    assert grid(p, 2)["cost"] <= g["cost"] + 1e-12
+    assert g.method == "greedy" and g.cost == pytest.approx(g.build_costs.mean(), rel=1e-15)
+    assert sorted(map(tuple, g.positions.astype(int))) == [(1, 3), (7, 1)]
+    assert grid(p, 2).cost <= g.cost + 1e-12
     # started from the greedy layout already found (as the sweep does): the same search
     q = synthetic([(1, 3), (7, 1), (4, 2)])
     for r in (2, 4):
-        a, b = grid(q, r, start=greedy(q, r)["nodes"]), grid(q, r)
-        assert a["nodes"] == b["nodes"] and a["cost"] == b["cost"]
+        a, b = grid(q, r, start=greedy(q, r).outputs), grid(q, r)
+        assert a.outputs == b.outputs and a.cost == b.cost
 
 
 def test_refinement_never_returns_a_worse_layout_and_respects_constraints(rng):
@@ -143,7 +144,9 @@ def test_penalty_for_close_sensors_and_random_layouts_are_feasible():
     close = np.array([[[1.0, 1.0], [1.2, 1.0]]])
     assert p.cost(close)[0] == p.penalty
     best = random_layouts(p, 4, 100, np.random.default_rng(1))
-    assert min_distance(best["layout"][None])[0] >= p.d_allowed
+    assert best.method == "random" and best.info["evaluated"] == 100
+    assert min_distance(best.positions[None])[0] >= p.d_allowed
+    assert best.cost == pytest.approx(best.build_costs.mean(), rel=1e-12)
 
 
 def test_infeasible_requests_are_rejected_before_any_work():
@@ -217,29 +220,31 @@ def test_qr_baseline_picks_the_signal_nodes_and_is_added_once_per_weight():
     t = np.linspace(0, 2 * np.pi, T, endpoint=False)
     p.half[3, 1] = 0.05 * np.stack([np.sin(2 * t), np.cos(2 * t)])  # unlike every other node
     p = PlacementProblem(p.xs, p.ys, p.center, p.half, c=10.0, d=0.5, eps=0.01, dt=0.01)
-    nodes = qr_ranking(p, 2, modes=2)["nodes"]
+    nodes = qr_ranking(p, 2, modes=2).outputs
     found = sorted(tuple(int(v) for v in xy) for xy in p.nodes()[nodes])
     assert found == sorted(good)
     # the workflow's shared basis (placement_qr_basis) gives the same nodes; a basis with
     # another number of modes is not used
     basis = qr_basis(p, qr_modes(p, 2, 2))
     assert basis.shape == (p.nodes().shape[0], 2)
-    assert qr_ranking(p, 2, modes=2, basis=basis)["nodes"] == nodes
-    assert qr_ranking(p, 2, modes=2, basis=np.zeros((basis.shape[0], 3)))["nodes"] == nodes
+    assert qr_ranking(p, 2, modes=2, basis=basis).outputs == nodes
+    assert qr_ranking(p, 2, modes=2, basis=np.zeros((basis.shape[0], 3))).outputs == nodes
     assert qr_modes(p, 30, 2) == 30 and qr_modes(p, 90, 2) == p.nodes().shape[0]
     # stored pivots give the same design without a fit; pivots of another basis are not used
     pivots = qr_pivots(p, basis)
-    assert qr_ranking(p, 2, modes=2, basis=basis, pivots=pivots)["nodes"] == nodes
-    assert qr_ranking(p, 2, modes=2, basis=basis, pivots=pivots[:1])["nodes"] == nodes
+    assert qr_ranking(p, 2, modes=2, basis=basis, pivots=pivots).outputs == nodes
+    assert qr_ranking(p, 2, modes=2, basis=basis, pivots=pivots[:1]).outputs == nodes
     case = {"r": 2, "baselines": {}}
     for w in (0.0, 0.1):
         q = p.with_weight(w)
-        out = add_baseline(case, "pysensors_qr", node_layout(q, nodes))
+        out = add_baseline(case, node_layout(q, nodes, method="pysensors_qr"))
         entry = out["baselines"]["pysensors_qr"]
         assert entry["cost"] == pytest.approx(float(q.cost(np.array(entry["positions"])[None])[0]))
     assert case["baselines"] == {}  # the case itself is not modified
     with pytest.raises(ValueError, match="3 sensors, not 2"):
-        add_baseline(case, "x", node_layout(p, [0, 1, 2]))
+        add_baseline(case, node_layout(p, [0, 1, 2]))
+    with pytest.raises(ValueError, match="'mine' is not a registered method"):
+        add_baseline(case, node_layout(p, [0, 1], method="mine"))
 
 
 def test_pso_patience_truncates_the_full_run_where_the_best_stalls():

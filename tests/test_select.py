@@ -7,7 +7,8 @@ from conftest import random_stable_system
 
 import stochgram.placement as placement
 from stochgram import empirical_gramian
-from stochgram.placement.select import REGISTRY
+from stochgram.placement.select import REGISTRY, methods
+from stochgram.plotting import METHOD_STYLES, method_style
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +77,7 @@ def test_spacing_and_registry(gramians):
         objective="nu",
         method="exhaustive",
         coords=coords,
-        min_distance=2.0,
+        d_allowed=2.0,
         certify=False,
     )
     assert np.all(np.diff(np.sort(res.positions[:, 0])) >= 2.0)
@@ -108,3 +109,16 @@ def test_continuous_domain_reaches_the_grid_optimum():
     assert res.build_costs.mean() == pytest.approx(res.cost, rel=1e-12)
     with pytest.raises(ValueError, match="continuous domain"):
         placement.select(point_gramians(xs[:, None]), 2, objective="nu", method="pso_ipm")
+
+
+def test_the_registry_names_every_method_once_and_figures_have_a_style_for_each():
+    """Figures and tables take their method lists from the registry: every key has a style,
+    intermediate stages (PSO before its refinement) are left out unless asked for, and a
+    method someone else registers still gets a colour."""
+    assert set(REGISTRY) <= set(METHOD_STYLES)
+    assert "pso" not in methods() and "pso" in methods(stages=True)
+    assert methods(["grid", "greedy", "not_a_method"]) == ["greedy", "grid"]
+    assert methods() == [k for k, m in REGISTRY.items() if m.stage_of is None]
+    colour, marker = method_style("a_users_method")
+    assert colour.startswith("C") and marker == "."
+    assert not hasattr(REGISTRY["greedy"], "color")  # styles live in stochgram.plotting

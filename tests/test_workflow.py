@@ -25,6 +25,7 @@ from stochgram.geometry import min_distance
 from stochgram.io import read_netcdf
 from stochgram.models.wing.weber_report import CLAIMS
 from stochgram.placement.curves import CurveNetwork
+from stochgram.placement.select import REGISTRY
 
 pytestmark = pytest.mark.workflow
 
@@ -192,6 +193,11 @@ def test_quick_run_writes_every_output(quick_run):
     assert np.all(np.isfinite(maps["nu_mean"].values))
     summary = pd.read_csv(res / "placement/summary.csv")
     assert {"cost_train", "cost_test", "cost_test_se"} <= set(summary.columns)
+    certs = pd.read_csv(res / "placement/certificates.csv")
+    for table in (summary, certs):  # results name methods by their registry keys
+        assert set(table["method"]) <= set(REGISTRY), set(table["method"]) - set(REGISTRY)
+    assert set(certs.loc[certs.method == "relaxation", "w_nu"].isna()) == {True}
+    assert set(certs["w_nu"].dropna()) == {0.0, 0.1}
     est = json.loads((res / "estimation/wing_summary.json").read_text())
     assert est["data_model"] == "simulated" and est["realisations"] == 8
     assert read_netcdf(res / "estimation/runs.nc").attrs["seed_label"] == "estimation/judge"
@@ -519,7 +525,7 @@ def edited_config(root: Path, edit) -> str:
             {"all": 1, "literature_weber": 1, "literature_figure": 1, **DOCS},
         ),
         (
-            lambda c: c["literature"]["veins"].update(spacing=1e-3),
+            lambda c: c["literature"]["veins"].update(arc_step=1e-3),
             {"all": 1, "literature_veins": 1, **DOCS},
         ),
         (  # a new r runs alone, then the comparison

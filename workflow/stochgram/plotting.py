@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 
 from .io import atomic_path
 
-__all__ = ["save"]
+__all__ = ["METHOD_STYLES", "method_style", "save"]
 
 plt.rcParams.update(
     {
@@ -26,6 +26,28 @@ plt.rcParams.update(
         "savefig.bbox": "tight",
     }
 )
+
+#: Colour and marker of each placement method, by its registry key
+#: (:data:`stochgram.placement.REGISTRY`).
+METHOD_STYLES: dict[str, tuple[str, str]] = {
+    "greedy": ("tab:orange", "^"),
+    "grid": ("tab:blue", "s"),
+    "exhaustive": ("black", "*"),
+    "relaxation": ("tab:purple", "D"),
+    "pso_ipm": ("black", "o"),
+    "pso": ("0.4", "o"),
+    "random": ("tab:gray", "x"),
+    "pysensors_qr": ("tab:green", "v"),
+}
+
+
+def method_style(name: str) -> tuple[str, str]:
+    """(colour, marker) of a placement method; a method without an entry in
+    :data:`METHOD_STYLES` (e.g. one a user registered) gets a colour of the default cycle
+    chosen by its name, and a dot."""
+    if name in METHOD_STYLES:
+        return METHOD_STYLES[name]
+    return f"C{sum(map(ord, name)) % 10}", "."
 
 
 def save(fig, *paths: str | os.PathLike) -> None:

@@ -4,11 +4,12 @@ A problem is a set of candidate outputs (sensors, :class:`~.candidates.Candidate
 with an ensemble of per-output Gramians, shape (p, K, n, n) (e.g.
 :func:`stochgram.empirical_gramian` with ``per_output=True``); a layout's Gramian is the
 sum over its outputs, and its cost the ensemble mean of an :class:`~.objectives.Objective`.
-Optional coordinates (p, d) with a minimum distance restrict the layouts (the library's
-spacing rule, :func:`stochgram.geometry.far_enough`).
+Optional coordinates (p, d) with the smallest allowed spacing ``d_allowed`` restrict the
+layouts (the library's spacing rule, :func:`stochgram.geometry.far_enough`).
 
 Every method has one interface, ``fn(candidates, r, objective, **options) -> (indices,
-info)``, and one registry entry (name, label, plot style); :func:`select` runs any of them
+info)``, and one registry entry (:class:`Method`; its key is the name every results file
+uses, and the figures' styles are in :mod:`stochgram.plotting`); :func:`select` runs any of them
 and returns a :class:`Selection` with the certificate (the relaxation bound and the gap).
 Continuous domains (sensors anywhere in a box, e.g. the wing) have their own method, the
 registry's ``pso_ipm`` (:func:`stochgram.placement.continuous.pso_ipm` on a
@@ -35,6 +36,7 @@ __all__ = [
     "certificate_bound",
     "exhaustive",
     "greedy",
+    "methods",
     "register",
     "round_relaxed",
     "select",
@@ -97,10 +99,10 @@ def exhaustive(
         block = np.array(list(itertools.islice(combos, batch)), dtype=int)
         if block.size == 0:
             break
-        if c.coords is not None and c.min_distance > 0 and r > 1:
+        if c.coords is not None and c.d_allowed > 0 and r > 1:
             from ..geometry import far_enough, min_distance
 
-            block = block[far_enough(min_distance(c.coords[block]), c.min_distance)]
+            block = block[far_enough(min_distance(c.coords[block]), c.d_allowed)]
         if block.size == 0:
             continue
         feasible += block.shape[0]
@@ -148,34 +150,64 @@ def relaxation(c: Candidates, r: int, objective: Objective, **_) -> tuple[list[i
 
 @dataclass(frozen=True)
 class Method:
-    """A registered selection method and its plot style."""
+    """A registered selection method.
+
+    Attributes
+    ----------
+    name : str
+        The registry key: the name results files use for the method.
+    label : str
+        What figures and tables call it.
+    fn : callable or None
+        ``fn(candidates, r, objective, **options) -> (indices, info)``; None for a method
+        run elsewhere (the continuous sweep and its baselines).
+    kind : str
+        ``"discrete"`` (candidate outputs) or ``"continuous"`` (positions in a domain).
+    stage_of : str or None
+        The method this one is an intermediate stage of (``pso`` of ``pso_ipm``): scored
+        and stored, but not a method to compare against.
+    """
 
     name: str
     label: str
-    color: str
-    marker: str
     fn: Callable | None = None
     kind: str = "discrete"
+    stage_of: str | None = None
 
 
 REGISTRY: dict[str, Method] = {}
 
 
-def register(name: str, label: str, color: str, marker: str, fn=None, kind: str = "discrete"):
-    """Add a method to the registry; ``fn`` None for entries that only name a method run
-    elsewhere (the continuous sweep and its baselines)."""
-    REGISTRY[name] = Method(name, label, color, marker, fn, kind)
+def register(
+    name: str, label: str, fn=None, kind: str = "discrete", stage_of: str | None = None
+) -> Method:
+    """Add a method to the registry (see :class:`Method`) and return its entry."""
+    if kind not in ("discrete", "continuous"):
+        raise ValueError(f"kind must be 'discrete' or 'continuous', got {kind!r}")
+    REGISTRY[name] = Method(name, label, fn, kind, stage_of)
+    return REGISTRY[name]
 
 
-register("greedy", "greedy", "tab:orange", "^", greedy)
-register("grid", "grid (greedy + 1-swaps)", "tab:blue", "s", swap_search)
-register("exhaustive", "exhaustive", "black", "*", exhaustive)
-register("relaxation", "relaxation + rounding", "tab:purple", "D", relaxation)
+def methods(present=None, stages: bool = False) -> list[str]:
+    """Registry keys in registration order: those in ``present`` (any iterable of names, e.g.
+    a results table's method column) if given, intermediate stages only if ``stages``."""
+    keep = None if present is None else set(present)
+    return [
+        k
+        for k, m in REGISTRY.items()
+        if (keep is None or k in keep) and (stages or m.stage_of is None)
+    ]
+
+
+register("greedy", "greedy", greedy)
+register("grid", "grid (greedy + 1-swaps)", swap_search)
+register("exhaustive", "exhaustive", exhaustive)
+register("relaxation", "relaxation + rounding", relaxation)
 # continuous domains (stochgram.placement.continuous) and the wing sweep's other entries
-register("pso_ipm", "PSO + interior point", "black", "o", kind="continuous")
-register("pso", "PSO", "0.4", "o", kind="continuous")
-register("random", "best random", "tab:gray", "x", kind="continuous")
-register("pysensors_qr", "PySensors GQR", "tab:green", "v", kind="discrete")
+register("pso_ipm", "PSO + interior point", kind="continuous")
+register("pso", "PSO", kind="continuous", stage_of="pso_ipm")
+register("random", "best random", kind="continuous")
+register("pysensors_qr", "PySensors GQR")
 
 
 def certificate_bound(c: Candidates, r: int, objective: Objective) -> float | None:
@@ -256,7 +288,7 @@ def select(
     w_nu: float | None = None,
     method: str = "greedy",
     coords=None,
-    min_distance: float = 0.0,
+    d_allowed: float = 0.0,
     certify: bool = True,
     dims: tuple[str, ...] | None = None,
     allow_indefinite: bool = False,
@@ -281,7 +313,7 @@ def select(
     method : str
         ``"greedy"``, ``"grid"`` (greedy + 1-swaps), ``"exhaustive"`` (small p) or
         ``"relaxation"``.
-    coords, min_distance
+    coords, d_allowed
         Candidate positions (p, d) and the smallest allowed distance between chosen ones.
     certify : bool
         Compute the certified bound and the gap (needs cvxpy, the ``placement`` extra;
@@ -304,7 +336,7 @@ def select(
     if method not in REGISTRY or REGISTRY[method].fn is None:
         usable = [k for k, v in REGISTRY.items() if v.fn is not None]
         raise ValueError(f"unknown method {method!r}; choose one of {usable}")
-    c = Candidates(candidate_gramians(W, dims), coords, min_distance, allow_indefinite)
+    c = Candidates(candidate_gramians(W, dims), coords, d_allowed, allow_indefinite)
     r = integer(r, "r", 1, c.p)
     indices, info = REGISTRY[method].fn(c, r, obj, **options)
     Wl = c.layout_gramians(indices)

@@ -67,7 +67,7 @@ def variant_report(
         for w in w_nu:
             # the bias-corrected Gramians are not PSD (W minus an estimated floor)
             res = grid(ref.with_weight(w), r, Wn[name], allow_indefinite=name == "corrected")
-            layouts[f"{w:g}"] = {"positions": res["layout"].tolist(), "cost": res["cost"]}
+            layouts[f"{w:g}"] = {"positions": res.positions.tolist(), "cost": res.cost}
         summary[name] = {
             "nu_map_median": float(np.median(v_nu)),
             "kappa_map_median": float(np.median(v_ka)),

@@ -8,6 +8,9 @@
   (:func:`stochgram.placement.select.swap_search`).
 - ``qr_ranking``: PySensors' general QR (GQR) with its distance constraint, on the snapshot
   matrix of the perturbation signals (SVD basis).
+
+Each returns a :class:`~stochgram.placement.select.Selection` named by its registry key,
+with the positions (m), the ensemble-mean cost and the per-build costs.
 """
 
 from __future__ import annotations
@@ -15,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from ....geometry import SPACING_RTOL, far_enough, min_distance
+from ....placement.select import Selection, swap_search
 from ....placement.select import greedy as greedy_candidates
-from ....placement.select import swap_search
 from .domain import PlacementProblem
 
 __all__ = [
@@ -33,8 +36,9 @@ __all__ = [
 
 def random_layouts(
     problem: PlacementProblem, r: int, n: int, rng: np.random.Generator, batch: int = 256
-) -> dict:
-    """Best of ``n`` feasible layouts drawn uniformly (rejection of too-close sensors)."""
+) -> Selection:
+    """Best of ``n`` feasible layouts drawn uniformly (rejection of too-close sensors);
+    ``info["evaluated"]`` is the number of layouts scored."""
     lb, ub = problem.bounds
     best, best_cost, drawn = None, np.inf, 0
     tries = 0
@@ -51,24 +55,31 @@ def random_layouts(
         if c[i] < best_cost:
             best, best_cost = L[i].copy(), float(c[i])
         drawn += L.shape[0]
-    return {"layout": best, "cost": best_cost, "evaluated": drawn}
+    builds = problem.build_costs(best)
+    return Selection("random", [], best, best_cost, builds, info={"evaluated": drawn})
 
 
-def node_layout(problem: PlacementProblem, nodes: list[int], Wn: np.ndarray | None = None) -> dict:
-    """Layout and cost of a node design, on the node Gramians ``Wn`` if given (else the
-    problem's own)."""
+def node_layout(
+    problem: PlacementProblem,
+    nodes: list[int],
+    Wn: np.ndarray | None = None,
+    method: str = "grid",
+) -> Selection:
+    """The node design ``nodes`` as the selection of ``method`` (a registry key): positions,
+    cost and per-build costs on the node Gramians ``Wn`` if given (else the problem's own)."""
     if Wn is None:
         W = problem.layout_gramians(problem.nodes()[nodes][None])[0]
     else:
         W = Wn[nodes].sum(axis=0)
-    return {"nodes": nodes, "layout": problem.nodes()[nodes], "cost": float(problem.objective(W))}
+    builds = problem.objective.build_values(W)
+    return Selection(method, list(nodes), problem.nodes()[nodes], float(builds.mean()), builds)
 
 
-def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> dict:
+def greedy(problem: PlacementProblem, r: int, Wn: np.ndarray | None = None) -> Selection:
     """Greedy node selection; ``Wn`` are the node Gramians (p, K, 2, 2) if precomputed (or
     another ensemble's, which then also gives the cost)."""
     chosen, _ = greedy_candidates(problem.candidates(Wn), r, problem.objective)
-    return node_layout(problem, chosen, Wn)
+    return node_layout(problem, chosen, Wn, "greedy")
 
 
 def grid(
@@ -78,13 +89,15 @@ def grid(
     max_passes: int = 20,
     start: list[int] | None = None,
     allow_indefinite: bool = False,
-) -> dict:
+) -> Selection:
     """Discrete form: greedy start (or the nodes ``start``, e.g. :func:`greedy`'s already
     found), then swap a sensor for a better node until none helps (node Gramians ``Wn`` as
     in :func:`greedy`; ``allow_indefinite`` as in :meth:`PlacementProblem.candidates`)."""
     c = problem.candidates(Wn, allow_indefinite)
-    chosen, _ = swap_search(c, r, problem.objective, start=start, max_passes=max_passes)
-    return node_layout(problem, chosen, Wn)
+    chosen, info = swap_search(c, r, problem.objective, start=start, max_passes=max_passes)
+    sel = node_layout(problem, chosen, Wn, "grid")
+    sel.info.update(info)
+    return sel
 
 
 def qr_modes(problem: PlacementProblem, r: int, modes: int = 20) -> int:
@@ -142,7 +155,7 @@ def qr_ranking(
     modes: int = 20,
     basis: np.ndarray | None = None,
     pivots: np.ndarray | None = None,
-) -> dict:
+) -> Selection:
     """PySensors' GQR design of r sensors on the perturbation signals (:func:`qr_pivots`).
 
     The snapshot matrix holds the output differences of every node (samples x nodes); its
@@ -160,4 +173,4 @@ def qr_ranking(
     chosen = [int(k) for k in pivots[:r]]
     if len(chosen) < r or not far_enough(min_distance(nodes[chosen][None])[0], problem.d_allowed):
         raise ValueError(f"PySensors' GQR found no {r} nodes that keep the spacing")
-    return node_layout(problem, chosen)
+    return node_layout(problem, chosen, method="pysensors_qr")

@@ -11,7 +11,7 @@ import pandas as pd
 from ....placement.kappa import kappa_bounds
 from ....placement.objectives import Objective
 from ....placement.relax import relax
-from ....placement.select import round_relaxed
+from ....placement.select import REGISTRY, round_relaxed
 from .domain import PlacementProblem
 from .score import case_layouts
 
@@ -59,20 +59,23 @@ def certificates(
     Returns
     -------
     DataFrame
-        ``ensemble, objective, r, bound, method, cost, gap, node_design``: ``gap = (cost -
-        bound) / |bound|``. A bound is the NumPy certificate of a solve that ended optimal
-        (:func:`stochgram.placement.relax.relax`) or the verified kappa bound; where there
-        is none the rows are dropped and the reason logged. The bound holds for every node design
+        ``ensemble, objective, r, bound, method, w_nu, cost, gap, node_design``: ``method``
+        is a registry key (:data:`stochgram.placement.REGISTRY`) and ``w_nu`` the weight of
+        the case whose design it is (NaN for ``relaxation``, the rounded relaxation of the
+        row's own objective); ``gap = (cost - bound) / |bound|``. A bound is the NumPy
+        certificate of a solve that ended optimal (:func:`stochgram.placement.relax.relax`)
+        or the verified kappa bound; where there is none the rows are dropped and the reason
+        logged. The bound holds for every node design
         (``node_design``); designs at continuous positions see interpolated stimuli, which
         are not convex combinations of node Gramians (the sigmoid is nonlinear), so for
         them it is a reference only.
     """
-    designs = {}
-    for c in cases:
-        w = f"{c['w_nu']:g}"
-        for name, pos in case_layouts(c).items():
-            if name != "pso":
-                designs[f"{name}_w{w}"] = pos
+    designs = {
+        (name, float(c["w_nu"])): pos
+        for c in cases
+        for name, pos in case_layouts(c).items()
+        if REGISTRY[name].stage_of is None
+    }
     rows = []
     for ensemble, problem in problems.items():
         cand = problem.candidates((node_gramians or {}).get(ensemble))
@@ -89,8 +92,8 @@ def certificates(
             entries = dict(designs)
             if extra is not None:
                 own, _ = round_relaxed(cand, extra, r, Objective(obj))
-                entries["relax_round"] = nodes[own]
-            for name, pos in entries.items():
+                entries["relaxation", np.nan] = nodes[own]
+            for (name, w_nu), pos in entries.items():
                 W = problem.layout_gramians(pos[None])[0]
                 cost = float(Objective(obj)(W))
                 dist = np.min(np.linalg.norm(pos[:, None] - nodes[None], axis=-1), axis=1)
@@ -101,6 +104,7 @@ def certificates(
                         "r": r,
                         "bound": bound,
                         "method": name,
+                        "w_nu": w_nu,
                         "cost": cost,
                         "gap": (cost - bound) / abs(bound),
                         "node_design": bool(np.all(dist < 1e-9)),

@@ -7,9 +7,11 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import MaxNLocator
 
 from ....geometry import tensor_grid
-from ....placement.select import REGISTRY
+from ....placement.select import REGISTRY, methods
+from ....plotting import method_style
 
 __all__ = ["grid_image", "placement_cost", "placement_gap", "placement_layouts"]
 
@@ -22,27 +24,28 @@ def grid_image(x, y, v):
     return xs, ys, V
 
 
-def placement_cost(
-    summary: pd.DataFrame, methods=("pso_ipm", "grid", "greedy", "pysensors_qr", "random")
-):
+def placement_cost(summary: pd.DataFrame, shown=None):
     """The paper's Fig. 5 top: cost vs number of sensors, on the held-out test builds.
+
+    ``shown``: the methods (registry keys) to draw; by default every registered method in
+    the summary except intermediate stages (:func:`stochgram.placement.select.methods`).
 
     Filled markers with 2-standard-error bars: the test cost; hollow markers: the same
     layouts' cost on the training builds (in-sample). One panel per w_nu (their scales
     differ by orders of magnitude); the 4th-degree polynomial is fitted to ``log10`` of the
     ``pso_ipm`` test costs (they span decades, where a polynomial in J overshoots).
     """
+    shown = list(shown) if shown is not None else methods(summary["method"])
     weights = sorted(summary["w_nu"].unique())
     fig, axes = plt.subplots(
         1, len(weights), figsize=(7.0, 3.0), constrained_layout=True, squeeze=False
     )
     for ax, w in zip(axes[0], weights, strict=True):
         g = summary[summary.w_nu == w]
-        for k, m in enumerate(methods):
+        for k, m in enumerate(shown):
             s = g[g.method == m].sort_values("r")
-            style = REGISTRY[m]
-            color, marker, label = style.color, style.marker, style.label
-            shift = (k - len(methods) / 2) * 0.08
+            (color, marker), label = method_style(m), REGISTRY[m].label
+            shift = (k - len(shown) / 2) * 0.08
             ax.errorbar(
                 s.r + shift,
                 s.cost_test,
@@ -77,6 +80,7 @@ def placement_cost(
         ax.plot([], [], "o", mfc="none", color="0.4", label="training builds (in-sample)")
         ax.set_yscale("log")
         ax.set_xlabel("number of sensors r")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_ylabel(r"$\bar J = \overline{\kappa + w_\nu \nu}$")
         ax.set_title(rf"$w_\nu = {w:g}$")
         ax.grid(alpha=0.3)
@@ -118,10 +122,15 @@ def placement_layouts(maps, cases: list[dict]):
     return fig
 
 
-def placement_gap(certs: pd.DataFrame, methods=None):
+def placement_gap(certs: pd.DataFrame, shown=None):
     """Relative gap to the relaxation bound vs r, one panel per objective (symlog axis):
     the test ensemble (solid; its own bound and the designs' test costs) and the training
-    ensemble (dashed)."""
+    ensemble (dashed).
+
+    ``shown``: ``(method, w_nu)`` pairs to draw (``w_nu`` NaN for the rounded relaxation);
+    by default the relaxation, ours at every weight, and every other method at the largest
+    weight (the paper's objective).
+    """
     objectives = [o for o in ("nu", "det_root", "log_det", "kappa") if o in set(certs.objective)]
     titles = {
         "nu": r"mean $\nu$",
@@ -129,25 +138,27 @@ def placement_gap(certs: pd.DataFrame, methods=None):
         "log_det": r"$-$mean log det",
         "kappa": r"mean $\kappa$ (per-build bound)",
     }
-    methods = methods or [
-        m
-        for m in (
-            "relax_round",
-            "pso_ipm_w0",
-            "pso_ipm_w0.1",
-            "grid_w0.1",
-            "greedy_w0.1",
-            "pysensors_qr_w0.1",
-            "random_w0.1",
-        )
-        if m in set(certs.method)
-    ]
+    weights = sorted(certs["w_nu"].dropna().unique())
+    if shown is None:
+        shown = []
+        for m in methods(certs["method"]):
+            if m == "relaxation":
+                shown.append((m, np.nan))
+            else:
+                shown += [(m, w) for w in (weights if m == "pso_ipm" else weights[-1:])]
+
+    def rows(g, m, w):
+        return g[(g.method == m) & (g.w_nu.isna() if w != w else g.w_nu == w)]
+
+    def label(m, w):
+        return REGISTRY[m].label + ("" if w != w else rf", $w_\nu = {w:g}$")
+
     fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.0), constrained_layout=True, sharex=True)
     for ax, obj in zip(axes.ravel(), objectives, strict=False):
         g = certs[certs.objective == obj]
-        for k, m in enumerate(methods):  # one colour per method in every panel
+        for k, (m, w) in enumerate(shown):  # one colour per design in every panel
             for ens, ls in (("test", "-"), ("train", "--")):
-                s = g[(g.method == m) & (g.ensemble == ens)].sort_values("r")
+                s = rows(g[g.ensemble == ens], m, w).sort_values("r")
                 if len(s):
                     ax.plot(
                         s.r,
@@ -156,7 +167,7 @@ def placement_gap(certs: pd.DataFrame, methods=None):
                         lw=1,
                         ls=ls,
                         color=f"C{k}",
-                        label=m if ens == "test" else None,
+                        label=label(m, w) if ens == "test" else None,
                     )
         ax.axhline(0, color="0.5", lw=0.8)
         ax.set_yscale("symlog", linthresh=1.0)
@@ -165,8 +176,11 @@ def placement_gap(certs: pd.DataFrame, methods=None):
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("number of sensors r")
-    axes[0][0].legend(frameon=False, fontsize=6)
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     axes[0][0].plot([], [], "k--", lw=1, label="training builds")
+    # below the panels: inside, the legend covers the curves
+    fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside lower center", ncol=3,
+               frameon=False, fontsize=7)  # fmt: skip
     fig.suptitle(
         "Certified optimality gaps (bound: convex relaxation of the node design); "
         "solid: test builds",

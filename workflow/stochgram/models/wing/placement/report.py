@@ -6,12 +6,13 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from ....placement.select import REGISTRY, methods
 from .score import paired_difference
 
 __all__ = ["claims", "summary_frame", "versus_baselines"]
 
-METHODS = ("pso_ipm", "pso", "random", "greedy", "grid", "pysensors_qr")
-BASELINES = ("random", "greedy", "grid", "pysensors_qr")
+#: The sweep's own method; every other registered method in a case is a baseline.
+OURS = "pso_ipm"
 
 
 def summary_frame(cases: list[dict]) -> pd.DataFrame:
@@ -19,7 +20,10 @@ def summary_frame(cases: list[dict]) -> pd.DataFrame:
     cases (runtime of the whole case job)."""
     rows = []
     for c in cases:
-        for m in METHODS:
+        unknown = sorted(set(c["scores"]) - set(REGISTRY))
+        if unknown:
+            raise ValueError(f"r={c['r']}: methods {unknown} are not registry keys")
+        for m in methods(c["scores"], stages=True):
             s = c["scores"][m]
             rows.append(
                 {
@@ -44,9 +48,9 @@ def versus_baselines(cases: list[dict], z: float = 2.0) -> dict:
     """
     out: dict = {}
     for c in sorted(cases, key=lambda c: (c["w_nu"], c["r"])):
-        ours = c["scores"]["pso_ipm"]["build_costs_test"]
+        ours = c["scores"][OURS]["build_costs_test"]
         per = {}
-        for m in BASELINES:
+        for m in (m for m in methods(c["scores"]) if m != OURS):
             d, se = paired_difference(ours, c["scores"][m]["build_costs_test"])
             per[m] = {"difference": d, "se": se, "within": bool(d <= z * se)}
         out.setdefault(f"{c['w_nu']:g}", {})[str(c["r"])] = per
@@ -90,7 +94,7 @@ def claims(
     high = energy >= np.quantile(energy, energy_quantile)
     out: dict = {"convergence": {}, "layouts": {}, "cost": "test (held-out builds)"}
     for w, g in df.groupby("w_nu"):
-        ours = g[g.method == "pso_ipm"].set_index("r")["cost_test"].sort_index()
+        ours = g[g.method == OURS].set_index("r")["cost_test"].sort_index()
         rel = (-(ours.diff() / ours.shift(1))).dropna()
         out["convergence"][f"{w:g}"] = {
             "last5_relative_decrease": rel.tail(5).round(6).tolist(),

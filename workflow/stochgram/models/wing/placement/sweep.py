@@ -13,6 +13,7 @@ import numpy as np
 
 from ....geometry import far_enough, max_sensors, min_distance
 from ....placement.continuous import pso_ipm
+from ....placement.select import REGISTRY, Selection
 from ....seeds import job_seed
 from .baselines import greedy, grid, random_layouts
 from .domain import PlacementProblem
@@ -106,18 +107,18 @@ def run_case(
     start = time.perf_counter()
     Wn = problem.node_gramians() if Wn is None else Wn
     first = greedy(problem, r, Wn)  # also the grid search's start
-    base = {"greedy": first, "grid": grid(problem, r, Wn, start=first["nodes"])}
+    base = {"greedy": first, "grid": grid(problem, r, Wn, start=first.outputs)}
     rngs = [np.random.default_rng(s) for s in seed.spawn(runs)]  # PSO run k: child k
     base["random"] = random_layouts(problem, r, random_count, np.random.default_rng(random_seed))
     log.info(
         "r=%d w_nu=%g baselines: %s",
         r,
         problem.w_nu,
-        {k: round(v["cost"], 4) for k, v in base.items()},
+        {k: round(v.cost, 4) for k, v in base.items()},
     )
 
     chosen = {"grid": seed_with_grid, "random": seed_with_random}
-    seeds = [base[k]["layout"] for k, on in chosen.items() if on]
+    seeds = [base[k].positions for k, on in chosen.items() if on]
     init = np.stack(seeds) if seeds else None
     sel = pso_ipm(
         problem.domain(),
@@ -139,7 +140,7 @@ def run_case(
             f"r = {r}, w_nu = {problem.w_nu:g}: the optimised layout violates the spacing "
             f"d_allowed = {problem.d_allowed:g} m with cost {sel.cost:.6g}; config key "
             f"'placement.penalty' ({problem.penalty:g}) is below the feasible costs (greedy: "
-            f"{first['cost']:.6g}); leave it infinite (.inf) or raise it"
+            f"{first.cost:.6g}); leave it infinite (.inf) or raise it"
         )
     info = sel.info
     return {
@@ -159,13 +160,20 @@ def run_case(
     }
 
 
-def _baseline_entry(result: dict) -> dict:
-    return {"cost": result["cost"], "positions": np.asarray(result["layout"]).tolist()}
+def _baseline_entry(result: Selection) -> dict:
+    return {"cost": result.cost, "positions": np.asarray(result.positions).tolist()}
 
 
-def add_baseline(case: dict, name: str, result: dict) -> dict:
-    """The case (a :func:`run_case` dict) with one more baseline ``name``: ``result`` holds
-    its ``layout`` (r, 2) in m and its ``cost`` on the training builds at the case's weight."""
-    if np.asarray(result["layout"]).shape[0] != case["r"]:
-        raise ValueError(f"baseline {name!r} has {len(result['layout'])} sensors, not {case['r']}")
-    return {**case, "baselines": {**case["baselines"], name: _baseline_entry(result)}}
+def add_baseline(case: dict, result: Selection) -> dict:
+    """The case (a :func:`run_case` dict) with one more baseline, stored under its method's
+    registry key: ``result`` holds its positions (r, 2) in m and its cost on the training
+    builds at the case's weight."""
+    if result.method not in REGISTRY:
+        raise ValueError(
+            f"baseline {result.method!r} is not a registered method: {list(REGISTRY)}"
+        )
+    if np.asarray(result.positions).shape[0] != case["r"]:
+        raise ValueError(
+            f"baseline {result.method!r} has {len(result.positions)} sensors, not {case['r']}"
+        )
+    return {**case, "baselines": {**case["baselines"], result.method: _baseline_entry(result)}}
