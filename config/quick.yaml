@@ -171,7 +171,7 @@ literature:
       - {name: radial_2, points: [[-0.001, 0.009], [-0.049, -0.003]]}
       - {name: radial_3, points: [[-0.001, 0.009], [-0.042, -0.0115]]}
       - {name: radial_4, points: [[-0.001, 0.009], [-0.022, -0.0115]]}
-    spacing: 2.0e-3         # arc-length spacing of the node designs' points along every vein (each vein cut into equal arcs of at most this) [m]
+    arc_step: 2.0e-3        # arc-length step between the node designs' candidate points along every vein (each vein cut into equal arcs of at most this; not the sensors' spacing d_allowed) [m]
     design: A               # information design compared (A, D or E) [-]
     horizon: 0.02           # its window, one of estimation.placement.horizons [s]
     sigma_y: 0.01           # measurement noise of its held-out judge [-]

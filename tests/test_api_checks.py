@@ -95,13 +95,13 @@ def test_coords_must_be_one_row_per_candidate():
 def test_min_distance_must_be_finite_and_nonnegative(d):
     """The report's case: NaN or a negative distance turned the spacing rule off."""
     coords = np.column_stack([np.arange(3.0), np.zeros(3)])
-    with pytest.raises(ValueError, match="min_distance must be"):
+    with pytest.raises(ValueError, match="d_allowed must be"):
         placement.select(
             per_output(outputs=3),
             r=2,
             objective="nu",
             coords=coords,
-            min_distance=d,
+            d_allowed=d,
             certify=False,
         )
 

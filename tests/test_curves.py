@@ -38,16 +38,16 @@ def test_arc_length_parameter_maps_onto_the_polylines():
     assert NET.curve_of([0.0, 6.9, 7.1, 12.0]).tolist() == [0, 0, 1, 1]
 
 
-@pytest.mark.parametrize("spacing", [0.3, 1.0, 2.2])
-def test_sampled_points_lie_on_their_curves_and_keep_the_spacing_along_each(spacing):
-    pts, s = NET.sample(spacing)
+@pytest.mark.parametrize("arc_step", [0.3, 1.0, 2.2])
+def test_sampled_points_lie_on_their_curves_and_keep_the_step_along_each(arc_step):
+    pts, s = NET.sample(arc_step)
     curve = NET.curve_of(s)
     for k, (name, poly) in enumerate(NET.curves.items()):
         mine = pts[curve == k]
         assert max(_distance_to_polyline(p, poly) for p in mine) < 1e-12, name
-        # equal arcs of at most the spacing, end to end (the chord of an arc is at most it)
+        # equal arcs of at most the step, end to end (the chord of an arc is at most it)
         along = np.diff(s[curve == k])
-        assert np.all(along <= spacing + 1e-9) and np.ptp(along) < 1e-9, name
+        assert np.all(along <= arc_step + 1e-9) and np.ptp(along) < 1e-9, name
         assert abs(along.sum() - NET.lengths[k]) < 1e-9, name
     # both ends of every curve are candidates
     ends = np.array([p for poly in NET.curves.values() for p in (poly[0], poly[-1])])
@@ -111,7 +111,7 @@ def test_pso_on_the_arc_length_finds_the_peaks_and_keeps_the_spacing():
         objective="trace_inv",
         method="grid",
         coords=pts,
-        min_distance=0.5,
+        d_allowed=0.5,
         certify=False,
         dims=("candidate", "build", "row", "col"),
     )

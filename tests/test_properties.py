@@ -112,7 +112,7 @@ def candidate_sets(draw):
 @given(candidate_sets(), st.sampled_from(["nu", "kappa", "det_root"]))
 def test_select_returns_feasible_layouts_no_better_than_the_optimum(cands, objective):
     W, coords, r, d = cands
-    kw = dict(objective=objective, coords=coords, min_distance=d, dims=DIMS)
+    kw = dict(objective=objective, coords=coords, d_allowed=d, dims=DIMS)
     try:
         best = placement.select(W, r, method="exhaustive", certify=False, **kw)
     except ValueError as err:
@@ -162,13 +162,13 @@ def test_bad_r_is_refused_by_name(r):
 @given(st.floats(allow_nan=True, allow_infinity=True).filter(lambda x: not 0 <= x < np.inf))
 def test_bad_min_distance_is_refused_by_name(d):
     W = np.tile(np.eye(2), (3, 1, 1, 1))
-    with pytest.raises(ValueError, match="min_distance must be"):
+    with pytest.raises(ValueError, match="d_allowed must be"):
         placement.select(
             W,
             1,
             objective="nu",
             coords=np.zeros((3, 2)),
-            min_distance=d,
+            d_allowed=d,
             dims=DIMS,
             certify=False,
         )

@@ -1008,10 +1008,10 @@ properties:
               - {name: radial_2, points: [[-0.001, 0.009], [-0.049, -0.003]]}
               - {name: radial_3, points: [[-0.001, 0.009], [-0.042, -0.0115]]}
               - {name: radial_4, points: [[-0.001, 0.009], [-0.022, -0.0115]]}
-          spacing:
+          arc_step:
             type: number
             exclusiveMinimum: 0
-            description: arc-length spacing of the node designs' points [m]
+            description: arc-length step between the node designs' candidate points along every vein [m]
             default: 0.0005
           design:
             type: string

@@ -27,13 +27,15 @@ __all__ = [
     "tensor_grid",
 ]
 
-#: Relative tolerance of the spacing rule: d_ij >= d (1 - SPACING_RTOL) counts as d apart.
+#: Relative tolerance of the spacing rule: d_ij >= d_allowed (1 - SPACING_RTOL) counts as
+#: d_allowed apart.
 SPACING_RTOL = 1e-9
 
 
-def far_enough(distance, d: float) -> np.ndarray:
-    """Whether distances are at least ``d`` (with the relative tolerance SPACING_RTOL)."""
-    return np.asarray(distance) >= d * (1.0 - SPACING_RTOL)
+def far_enough(distance, d_allowed: float) -> np.ndarray:
+    """Whether distances are at least ``d_allowed`` (with the relative tolerance
+    SPACING_RTOL)."""
+    return np.asarray(distance) >= d_allowed * (1.0 - SPACING_RTOL)
 
 
 def tensor_grid(x: np.ndarray, y: np.ndarray):
@@ -207,23 +209,27 @@ def pairwise_distances(pos: np.ndarray) -> np.ndarray:
 
 
 def min_distance(pos: np.ndarray) -> np.ndarray:
-    """Smallest spacing of each layout (inf for a single point)."""
+    """Smallest distance between the points of each layout, the paper's d_min (inf for a
+    single point)."""
     d = pairwise_distances(pos)
     return d.min(axis=-1) if d.shape[-1] else np.full(pos.shape[:-2], np.inf)
 
 
-def spacing_mask(coords: np.ndarray, chosen, d: float) -> np.ndarray:
-    """Which of the points ``coords`` (p, 2) are at least ``d`` from every chosen point."""
+def spacing_mask(coords: np.ndarray, chosen, d_allowed: float) -> np.ndarray:
+    """Which of the points ``coords`` (p, 2) are at least ``d_allowed`` from every chosen
+    point."""
     ok = np.ones(coords.shape[0], dtype=bool)
     for k in chosen:
-        ok &= far_enough(np.linalg.norm(coords - coords[k], axis=1), d)
+        ok &= far_enough(np.linalg.norm(coords - coords[k], axis=1), d_allowed)
     return ok
 
 
-def max_sensors(width: float, height: float, d: float) -> int:
-    """Upper bound on how many points at least ``d`` apart fit in a ``width x height`` box.
+def max_sensors(width: float, height: float, d_allowed: float) -> int:
+    """Upper bound on how many points at least ``d_allowed`` apart fit in a ``width x
+    height`` box.
 
-    Discs of diameter d around the points are disjoint and lie in the box grown by d/2, and
-    no packing of discs is denser than the hexagonal one (pi / sqrt(12)).
+    Discs of diameter d_allowed around the points are disjoint and lie in the box grown by
+    d_allowed/2, and no packing of discs is denser than the hexagonal one (pi / sqrt(12)).
     """
+    d = d_allowed
     return int((width + d) * (height + d) * 2.0 / (np.sqrt(3.0) * d**2))

@@ -29,7 +29,7 @@ class Candidates:
         Per-output Gramian ensembles.
     coords : (p, d) ndarray, optional
         Positions of the candidates.
-    min_distance : float
+    d_allowed : float
         Smallest allowed distance between chosen candidates (needs ``coords``); finite and
         >= 0.
     allow_indefinite : bool
@@ -41,7 +41,7 @@ class Candidates:
 
     gramians: np.ndarray
     coords: np.ndarray | None = None
-    min_distance: float = 0.0
+    d_allowed: float = 0.0
     allow_indefinite: bool = False
 
     def __post_init__(self):
@@ -53,7 +53,7 @@ class Candidates:
         if self.p < 1:
             raise ValueError("gramians must hold at least one candidate")
         symmetric_psd(self.gramians, "candidate Gramians", PSD_RTOL, not self.allow_indefinite)
-        self.min_distance = nonnegative(self.min_distance, "min_distance")
+        self.d_allowed = nonnegative(self.d_allowed, "d_allowed")
         if self.coords is not None:
             coords = np.asarray(self.coords, dtype=float)
             if coords.ndim != 2 or coords.shape[0] != self.p:
@@ -65,8 +65,8 @@ class Candidates:
             if not np.all(np.isfinite(coords)):
                 raise ValueError("coords has non-finite entries")
             self.coords = coords
-        elif self.min_distance > 0:
-            raise ValueError("min_distance > 0 needs the candidates' coords")
+        elif self.d_allowed > 0:
+            raise ValueError("d_allowed > 0 needs the candidates' coords")
         self._close: dict[int, np.ndarray] = {}
         self._cliques = None
 
@@ -81,7 +81,7 @@ class Candidates:
         candidate alone) and kept: the searches ask about overlapping sets many times.
         """
         ok = np.ones(self.p, dtype=bool)
-        if self.coords is not None and self.min_distance > 0:
+        if self.coords is not None and self.d_allowed > 0:
             for k in chosen:
                 ok[self._too_close(int(k))] = False
         ok[list(chosen)] = False
@@ -91,7 +91,7 @@ class Candidates:
         """Indices of the candidates closer than the minimum distance to candidate k."""
         close = self._close.get(k)
         if close is None:
-            close = np.flatnonzero(~spacing_mask(self.coords, [k], self.min_distance))
+            close = np.flatnonzero(~spacing_mask(self.coords, [k], self.d_allowed))
             self._close[k] = close
         return close
 
@@ -106,13 +106,13 @@ class Candidates:
         contains every feasible layout, and is much tighter where the best candidates
         crowd together (:func:`stochgram.placement.relax.relax`).
         """
-        if self.coords is None or self.min_distance <= 0:
+        if self.coords is None or self.d_allowed <= 0:
             return None
         import scipy.sparse as sp
 
         if self._cliques is None:
             d = self.coords.shape[1]
-            h = self.min_distance * (1 - 2 * SPACING_RTOL) / np.sqrt(d)
+            h = self.d_allowed * (1 - 2 * SPACING_RTOL) / np.sqrt(d)
             rows, cols = [], []
             for i, c in enumerate(self.coords):
                 m = np.flatnonzero(np.all((self.coords >= c) & (self.coords < c + h), axis=1))

@@ -8,7 +8,7 @@ continuous :class:`~.continuous.Domain` into one on that parameter, which every 
 method optimises (PSO + interior point, :func:`~.continuous.pso_ipm`). Its spacing rule is
 the domain's: every two sensors at least ``d_allowed`` apart in the plane, on the same curve
 or on different ones. The discrete methods (node designs) choose among points along the
-curves, :meth:`CurveNetwork.sample`: each curve cut into equal arcs of at most ``spacing``.
+curves, :meth:`CurveNetwork.sample`: each curve cut into equal arcs of at most ``arc_step``.
 """
 
 from __future__ import annotations
@@ -86,16 +86,16 @@ class CurveNetwork:
         edges = np.cumsum(self._lengths)[:-1]
         return np.searchsorted(edges, np.asarray(s, dtype=float), side="right")
 
-    def sample(self, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    def sample(self, arc_step: float) -> tuple[np.ndarray, np.ndarray]:
         """Points (N, d) along every curve, both ends included, each curve cut into equal
-        arcs of at most ``spacing``, and their parameters (N,). The parameter of a curve's
+        arcs of at most ``arc_step``, and their parameters (N,). The parameter of a curve's
         last point lies 1e-12 of its length before the next curve's first (where the
         parameter passes from one curve to the next)."""
-        if not spacing > 0:
-            raise ValueError(f"spacing must be > 0, got {spacing!r}")
+        if not arc_step > 0:
+            raise ValueError(f"arc_step must be > 0, got {arc_step!r}")
         params, offset = [], 0.0
         for length in self._lengths:
-            n = int(np.ceil(length / spacing - 1e-9))
+            n = int(np.ceil(length / arc_step - 1e-9))
             local = np.linspace(0.0, length, n + 1)
             local[-1] = length * (1 - 1e-12)
             params.append(offset + local)

@@ -196,7 +196,7 @@ def design_layouts(
     coords: np.ndarray,
     r_values,
     objectives: dict[str, str],
-    min_spacing: float,
+    d_allowed: float,
     certify: tuple[str, ...] = (),
 ) -> list[dict]:
     """The layouts of each objective and r from per-candidate informations (p, 2, 2).
@@ -219,7 +219,7 @@ def design_layouts(
                 objective=objective,
                 method="grid",
                 coords=coords,
-                min_distance=min_spacing,
+                d_allowed=d_allowed,
                 certify=name in certify,
                 dims=("candidate", "build", "row", "col"),
             )

@@ -7,7 +7,7 @@ illustrative, not measured. Two objectives, each against the same objective on t
 wing:
 
 - the paper's ``kappa + w_nu nu`` on the training ensemble: the best node design on points
-  along the veins (greedy + 1-swaps, ``spacing`` apart along each vein) seeds PSO on the
+  along the veins (greedy + 1-swaps on points ``arc_step`` apart along each vein) seeds PSO on the
   veins' arc length, refined by the interior point (:func:`~stochgram.placement.pso_ipm`);
   scored on the training builds and on the held-out test builds (paired over builds);
 - an information design (A: ``tr F^-1`` of the noise-free sensitivity of the ``probability``
@@ -45,7 +45,7 @@ def paper_on_veins(
     free: dict[float, np.ndarray],
     *,
     r: int,
-    spacing: float,
+    arc_step: float,
     seed,
     pso: dict,
     refine_maxiter: int,
@@ -58,15 +58,15 @@ def paper_on_veins(
         The training and the held-out test ensemble (same sensors and spacing).
     free : dict
         w_nu -> the free wing's r-sensor layout (r, 2) (m), the placement sweep's.
-    spacing : float
-        Arc-length spacing of the node design's points along the veins (m).
+    arc_step : float
+        Arc-length step between the node design's candidate points along the veins (m).
     seed : SeedSequence or int
         PSO run k of weight w: child k of ``job_seed(seed, "literature", "veins", w)``.
     pso : dict
         ``runs, particles, iterations, inertia, c1, c2, vmax, patience`` (``placement.pso``).
     """
     problem = replace(problem, compiled=True)
-    pts, s = network.sample(spacing)
+    pts, s = network.sample(arc_step)
     W = problem.point_gramians(pts)
     out = {}
     for w, free_pos in free.items():
@@ -77,7 +77,7 @@ def paper_on_veins(
             objective=p.objective,
             method="grid",
             coords=pts,
-            min_distance=p.d_allowed,
+            d_allowed=p.d_allowed,
             certify=False,
             dims=("candidate", "build", "row", "col"),
         )
@@ -126,7 +126,7 @@ def information_on_veins(
     network: CurveNetwork,
     *,
     r: int,
-    spacing: float,
+    arc_step: float,
     design: str,
     horizon: float,
     sigma_y: float,
@@ -138,7 +138,7 @@ def information_on_veins(
     (phidot, omega) summed, its SE, and each state's SNR ``|delta| / RMSE``."""
     objective = {design: DESIGN_OBJECTIVES[design]}
     found = {}
-    for name, pts in (("veins", network.sample(spacing)[0]), ("free", problem.candidates)):
+    for name, pts in (("veins", network.sample(arc_step)[0]), ("free", problem.candidates)):
         info = problem.candidate_information(pts, "probability", [horizon])[:, 0]
         found[name] = design_layouts(info, pts, [r], objective, d_allowed)[0]
     err = {}
