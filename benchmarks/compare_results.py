@@ -3,7 +3,8 @@
 For every JSON, CSV and NetCDF file under the first tree (benchmarks and logs excluded) it
 prints the largest difference of a numeric value from the second tree's, relative to the
 largest magnitude of that field in the first, and the field where it occurs; ``equal`` where
-every value is the same, ``missing`` where the second tree lacks the file. Run times
+every value is the same, ``missing`` where the second tree lacks the file. The table is also
+written, with the machine, commit and date, to the git-ignored ``benchmarks/records/``. Run times
 (fields and columns whose names contain ``runtime`` or end in ``_s``) are skipped. A changed
 string or flag counts as an infinite difference.
 
@@ -19,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import xarray as xr
+from provenance import write_record
 
 
 def timing(name: str) -> bool:
@@ -94,12 +96,16 @@ def compare(old: Path, new: Path) -> str:
 
 def main(old: str, new: str) -> None:
     old_root, new_root = Path(old), Path(new)
+    table = {}
     for path in sorted(old_root.rglob("*")):
         rel = path.relative_to(old_root)
         if rel.parts[0] in ("benchmarks", "logs") or path.suffix not in (".json", ".csv", ".nc"):
             continue
         other = new_root / rel
-        print(f"{str(rel):55s} {compare(path, other) if other.exists() else 'missing'}")
+        table[str(rel)] = compare(path, other) if other.exists() else "missing"
+        print(f"{str(rel):55s} {table[str(rel)]}")
+    paths = {"old": str(old_root.resolve()), "new": str(new_root.resolve())}
+    print(f"record: {write_record('compare_results', {**paths, 'files': table})}")
 
 
 if __name__ == "__main__":

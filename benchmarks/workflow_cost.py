@@ -3,7 +3,8 @@
 Reads every ``results/benchmarks/<rule>/<job>.tsv`` (Snakemake's ``benchmark:`` files:
 wall seconds ``s``, ``cpu_time`` in CPU-seconds, ``max_rss`` in MB) and prints, per rule,
 the number of jobs, the summed wall and CPU seconds, the largest job and the peak memory,
-with the totals; ``--json`` also writes them.
+with the totals, and writes them with the machine, commit and date to the git-ignored
+``benchmarks/records/`` (``provenance.write_record``); ``--json`` also writes them there.
 
 ``cpu_time`` undercounts long jobs. Snakemake samples a job's CPU time every 0.5 s for its
 first 15 s and then every 30 s, and records the last sample, so a job that runs longer
@@ -23,6 +24,7 @@ import json
 from pathlib import Path
 
 import pandas as pd
+from provenance import write_record
 
 #: Snakemake samples a benchmarked job every 0.5 s for 30 samples, then every 30 s.
 DENSE_SAMPLING_S = 15.0
@@ -74,13 +76,14 @@ def main() -> None:
         f"{total.wall_s:.0f} wall-s summed over jobs; {int(total.long_jobs)} jobs ran longer "
         f"than {DENSE_SAMPLING_S:g} s, where the sampled CPU time misses up to 30 s each"
     )
+    payload = {
+        "folder": str(args.folder.resolve()),
+        "rules": table.round(3).reset_index().to_dict("records"),
+        **total.to_dict(),
+    }
+    print(f"record: {write_record('workflow_cost', payload)}")
     if args.json:
-        args.json.write_text(
-            json.dumps(
-                {"rules": table.round(3).reset_index().to_dict("records"), **total.to_dict()},
-                indent=2,
-            )
-        )
+        args.json.write_text(json.dumps(payload, indent=2))
 
 
 if __name__ == "__main__":

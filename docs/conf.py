@@ -6,8 +6,11 @@ The results pages are rendered by the workflow (rule ``docs_results``) into
 ``results/docs/``; they and the figures they show are copied into ``docs/results/`` here,
 so that the site shows the numbers of the run it was built next to. Without a run, the
 results page says how to make them. ``STOCHGRAM_RESULTS`` points at another results folder.
+The Performance page's figures are rendered here from the newest release reference,
+``benchmarks/reference/<version>.json``.
 """
 
+import json
 import os
 import re
 import shutil
@@ -41,7 +44,7 @@ autodoc_default_options = {"members": True, "undoc-members": False, "ignore-modu
 autodoc_typehints = "none"  # the numpydoc sections give the types
 numpydoc_show_class_members = False
 numpydoc_xref_param_type = False
-exclude_patterns = ["_build"]
+exclude_patterns = ["_build", "results/performance_reference.md"]  # included by performance.md
 #: STOCHGRAM_DOCS_NO_API=1 leaves the API reference out (the tests' quick build of the pages
 #: rendered from a run; the full build, README and .ci/run, has it).
 NO_API = os.environ.get("STOCHGRAM_DOCS_NO_API") == "1"
@@ -54,13 +57,30 @@ RESULTS = Path(os.environ.get("STOCHGRAM_RESULTS", ROOT / "results"))
 GENERATED = HERE / "results"
 
 
+def _performance_reference() -> None:
+    """Render the newest ``benchmarks/reference/<version>.json`` for the Performance page."""
+    from stochgram.pipeline.docs import performance_page
+
+    refs = sorted(
+        (ROOT / "benchmarks" / "reference").glob("*.json"),
+        key=lambda p: tuple(int(x) for x in p.stem.split(".")),
+    )
+    text = (
+        performance_page(json.loads(refs[-1].read_text()))
+        if refs
+        else "No release reference in `benchmarks/reference/` yet.\n"
+    )
+    (GENERATED / "performance_reference.md").write_text(text)
+
+
 def _copy_results() -> list[str]:
     """Copy the rendered pages and their figures; return the pages' names."""
     shutil.rmtree(GENERATED, ignore_errors=True)
+    (GENERATED / "figures").mkdir(parents=True)
+    _performance_reference()
     pages = sorted((RESULTS / "docs").glob("*.md"))
     if not pages:
         return []
-    (GENERATED / "figures").mkdir(parents=True)
     for page in pages:
         text = page.read_text()
         shutil.copy2(page, GENERATED / page.name)

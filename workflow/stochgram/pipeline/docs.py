@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import pandas as pd
 
-__all__ = ["literature_page", "markdown_table", "placement_page", "uav_page"]
+__all__ = ["literature_page", "markdown_table", "performance_page", "placement_page", "uav_page"]
 
 
 def markdown_table(rows: Sequence[Sequence], header: Sequence[str]) -> str:
@@ -125,4 +125,56 @@ def literature_page(comparison: pd.DataFrame, weber: dict, veins: dict, made_by:
         + markdown_table(vein_rows, ["objective", "on veins", "free wing", "ratio"])
         + "\n"
         + _figure("veins", "The layouts on the veins (filled) and on the free wing (open).")
+    )
+
+
+def _clock(seconds: float) -> str:
+    m, s = divmod(round(seconds), 60)
+    return f"{m}:{s:02d}"
+
+
+def performance_page(reference: dict, top: int = 12) -> str:
+    """The release's reference figures (``benchmarks/reference/<version>.json``, written by
+    ``benchmarks/reference.py``): the machine, the default run against its budget with the
+    ``top`` rules by job seconds, and the UAV throughput."""
+    cpu, run, uav = reference["cpu"], reference["workflow"], reference["uav"]
+    flags = ", ".join(cpu["isa_flags"]) if cpu["isa_flags"] else "unknown"
+    budget = run["budget"]
+    met = run["wall_s"] <= budget["wall_s"] and run["job_wall_s"] <= budget["job_wall_s"]
+    rules = list(run["rules"].items())
+    rows = [
+        [f"`{n}`", v["jobs"], f"{v['job_wall_s']:.0f}", f"{v['max_rss_mb']:.0f}"]
+        for n, v in rules[:top]
+    ]
+    rest = rules[top:]
+    if rest:
+        rows.append(
+            [
+                f"the other {len(rest)} rules",
+                sum(v["jobs"] for _, v in rest),
+                f"{sum(v['job_wall_s'] for _, v in rest):.0f}",
+                f"{max(v['max_rss_mb'] for _, v in rest):.0f}",
+            ]
+        )
+    rows.append(["**total**", run["jobs"], f"**{run['job_wall_s']:.0f}**", ""])
+    return (
+        f"## Reference figures of {reference['version']}\n\n"
+        f"From `benchmarks/reference/{reference['version']}.json`, written on "
+        f"{reference['date'][:10]} at commit `{reference['commit']}`.\n"
+        f"Machine: {cpu['model']}, {cpu['cores']} logical cores, instruction-set flags "
+        f"{flags}; Python {reference['python']}. The speed probe (a fixed pure-Python loop, "
+        "`benchmarks/provenance.py`) took "
+        f"{reference['speed_probe_s']:.2f} s when the file was written and "
+        f"{run['speed_probe_s']:.2f} s in the session of the run: scale by it to compare "
+        "with your machine.\n\n"
+        f"**Default run** (`{run['config']}`, `-j{run['cores']}`, commit `{run['commit']}`): "
+        f"{_clock(run['wall_s'])} wall, {run['user_cpu_s']:.0f} user CPU-s (Snakemake "
+        f"included), {run['job_wall_s']:.0f} job wall-s over {run['jobs']} jobs. Budget: "
+        f"{_clock(budget['wall_s'])} wall and {budget['job_wall_s']:.0f} job-s: "
+        f"**{'met' if met else 'not met'}**.\n\n"
+        + markdown_table(rows, ["rule", "jobs", "job wall-s", "peak memory (MB)"])
+        + f"\n**UAV ensemble on one core** ({uav['builds']} builds, {uav['t1_s']:g} s): "
+        f"{uav['plain_steps_per_s']:.3g} trajectory-steps/s plain, "
+        f"{uav['compiled_steps_per_s']:.3g} compiled "
+        f"({uav['compiled_steps_per_s'] / uav['plain_steps_per_s']:.2f}×).\n"
     )
