@@ -38,7 +38,7 @@ from stochgram.gramian import gramian_from_differences  # noqa: E402
 from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.placement import domain  # noqa: E402
 from stochgram.models.wing.placement.point_kernel import interpolate_rows  # noqa: E402
-from stochgram.models.wing.placement.sweep import case_options, case_seeds, run_case  # noqa: E402
+from stochgram.models.wing.placement.sweep import CaseOptions, case_seeds, run_case  # noqa: E402
 
 
 def tanh_exp32(center, half, c, d):
@@ -78,10 +78,12 @@ def profile_case(problem, r: int, w_nu: float, config: str = "config/config.yaml
     cfg = yaml.safe_load(open(config))
     p = cfg["placement"]
     seed, random_seed = case_seeds(cfg["seed"], r, w_nu)
-    options = case_options(p["pso"], p["refine"], p["baselines"]["random_layouts"])
+    options = CaseOptions.from_config(p["pso"], p["refine"], p["baselines"]["random_layouts"])
     prof = cProfile.Profile()
     prof.enable()
-    out = run_case(problem.with_weight(w_nu), r, seed=seed, random_seed=random_seed, **options)
+    out = run_case(
+        problem.with_weight(w_nu), r, seed=seed, random_seed=random_seed, options=options
+    )
     prof.disable()
     own = {key[2]: v[2] for key, v in pstats.Stats(prof).stats.items()}  # tottime
     print(

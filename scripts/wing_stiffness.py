@@ -6,7 +6,7 @@ from stochgram.io import read_netcdf, write_json
 from stochgram.models.wing.fe import youngs_modulus_field
 from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.physics_figures import stiffness_figure
-from stochgram.models.wing.placement.sweep import case_options
+from stochgram.models.wing.placement.sweep import CaseOptions
 from stochgram.models.wing.setup import STIFFNESS, setup_from_config
 from stochgram.models.wing.stiffness_study import stiffness_report, stiffness_variant
 from stochgram.pipeline.logs import job_logger
@@ -33,7 +33,7 @@ for profile in STIFFNESS:
         case_seed=snakemake.params.seed,
         r=int(study["r"]),
         weights=[float(w) for w in p["w_nu"]],
-        options=case_options(p["pso"], p["refine"], p["random_layouts"]),
+        options=CaseOptions.from_config(p["pso"], p["refine"], p["random_layouts"]),
         sensor_size=p["sensor_size"],
         d_allowed=p["d_allowed"],
         penalty=p["penalty"],

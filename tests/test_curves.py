@@ -8,6 +8,7 @@ from stochgram.geometry import min_distance
 from stochgram.models.wing.vein_network import vein_network
 from stochgram.placement import Domain, Objective, pso_ipm
 from stochgram.placement.curves import CurveNetwork
+from stochgram.placement.pso import SwarmOptions
 from stochgram.placement.select import select
 
 NET = CurveNetwork(
@@ -100,7 +101,7 @@ def test_pso_on_the_arc_length_finds_the_peaks_and_keeps_the_spacing():
     plane = Domain(_field, [-1.0, -1.0], [4.0, 6.0], Objective("trace_inv"), d_allowed=0.5)
     domain = NET.domain(plane)
     rngs = [np.random.default_rng(1)]
-    sel = pso_ipm(domain, 2, rngs, particles=20, iterations=40)
+    sel = pso_ipm(domain, 2, rngs, swarm=SwarmOptions(particles=20, iterations=40))
     found = sel.positions[np.argsort(sel.positions[:, 0])]
     np.testing.assert_allclose(found, [[0.0, 0.0], [3.0, 4.0]], atol=2e-2)
     assert min_distance(sel.positions[None])[0] >= 0.5

@@ -17,8 +17,13 @@ from stochgram.models.wing.placement.baselines import (
     random_layouts,
 )
 from stochgram.models.wing.placement.domain import PlacementProblem, sigmoid_difference
-from stochgram.models.wing.placement.sweep import add_baseline, check_feasible, run_case
-from stochgram.placement.pso import pso
+from stochgram.models.wing.placement.sweep import (
+    CaseOptions,
+    add_baseline,
+    check_feasible,
+    run_case,
+)
+from stochgram.placement.pso import SwarmOptions, pso
 from stochgram.placement.refine import refine
 
 T = 40
@@ -92,18 +97,14 @@ def test_two_sensors_find_both_good_nodes_and_keep_their_spacing():
         2,
         seed=np.random.SeedSequence(3),
         random_seed=np.random.SeedSequence(4),
-        runs=2,
-        particles=30,
-        iterations=60,
-        inertia=0.7298,
-        c1=1.49618,
-        c2=1.49618,
-        vmax=0.2,
-        patience=None,
-        seed_with_grid=False,
-        seed_with_random=False,
-        refine_maxiter=50,
-        random_count=200,
+        options=CaseOptions(
+            SwarmOptions(particles=30, iterations=60),
+            runs=2,
+            seed_with_grid=False,
+            seed_with_random=False,
+            refine_maxiter=50,
+            random_count=200,
+        ),
     )
     pos = np.asarray(out["positions"])
     found = sorted(map(tuple, np.round(pos).astype(int)))
@@ -435,22 +436,25 @@ def test_gqr_pivots_are_the_designs_of_every_r():
         assert gqr.get_sensors()[:r].tolist() == pivots[:r].tolist()
 
 
-def test_case_options_from_the_config_give_every_option_of_run_case():
+def test_case_options_from_the_config_read_every_pso_key_and_refuse_a_missing_one():
     """The workflow's job and the benches build run_case's options from the config with
-    case_options: it must supply every option, and nothing run_case does not take."""
-    import inspect
+    CaseOptions.from_config: every key of placement.pso is read (none is left unused, so
+    none is spelled anywhere else), and a section without one is refused by name."""
+    from dataclasses import fields
     from pathlib import Path
 
     import yaml
 
-    from stochgram.models.wing.placement.sweep import case_options, case_seeds
+    from stochgram.models.wing.placement.sweep import case_seeds
 
     cfg = yaml.safe_load(open(Path(__file__).parents[1] / "config/config.yaml"))
     p = cfg["placement"]
-    opts = case_options(p["pso"], p["refine"], p["baselines"]["random_layouts"])
-    params = inspect.signature(run_case).parameters
-    wanted = {k for k, v in params.items() if v.kind is v.KEYWORD_ONLY and v.default is v.empty}
-    assert set(opts) == wanted - {"seed", "random_seed"}
+    opts = CaseOptions.from_config(p["pso"], p["refine"], p["baselines"]["random_layouts"])
+    read = {f.name for f in fields(SwarmOptions)} | {"runs", "seed_with_grid", "seed_with_random"}
+    assert read == set(p["pso"])
+    assert opts.swarm.patience is None and opts.random_count == p["baselines"]["random_layouts"]
+    with pytest.raises(KeyError, match="vmax"):
+        SwarmOptions.from_config({k: v for k, v in p["pso"].items() if k != "vmax"})
     a, b = case_seeds(cfg["seed"], 12, 0.1)
     assert a.spawn_key != b.spawn_key or a.entropy != b.entropy
     assert case_seeds(cfg["seed"], 12, 0.1)[0].generate_state(4).tolist() == (
@@ -520,23 +524,17 @@ def test_a_penalty_below_the_feasible_costs_is_refused_not_returned():
     from dataclasses import replace as dc_replace
 
     p = synthetic([(1, 3), (7, 1)])
-    opts = dict(
+    opts = CaseOptions(
+        SwarmOptions(particles=20, iterations=30),
         runs=1,
-        particles=20,
-        iterations=30,
-        inertia=0.7298,
-        c1=1.49618,
-        c2=1.49618,
-        vmax=0.2,
-        patience=None,
         seed_with_grid=True,
         seed_with_random=False,
         refine_maxiter=20,
         random_count=50,
     )
     seeds = dict(seed=np.random.SeedSequence(3), random_seed=np.random.SeedSequence(4))
-    feasible = run_case(p, 3, **seeds, **opts)
+    feasible = run_case(p, 3, **seeds, options=opts)
     assert min_distance(np.asarray(feasible["positions"])[None])[0] >= p.d_allowed
     low = dc_replace(p, penalty=1e-3 * feasible["baselines"]["greedy"]["cost"])
     with pytest.raises(ValueError, match="placement.penalty"):
-        run_case(low, 3, **seeds, **opts)
+        run_case(low, 3, **seeds, options=opts)

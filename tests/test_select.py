@@ -7,6 +7,7 @@ from conftest import random_stable_system
 
 import stochgram.placement as placement
 from stochgram import empirical_gramian
+from stochgram.placement.pso import SwarmOptions
 from stochgram.placement.select import REGISTRY, methods
 from stochgram.plotting import METHOD_STYLES, method_style
 
@@ -103,7 +104,7 @@ def test_continuous_domain_reaches_the_grid_optimum():
     pairs = np.array([(a, b) for a in xs for b in xs if b - a >= 0.2 - 1e-12])[..., None]
     best = float(domain.cost(pairs).min())
     rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(3).spawn(2)]
-    res = placement.pso_ipm(domain, 2, rngs, particles=20, iterations=40)
+    res = placement.pso_ipm(domain, 2, rngs, swarm=SwarmOptions(particles=20, iterations=40))
     assert res.cost <= best * (1 + 1e-3)
     assert np.ptp(res.positions[:, 0]) >= 0.2 * (1 - 1e-9)
     assert res.build_costs.mean() == pytest.approx(res.cost, rel=1e-12)

@@ -9,6 +9,16 @@ with a certified bound; :func:`pso_ipm` places sensors anywhere in a continuous
 
 from .continuous import Domain, pso_ipm
 from .objectives import Objective, make_objective
+from .pso import SwarmOptions
 from .select import REGISTRY, Selection, select
 
-__all__ = ["REGISTRY", "Domain", "Objective", "Selection", "make_objective", "pso_ipm", "select"]
+__all__ = [
+    "REGISTRY",
+    "Domain",
+    "Objective",
+    "Selection",
+    "SwarmOptions",
+    "make_objective",
+    "pso_ipm",
+    "select",
+]

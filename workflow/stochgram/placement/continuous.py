@@ -24,7 +24,7 @@ import numpy as np
 
 from ..geometry import far_enough, min_distance
 from .objectives import Objective
-from .pso import pso
+from .pso import SwarmOptions, pso
 from .refine import refine
 from .select import Selection
 
@@ -112,12 +112,10 @@ def pso_ipm(
     r: int,
     rngs: Sequence[np.random.Generator],
     *,
-    particles: int = 40,
-    iterations: int = 100,
+    swarm: SwarmOptions | None = None,
     init: np.ndarray | None = None,
     refine_maxiter: int = 100,
     log: Callable[[str], None] | None = None,
-    **pso_options,
 ) -> Selection:
     """One PSO run per generator in ``rngs``, the best refined by :func:`~.refine.refine`.
 
@@ -128,16 +126,15 @@ def pso_ipm(
         Number of sensors.
     rngs : sequence of numpy.random.Generator
         One per PSO run (seeded by the caller, e.g. from ``SeedSequence.spawn``).
-    particles, iterations : int
-        Swarm size and iterations of each run.
+    swarm : SwarmOptions, optional
+        The settings of each PSO run (swarm size, iterations, coefficients, patience);
+        :class:`~.pso.SwarmOptions`' defaults if None.
     init : (r, d) or (k, r, d) ndarray, optional
         Layouts placed in the first run's swarm (e.g. the best node design).
     refine_maxiter : int
         Iterations of the interior-point refinement.
     log : callable, optional
         Receives progress messages.
-    pso_options
-        ``inertia``, ``c1``, ``c2``, ``vmax``, ``patience`` of :func:`~.pso.pso`.
 
     Returns
     -------
@@ -162,14 +159,12 @@ def pso_ipm(
             f,
             np.tile(lb, r),
             np.tile(ub, r),
-            particles=particles,
-            iterations=iterations,
             rng=rng,
             init=start,
             callback=lambda it, c, k=k: (
                 it % 25 == 0 and say(f"r={r} run {k} iteration {it} best {c:.6g}")
             ),
-            **pso_options,
+            **(swarm or SwarmOptions()).kwargs(),
         )
         runs.append(res)
         say(f"r={r} PSO run {k}: {res.cost:.6g} ({res.evaluations} evaluations)")

@@ -8,12 +8,51 @@ the velocity component that pushed a particle out is set to zero.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Mapping
+from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
 
-__all__ = ["PSOResult", "pso"]
+__all__ = ["PSOResult", "SwarmOptions", "pso"]
+
+
+@dataclass(frozen=True)
+class SwarmOptions:
+    """The settings of one swarm run of :func:`pso` (the config's ``placement.pso``, apart
+    from the number of runs and the seeding, which belong to the caller).
+
+    Attributes
+    ----------
+    particles, iterations : int
+        Swarm size and iterations.
+    inertia, c1, c2 : float
+        Inertia, cognitive and social coefficients (Clerc-Kennedy constriction by default).
+    vmax : float
+        Velocity limit as a fraction of the box size per coordinate.
+    patience : int or None
+        Stop after this many iterations without a lower best cost; None: never.
+    """
+
+    particles: int = 40
+    iterations: int = 100
+    inertia: float = 0.7298
+    c1: float = 1.49618
+    c2: float = 1.49618
+    vmax: float = 0.2
+    patience: int | None = None
+
+    @classmethod
+    def from_config(cls, section: Mapping) -> SwarmOptions:
+        """The options from a config section that holds every field (other keys, e.g.
+        ``runs``, are the caller's); a missing one is refused by name."""
+        missing = [f.name for f in fields(cls) if f.name not in section]
+        if missing:
+            raise KeyError(f"the PSO settings lack {missing}")
+        return cls(**{f.name: section[f.name] for f in fields(cls)})
+
+    def kwargs(self) -> dict:
+        """The options as :func:`pso`'s keyword arguments."""
+        return asdict(self)
 
 
 @dataclass

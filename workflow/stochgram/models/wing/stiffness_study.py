@@ -17,7 +17,7 @@ import xarray as xr
 from .mesh_study import mesh_variant
 from .model import WingModel, build_wing_model
 from .placement.domain import PlacementProblem
-from .placement.sweep import case_seeds, run_case
+from .placement.sweep import CaseOptions, case_seeds, run_case
 from .setup import WingSetup
 from .study import ensemble_dataset, nominal_dataset, nominal_from_dataset
 
@@ -35,7 +35,7 @@ def stiffness_variant(
     case_seed,
     r: int,
     weights: list[float],
-    options: dict,
+    options: CaseOptions,
     sensor_size: float,
     d_allowed: float,
     penalty: float,
@@ -57,8 +57,8 @@ def stiffness_variant(
         Sensors per layout.
     weights : list of float
         w_nu of the cost j = kappa + w_nu nu, one layout each.
-    options : dict
-        :func:`.placement.sweep.case_options`.
+    options : CaseOptions
+        :class:`.placement.sweep.CaseOptions`.
     sensor_size, d_allowed, penalty : float
         As in :class:`.placement.domain.PlacementProblem` (m, m, -).
     model, nominal, ensemble : optional
@@ -86,7 +86,9 @@ def stiffness_variant(
     for w in weights:
         pso_seed, random_seed = case_seeds(case_seed, r, w)
         cases.append(
-            run_case(problem.with_weight(w), r, seed=pso_seed, random_seed=random_seed, **options)
+            run_case(
+                problem.with_weight(w), r, seed=pso_seed, random_seed=random_seed, options=options
+            )
         )
     layouts = {f"w{c['w_nu']:g}": np.asarray(c["positions"]) for c in cases}
     maps = mesh_variant(

@@ -24,6 +24,7 @@ import numpy as np
 
 from ...placement.continuous import pso_ipm
 from ...placement.curves import CurveNetwork
+from ...placement.pso import SwarmOptions
 from ...placement.select import select
 from ...seeds import job_seed
 from .design import DESIGN_OBJECTIVES, EstimationProblem, design_layouts
@@ -86,16 +87,13 @@ def paper_on_veins(
             np.random.default_rng(c)
             for c in job_seed(seed, "literature", "veins", f"w={w:g}").spawn(runs)
         ]
-        options = {k: pso[k] for k in ("inertia", "c1", "c2", "vmax", "patience")}
         sel = pso_ipm(
             network.domain(p.domain()),
             r,
             rngs,
-            particles=int(pso["particles"]),
-            iterations=int(pso["iterations"]),
+            swarm=SwarmOptions.from_config(pso),
             init=s[node.outputs][:, None],
             refine_maxiter=refine_maxiter,
-            **options,
         )
         t = test.with_weight(w)
         vein_test, free_test = t.build_costs(sel.positions), t.build_costs(np.asarray(free_pos))

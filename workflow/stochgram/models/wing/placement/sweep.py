@@ -7,20 +7,22 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import replace
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ....geometry import far_enough, max_sensors, min_distance
 from ....placement.continuous import pso_ipm
+from ....placement.pso import SwarmOptions
 from ....placement.select import REGISTRY, Selection
 from ....seeds import job_seed
 from .baselines import greedy, grid, random_layouts
 from .domain import PlacementProblem
 
 __all__ = [
+    "CaseOptions",
     "add_baseline",
-    "case_options",
     "case_seeds",
     "case_weight",
     "check_feasible",
@@ -60,15 +62,44 @@ def case_weight(path) -> float:
     return float(str(path).rsplit("_w", 1)[1].removesuffix(".json"))
 
 
-def case_options(pso: dict, refine: dict, random_layouts: int) -> dict:
-    """:func:`run_case`'s options from the config's ``placement.pso`` and
-    ``placement.refine`` sections and its number of random layouts."""
-    keys = ("runs", "particles", "iterations", "inertia", "c1", "c2", "vmax", "patience")
-    return {
-        **{k: pso[k] for k in (*keys, "seed_with_grid", "seed_with_random")},
-        "refine_maxiter": refine["maxiter"],
-        "random_count": random_layouts,
-    }
+@dataclass(frozen=True)
+class CaseOptions:
+    """How :func:`run_case` optimises a case.
+
+    Attributes
+    ----------
+    swarm : SwarmOptions
+        The settings of each PSO run.
+    runs : int
+        PSO runs per case.
+    seed_with_grid, seed_with_random : bool
+        Whether the first run's swarm holds the grid layout and the best random layout.
+    refine_maxiter : int
+        Iterations of the interior-point refinement.
+    random_count : int
+        Random layouts drawn for the random baseline.
+    """
+
+    swarm: SwarmOptions
+    runs: int
+    seed_with_grid: bool
+    seed_with_random: bool
+    refine_maxiter: int
+    random_count: int
+
+    @classmethod
+    def from_config(cls, pso: Mapping, refine: Mapping, random_layouts: int) -> CaseOptions:
+        """From the config's ``placement.pso`` and ``placement.refine`` sections and its
+        number of random layouts (each key read once, here and in
+        :meth:`SwarmOptions.from_config`)."""
+        return cls(
+            swarm=SwarmOptions.from_config(pso),
+            runs=int(pso["runs"]),
+            seed_with_grid=bool(pso["seed_with_grid"]),
+            seed_with_random=bool(pso["seed_with_random"]),
+            refine_maxiter=int(refine["maxiter"]),
+            random_count=int(random_layouts),
+        )
 
 
 def run_case(
@@ -77,21 +108,10 @@ def run_case(
     *,
     seed: np.random.SeedSequence,
     random_seed: np.random.SeedSequence,
-    runs: int,
-    particles: int,
-    iterations: int,
-    inertia: float,
-    c1: float,
-    c2: float,
-    vmax: float,
-    patience: int | None,
-    seed_with_grid: bool,
-    seed_with_random: bool,
-    refine_maxiter: int,
-    random_count: int,
+    options: CaseOptions,
     Wn: np.ndarray | None = None,
 ) -> dict:
-    """Optimise one case; return a JSON-ready dict (positions in m).
+    """Optimise one case (:class:`CaseOptions`); return a JSON-ready dict (positions in m).
 
     PSO run k draws from child k of ``seed``; the random baseline from ``random_seed``, so
     that neither depends on the other's settings (e.g. the number of runs). The first run's
@@ -108,8 +128,9 @@ def run_case(
     Wn = problem.node_gramians() if Wn is None else Wn
     first = greedy(problem, r, Wn)  # also the grid search's start
     base = {"greedy": first, "grid": grid(problem, r, Wn, start=first.outputs)}
-    rngs = [np.random.default_rng(s) for s in seed.spawn(runs)]  # PSO run k: child k
-    base["random"] = random_layouts(problem, r, random_count, np.random.default_rng(random_seed))
+    o = options
+    rngs = [np.random.default_rng(s) for s in seed.spawn(o.runs)]  # PSO run k: child k
+    base["random"] = random_layouts(problem, r, o.random_count, np.random.default_rng(random_seed))
     log.info(
         "r=%d w_nu=%g baselines: %s",
         r,
@@ -117,23 +138,17 @@ def run_case(
         {k: round(v.cost, 4) for k, v in base.items()},
     )
 
-    chosen = {"grid": seed_with_grid, "random": seed_with_random}
+    chosen = {"grid": o.seed_with_grid, "random": o.seed_with_random}
     seeds = [base[k].positions for k, on in chosen.items() if on]
     init = np.stack(seeds) if seeds else None
     sel = pso_ipm(
         problem.domain(),
         r,
-        rngs[:runs],
-        particles=particles,
-        iterations=iterations,
+        rngs,
+        swarm=o.swarm,
         init=init,
-        refine_maxiter=refine_maxiter,
+        refine_maxiter=o.refine_maxiter,
         log=log.info,
-        inertia=inertia,
-        c1=c1,
-        c2=c2,
-        vmax=vmax,
-        patience=patience,
     )
     if not far_enough(min_distance(sel.positions[None]), problem.d_allowed)[0]:
         raise ValueError(
@@ -152,8 +167,8 @@ def run_case(
         "build_costs": sel.build_costs.tolist(),
         **{k: info[k] for k in ("pso_cost", "pso_run_costs", "pso_history", "pso_evaluations")},
         "pso_positions": info["pso_positions"].tolist(),
-        "pso_seeded_with_grid": bool(seed_with_grid),
-        "pso_seeded_with_random": bool(seed_with_random),
+        "pso_seeded_with_grid": o.seed_with_grid,
+        "pso_seeded_with_random": o.seed_with_random,
         "refinement": info["refinement"],
         "baselines": {k: _baseline_entry(v) for k, v in base.items()},
         "runtime_s": time.perf_counter() - start,
