@@ -123,3 +123,27 @@ def test_the_registry_names_every_method_once_and_figures_have_a_style_for_each(
     colour, marker = method_style("a_users_method")
     assert colour.startswith("C") and marker == "."
     assert not hasattr(REGISTRY["greedy"], "color")  # styles live in stochgram.plotting
+
+
+def test_with_a_spacing_the_relaxation_reports_the_certificate_of_every_other_method():
+    """The relaxation method relaxes the spacing-constrained problem (its cliques), as the
+    certificate does: its bound is the one greedy's certificate reports, not the looser bound
+    of the unconstrained relaxation (to the solver's tolerance, 1e-6 relative)."""
+    rng = np.random.default_rng(4)
+    p, n = 30, 3
+    coords = np.linspace(0.0, 1.0, p)[:, None]
+    A = rng.standard_normal((p, 6, n, 2))  # 6 builds of rank-2 Gramians per candidate
+    A[10:16] *= 3.0  # the best candidates crowd together, closer than the spacing
+    W = np.einsum("pbik,pbjk->pbij", A, A)
+    kw = dict(
+        r=4,
+        objective="log_det",
+        coords=coords,
+        d_allowed=0.1,
+        dims=("candidate", "build", "row", "col"),
+    )
+    relaxed = placement.select(W, method="relaxation", **kw)
+    greedy = placement.select(W, method="greedy", **kw)
+    assert relaxed.bound == pytest.approx(greedy.bound, rel=1e-6)
+    unconstrained = placement.select(W, method="relaxation", **{**kw, "d_allowed": 0.0})
+    assert unconstrained.bound < relaxed.bound - 1e-6 * abs(relaxed.bound)

@@ -141,7 +141,11 @@ def relaxation(c: Candidates, r: int, objective: Objective, **_) -> tuple[list[i
     require("cvxpy", "placement", "method='relaxation'")
     from .relax import relax
 
-    rel = relax(c.gramians, r, objective.name)
+    # the spacing's cliques as in certificate_bound (not for nu, whose relaxation the cliques
+    # do not tighten there), so that the relaxed design sees the spacing and its bound is the
+    # certificate every other method reports
+    cliques = None if objective.name == "nu" else c.cliques()
+    rel = relax(c.gramians, r, objective.name, cliques=cliques)
     if rel["gamma"] is None:
         raise RuntimeError(f"the relaxation ended {rel['status']}")
     chosen, info = round_relaxed(c, rel["gamma"], r, objective)
