@@ -35,6 +35,7 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
     "sphinx.ext.viewcode",
+    "sphinx_gallery.gen_gallery",
 ]
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 myst_enable_extensions = ["dollarmath"]
@@ -50,6 +51,17 @@ exclude_patterns = ["_build", "results/performance_reference.md"]  # included by
 NO_API = os.environ.get("STOCHGRAM_DOCS_NO_API") == "1"
 if NO_API:
     exclude_patterns += ["api.md", "api"]
+#: The gallery: every script of examples/ is run at build time and shown with its output and
+#: figures (STOCHGRAM_DOCS_NO_API=1 builds it without running them: the tests run them).
+sphinx_gallery_conf = {
+    "examples_dirs": str(ROOT / "examples"),
+    "gallery_dirs": "gallery",
+    "filename_pattern": r"\.py$",
+    "plot_gallery": "False" if NO_API else "True",
+    "within_subsection_order": "FileNameSortKey",
+    "download_all_examples": False,
+    "write_computation_times": False,
+}
 html_theme = "furo"
 html_title = f"stochgram {version}"
 

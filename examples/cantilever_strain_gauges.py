@@ -1,4 +1,8 @@
-"""Where to put 3 strain gauges on a vibrating cantilever? An end-to-end example of stochgram.
+"""
+Strain gauges on a vibrating cantilever
+=======================================
+
+Where to put 3 strain gauges on a vibrating cantilever? An end-to-end example of stochgram.
 
 A clamped-free Euler-Bernoulli beam, reduced to its first three bending modes (6 states:
 modal displacements q and velocities), is shaken by a random modal force (process noise).
@@ -21,9 +25,13 @@ import stochgram.placement as placement
 from stochgram import empirical_gramian
 
 BETA_L = np.array([1.875104, 4.694091, 7.854757])  # clamped-free eigenvalues beta_i L
-L, ZETA = 1.0, 0.02  # span (m), modal damping ratio
+L, ZETA = 1.0, 0.05  # span (m), modal damping ratio
 OMEGA = BETA_L**2 * 1.0  # circular frequencies (rad/s) for EI / (rho A L^4) = 1 s^-2
 GAUGES = np.linspace(0.05, 0.95, 12) * L  # candidate positions (m)
+# 3 s sampled at 500 Hz; Euler-Maruyama with 25 steps per sample (h = 8e-5 s). Explicit Euler
+# adds energy (omega h)^2 / 2 per step against the damping's zeta omega h: at omega_3 = 61.7
+# rad/s that is 5 % of mode 3's damping here (with 4 steps per sample of 5 ms mode 3 grew).
+T1, DT, SUBSTEPS = 3.0, 2e-3, 25
 
 
 def curvature(x: np.ndarray) -> np.ndarray:
@@ -50,7 +58,7 @@ def h(x):
 
 
 def main(builds: int = 30, r: int = 3, seed: int = 1) -> dict:
-    t = np.arange(0.0, 5.0 + 1e-9, 5e-3)  # 5 s at 200 Hz (Euler-Maruyama, 4 steps per sample)
+    t = np.arange(0.0, T1 + 1e-9, DT)
     G = np.vstack([np.zeros((3, 3)), np.eye(3)])  # random modal forces drive the velocities
     W = empirical_gramian(
         f,
@@ -63,7 +71,7 @@ def main(builds: int = 30, r: int = 3, seed: int = 1) -> dict:
         Q=1e-4 * np.eye(3),
         builds=builds,
         seed=seed,
-        substeps=4,
+        substeps=SUBSTEPS,
         per_output=True,
     )
     share = np.asarray(W.attrs["noise_share"])  # (gauge, state): noise floor / diagonal
@@ -79,8 +87,36 @@ def main(builds: int = 30, r: int = 3, seed: int = 1) -> dict:
             f"{method:11s} gauges at x = {np.round(GAUGES[res.outputs], 3)} m: mean nu = "
             f"{res.cost:.4g}, bound {res.bound:.4g}, gap {100 * res.gap:.2f} %"
         )
-    return out
+    return out, W
+
+
+def figure(W, chosen: dict):
+    """Each gauge's information about each mode (the diagonal of its mean Gramian) along the
+    span, and the gauges every method chose."""
+    import matplotlib.pyplot as plt
+
+    diag = np.diagonal(W.mean("build").values, axis1=-2, axis2=-1)  # (gauge, mode)
+    fig, (top, bottom) = plt.subplots(
+        2, 1, figsize=(6.0, 3.6), sharex=True, height_ratios=[3, 1.3], constrained_layout=True
+    )
+    for k in range(diag.shape[1]):
+        top.semilogy(GAUGES, diag[:, k], "o-", ms=3, label=f"mode {k + 1}")
+    top.set_ylabel("mean Gramian\ndiagonal (s)")
+    top.legend(fontsize=7, frameon=False, ncol=3)
+    for j, res in enumerate(chosen.values()):
+        bottom.plot(GAUGES[res.outputs], np.full(len(res.outputs), j), "v", ms=7)
+    bottom.set_yticks(range(len(chosen)))
+    bottom.set_yticklabels([f"{m} ({100 * r.gap:.1f} %)" for m, r in chosen.items()], fontsize=7)
+    bottom.set_ylim(-0.7, len(chosen) - 0.3)
+    bottom.set_xlabel("gauge position x (m; clamped at 0)")
+    top.set_title(
+        "Information per gauge (modes scaled to unit root strain); chosen gauges "
+        "and gaps to the certificate",
+        fontsize=8,
+    )
+    return fig
 
 
 if __name__ == "__main__":
-    main()
+    chosen, W = main()
+    figure(W, chosen)

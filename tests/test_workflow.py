@@ -836,3 +836,10 @@ def test_docs_render_the_runs_results_with_warnings_as_errors(quick_run, tmp_pat
     assert proc.returncode == 0, proc.stderr
     html = (out / "results/literature.html").read_text()
     assert "Weber" in html and (out / "_images").is_dir()
+    # the Performance page shows the newest release reference's figures
+    refs = (ROOT / "benchmarks/reference").glob("*.json")
+    newest = max(refs, key=lambda p: tuple(int(x) for x in p.stem.split(".")))
+    ref = json.loads(newest.read_text())
+    perf = (out / "performance.html").read_text()
+    assert f"{ref['workflow']['job_wall_s']:.0f} job wall-s" in perf, newest
+    assert ref["cpu"]["model"] in perf and (out / "gallery/index.html").is_file()
