@@ -734,6 +734,9 @@ def test_html_report_builds(quick_run, tmp_path):
         assert word in html, word
     # a caption says what the run drew: the quick run's two r get no polynomial fit
     assert "placement_cost.png" in html and "fourth-degree polynomial" not in html
+    plate = QUICK["wing"]["plate"]  # captions quote the run's config, not the paper's
+    size = f"{plate['span'] * 1e3:g} x {plate['chord'] * 1e3:g} mm"
+    assert size in html, size
 
 
 def test_slurm_profile_refuses_its_placeholders_and_plans_the_dag(tmp_path):
