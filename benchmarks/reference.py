@@ -8,7 +8,8 @@ and the figures the docs' Performance page shows (rendered from this file by
 - ``workflow``: a default run's cost from its job benchmarks (``workflow_cost.rule_costs``)
   with the run's wall and CPU time as ``/usr/bin/time`` measured them, and the commit that
   ran it (passed in: a run takes longer than this script and is made by the user);
-- ``uav``: the UAV ensemble's throughput on one core, plain and compiled, measured now.
+- ``suite``: every entry of ``benchmarks/suite.py`` (asv-style ``time_*``/``track_*``),
+  measured now, on one core.
 
 Run (after ``/usr/bin/time -f "%e s wall %U user" snakemake -j2`` in RUN):
   python benchmarks/reference.py RUN/results/benchmarks --wall-s W --user-s U \
@@ -26,6 +27,7 @@ import argparse  # noqa: E402
 import json  # noqa: E402
 from pathlib import Path  # noqa: E402
 
+import suite  # noqa: E402
 from provenance import ROOT, provenance, version  # noqa: E402
 from workflow_cost import rule_costs  # noqa: E402
 
@@ -58,18 +60,6 @@ def workflow_figures(folder: Path, wall_s: float, user_s: float, commit: str, pr
     }
 
 
-def uav_figures() -> dict:
-    """Trajectory-steps per second of one UAV noise level's ensemble (100 builds, 30 s)."""
-    from uav_throughput import gramian_rate
-
-    return {
-        "builds": 100,
-        "t1_s": 30.0,
-        "plain_steps_per_s": round(gramian_rate(100, 30.0), -3),
-        "compiled_steps_per_s": round(gramian_rate(100, 30.0, repeat=5, compiled=True), -3),
-    }
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("benchmarks", type=Path, help="a default run's results/benchmarks")
@@ -90,7 +80,7 @@ def main() -> None:
         "workflow": workflow_figures(
             args.benchmarks, args.wall_s, args.user_s, args.run_commit, args.run_probe_s
         ),
-        "uav": uav_figures(),
+        "suite": suite.run(),
     }
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(ref, indent=2) + "\n")

@@ -545,12 +545,13 @@ def test_config_changes_rerun_only_the_jobs_that_use_them(quick_run, tmp_path, e
 #: A part of the quick DAG that runs every kind of stage with randomness (UAV ensembles, wing
 #: chunks of the training and test ensembles, a placement case and its evaluation, the UAV
 #: noise study): the determinism and fault tests run it instead of the whole DAG.
+#: The randomised part of the DAG that the interruption test runs: the UAV's noise levels and
+#: the wing's model, nominal run and training chunks (every job kind that draws from a seed
+#: and is merged from parts; the test ensemble, the noise studies and the placement cases
+#: draw the same way and are left to the shared run, to keep the suite short).
 TARGETS = [
     "results/uav/measures.csv",
-    "results/noise_study/uav_positions.csv",
     "results/wing/ensemble.nc",
-    "results/wing/ensemble_test.nc",
-    "results/placement/r3_w0.1.json",
 ]
 
 

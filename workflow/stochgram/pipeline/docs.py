@@ -136,8 +136,8 @@ def _clock(seconds: float) -> str:
 def performance_page(reference: dict, top: int = 12) -> str:
     """The release's reference figures (``benchmarks/reference/<version>.json``, written by
     ``benchmarks/reference.py``): the machine, the default run against its budget with the
-    ``top`` rules by job seconds, and the UAV throughput."""
-    cpu, run, uav = reference["cpu"], reference["workflow"], reference["uav"]
+    ``top`` rules by job seconds, and the benchmark suite's entries."""
+    cpu, run = reference["cpu"], reference["workflow"]
     flags = ", ".join(cpu["isa_flags"]) if cpu["isa_flags"] else "unknown"
     budget = run["budget"]
     met = run["wall_s"] <= budget["wall_s"] and run["job_wall_s"] <= budget["job_wall_s"]
@@ -173,8 +173,13 @@ def performance_page(reference: dict, top: int = 12) -> str:
         f"{_clock(budget['wall_s'])} wall and {budget['job_wall_s']:.0f} job-s: "
         f"**{'met' if met else 'not met'}**.\n\n"
         + markdown_table(rows, ["rule", "jobs", "job wall-s", "peak memory (MB)"])
-        + f"\n**UAV ensemble on one core** ({uav['builds']} builds, {uav['t1_s']:g} s): "
-        f"{uav['plain_steps_per_s']:.3g} trajectory-steps/s plain, "
-        f"{uav['compiled_steps_per_s']:.3g} compiled "
-        f"({uav['compiled_steps_per_s'] / uav['plain_steps_per_s']:.2f}×).\n"
+        + "\n**The benchmark suite** (`benchmarks/suite.py`, one core, when the file was "
+        "written):\n\n"
+        + markdown_table(
+            [
+                [f"`{k}`", e["what"], f"{e['value']:.4g} {e['unit']}"]
+                for k, e in reference["suite"].items()
+            ],
+            ["entry", "measures", "value"],
+        )
     )
