@@ -35,7 +35,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.linalg import expm, solve_continuous_lyapunov  # noqa: E402
 
-from stochgram import empirical_gramian  # noqa: E402
+from stochgram import Integration, empirical_gramian  # noqa: E402
 
 T = 10.0  # horizon [s]
 STEPS = (0.02, 0.01, 0.005)  # output steps dt [s]
@@ -160,8 +160,7 @@ def main():
                 np.zeros(n),
                 t,
                 1.0,
-                method="rk4",
-                quadrature="trapezoid",
+                integration=Integration(method="rk4", quadrature="trapezoid"),
             ).values[0],
             "ours (Euler, rectangle)": lambda t=t: empirical_gramian(
                 lambda x, u, _t: x @ A.T, lambda x: x @ C.T, np.zeros(n), t, 1.0

@@ -30,7 +30,7 @@ import warnings  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from stochgram import empirical_gramian, simulate  # noqa: E402
+from stochgram import Noise, empirical_gramian, simulate  # noqa: E402
 from stochgram.fisher import fisher_information  # noqa: E402
 from stochgram.models.uav.model import (  # noqa: E402
     STATE_NAMES,
@@ -102,9 +102,11 @@ def main() -> None:
     rows = []
     for q in LEVELS:
         G, Q = noise_model(q)
-        ours = fisher_information(f, output, x0, t, EPS, R=R, G=G, Q=Q, **common).values[0]
+        noise = Noise(Q=Q, G=G)
+        ours = fisher_information(f, output, x0, t, EPS, R=R, noise=noise, **common).values[0]
         pb = {d: pybounds_fisher(stochastic, Phis, Cs, q, d, R)[sub] for d in DELTAS}
-        Wind = empirical_gramian(f, output, x0, t, EPS, G=G, Q=Q, builds=50, seed=1, **common)
+        ensemble = Noise(Q=Q, G=G, builds=50, seed=1)
+        Wind = empirical_gramian(f, output, x0, t, EPS, noise=ensemble, **common)
         rows.append(
             {
                 "q": q,

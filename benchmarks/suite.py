@@ -19,7 +19,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from stochgram import empirical_gramian  # noqa: E402
+from stochgram import Integration, Noise, empirical_gramian  # noqa: E402
 from stochgram.placement import select  # noqa: E402
 
 CANDIDATES, BUILDS, STATES = 200, 20, 3
@@ -73,10 +73,9 @@ def time_gramian_ensemble_linear() -> None:
         np.zeros(6),
         t,
         1e-2,
-        Q=1e-4 * np.eye(6),
-        builds=40,
-        substeps=2,
         per_output=True,
+        noise=Noise(Q=1e-4 * np.eye(6), builds=40),
+        integration=Integration(substeps=2),
     )
 
 

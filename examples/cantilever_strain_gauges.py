@@ -22,7 +22,7 @@ Run:  python examples/cantilever_strain_gauges.py
 import numpy as np
 
 import stochgram.placement as placement
-from stochgram import empirical_gramian
+from stochgram import Integration, Noise, empirical_gramian
 
 BETA_L = np.array([1.875104, 4.694091, 7.854757])  # clamped-free eigenvalues beta_i L
 L, ZETA = 1.0, 0.05  # span (m), modal damping ratio
@@ -67,12 +67,9 @@ def main(builds: int = 30, r: int = 3, seed: int = 1) -> dict:
         t,
         1e-2,
         states=[0, 1, 2],
-        G=G,
-        Q=1e-4 * np.eye(3),
-        builds=builds,
-        seed=seed,
-        substeps=SUBSTEPS,
         per_output=True,
+        noise=Noise(Q=1e-4 * np.eye(3), G=G, builds=builds, seed=seed),
+        integration=Integration(substeps=SUBSTEPS),
     )
     share = np.asarray(W.attrs["noise_share"])  # (gauge, state): noise floor / diagonal
     print(

@@ -24,17 +24,20 @@ Run:  python examples/compiled_user_model.py
 """
 
 import time
+from dataclasses import replace
 
 import numba
 import numpy as np
 
-from stochgram import compiled, empirical_gramian
+from stochgram import Integration, Noise, compiled, empirical_gramian
 from stochgram.measures import condition_number, unobservability_index
 
 BETA, ZETA = 0.5, 0.1  # cubic stiffness [1/m^2] and damping ratio [-] (unit mass, w0 = 1 rad/s)
 T = np.linspace(0.0, 20.0, 2001)  # output grid [s], 100 Hz
 U = 0.3 * np.sin(1.2 * T)  # forcing [m/s^2], one value per output time
-NOISE = dict(G=[[0.0], [1.0]], Q=[[1e-5]], builds=40, seed=11)  # force noise [(m/s^2)^2 s]
+# force noise on x2, Wiener rate Q [(m/s^2)^2 s], 40 builds
+NOISE = Noise(Q=[[1e-5]], G=[[0.0], [1.0]], builds=40, seed=11)
+STEPS = Integration(substeps=4)  # Euler-Maruyama, 4 steps per output sample
 
 
 @numba.njit
@@ -63,11 +66,12 @@ def h(x):
     return np.stack([x[..., 0], x[..., 0] * x[..., 1]], axis=-1)
 
 
-def main(builds: int = NOISE["builds"]) -> dict:
+def main(builds: int = NOISE.builds) -> dict:
     args = ([0.5, 0.0], T, 0.05)  # x0 [m, m/s], output grid, eps [m and m/s]
-    kw = {**NOISE, "builds": builds, "u": U, "substeps": 4}
+    kw = {"u": U, "noise": replace(NOISE, builds=builds), "integration": STEPS}
     F, H = compiled.dynamics(f1), compiled.output(h1, 2)
-    empirical_gramian(F, H, *args, **{**kw, "builds": 2})  # compile once, outside the timing
+    two = {**kw, "noise": replace(NOISE, builds=2)}
+    empirical_gramian(F, H, *args, **two)  # compile once, outside the timing
     seconds = {}
     for name, (ff, hh) in {"plain": (f, h), "compiled": (F, H)}.items():
         start = time.perf_counter()

@@ -24,7 +24,7 @@ Run:  python examples/placement_certificate.py
 import numpy as np
 
 import stochgram.placement as placement
-from stochgram import empirical_gramian
+from stochgram import Integration, Noise, empirical_gramian
 
 ALPHA = 0.01  # thermal diffusivity over length^2 [1/s]
 MODES = 8  # modes simulated; the first five are the states of interest
@@ -51,14 +51,11 @@ def main(builds: int = 20, r_values=range(5, 11), seed: int = 3) -> dict:
         h,
         np.zeros(MODES),
         t,
-        0.1,  # eps [°C]
+        0.1,
         states=range(5),
-        G=np.eye(MODES),
-        Q=1e-5 * np.eye(MODES),  # heat input on every mode [°C^2/s]
-        builds=builds,
-        seed=seed,
-        substeps=2,
         per_output=True,
+        noise=Noise(Q=1e-5 * np.eye(MODES), G=np.eye(MODES), builds=builds, seed=seed),
+        integration=Integration(substeps=2),
     )
     coords = CANDIDATES[:, None]
     out = {}

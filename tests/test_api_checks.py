@@ -5,7 +5,7 @@ import pytest
 import xarray as xr
 
 import stochgram.placement as placement
-from stochgram import empirical_gramian, measures
+from stochgram import Integration, Noise, empirical_gramian, measures
 from stochgram.checks import integer, nonnegative, require, symmetric_psd
 from stochgram.fisher import fisher_information
 from stochgram.pipeline import provenance
@@ -28,10 +28,8 @@ def per_output(builds=4, outputs=2, seed=0):
         [0.5, -0.2],
         np.linspace(0, 2, 41),
         1e-3,
-        Q=0.01 * np.eye(2),
-        builds=builds,
-        seed=seed,
         per_output=True,
+        noise=Noise(Q=0.01 * np.eye(2), builds=builds, seed=seed),
     )
 
 
@@ -172,20 +170,22 @@ def test_a_one_sample_grid_is_refused():
 @pytest.mark.parametrize(
     "kw, match",
     [
-        ({"builds": 4.5}, "builds must be an integer"),
-        ({"builds": 0}, r"builds must be in 1\.\."),
-        ({"substeps": 0}, r"substeps must be in 1\.\."),
-        ({"substeps": 1.5}, "substeps must be an integer"),
-        ({"first_build": -1}, r"first_build must be in 0\.\."),
-        ({"block": 0}, r"block must be in 1\.\."),
-        ({"method": "rk45"}, "method must be 'euler' or 'rk4'"),
-        ({"noise": "shared"}, "noise must be one of"),
-        ({"quadrature": "simpson"}, "quadrature must be"),
+        (lambda: {"noise": Noise(builds=4.5)}, "builds must be an integer"),
+        (lambda: {"noise": Noise(builds=0)}, r"builds must be in 1\.\."),
+        (lambda: {"integration": Integration(substeps=0)}, r"substeps must be in 1\.\."),
+        (lambda: {"integration": Integration(substeps=1.5)}, "substeps must be an integer"),
+        (lambda: {"noise": Noise(first_build=-1)}, r"first_build must be in 0\.\."),
+        (lambda: {"integration": Integration(block=0)}, r"block must be in 1\.\."),
+        (lambda: {"integration": Integration(method="rk45")}, "method must be one of"),
+        (lambda: {"noise": Noise(paths="shared")}, "paths must be one of"),
+        (lambda: {"noise": "common"}, r"noise must be a stochgram.Noise.*Noise\(paths='common'\)"),
+        (lambda: {"integration": Integration(quadrature="simpson")}, "quadrature must be"),
     ],
 )
 def test_empirical_gramian_names_the_bad_argument(kw, match):
+    """Each option is checked when it is made (or, for a wrong type, when it is passed)."""
     with pytest.raises((TypeError, ValueError), match=match):
-        empirical_gramian(linear, first, [1.0, 0.0], np.linspace(0, 1, 11), 1e-3, **kw)
+        empirical_gramian(linear, first, [1.0, 0.0], np.linspace(0, 1, 11), 1e-3, **kw())
 
 
 @pytest.mark.parametrize(
@@ -206,7 +206,7 @@ def test_the_output_grid_must_be_uniform_and_increasing(t, match):
     [
         ({"R": -1.0}, "R must be a positive definite"),
         ({"R": 1.0, "jacobian_step": 0.0}, "jacobian_step must be > 0"),
-        ({"R": 1.0, "builds": 2.0}, "builds must be an integer"),
+        ({"R": 1.0, "integration": Integration(method="rk4")}, "steps by Euler--Maruyama"),
         ({"R": 1.0, "sensitivity": "noisy"}, "sensitivity must be"),
     ],
 )

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from conftest import pendulum
 
-from stochgram import compiled, empirical_gramian
+from stochgram import Integration, Noise, compiled, empirical_gramian
 from stochgram.models.uav import model as uav
 
 X0 = {"x_E": 0.0, "y_N": 0.0, "theta": np.pi / 6, "W_x": 0.35, "W_y": -0.15}
@@ -22,7 +22,13 @@ pendulum_f, pendulum_h, pendulum_plain, pendulum_output = pendulum()
 F, H = compiled.dynamics(pendulum_f), compiled.output(pendulum_h, 2)
 T = np.linspace(0.0, 3.0, 301)
 U = 0.2 * np.sin(T)
-PEND = dict(G=[[0.0], [1.0]], Q=[[0.05]], u=U, seed=7, substeps=3)
+PEND_NOISE = dict(G=[[0.0], [1.0]], Q=[[0.05]], seed=7)
+
+
+def pend(block: int = 256, **noise) -> dict:
+    """The pendulum's input, noise (with ``noise``'s extra fields) and 3 substeps."""
+    integration = Integration(substeps=3, block=block)
+    return dict(u=U, noise=Noise(**PEND_NOISE, **noise), integration=integration)
 
 
 @pytest.mark.parametrize(
@@ -39,18 +45,16 @@ def test_uav_compiled_gramians_equal_the_plain_ones_bit_for_bit(kw):
 def test_user_model_with_input_and_substeps_matches_the_plain_path(noise):
     args = ([0.4, 0.0], T, 1e-3)
     plain = empirical_gramian(
-        pendulum_plain, pendulum_output, *args, builds=4, noise=noise, **PEND
+        pendulum_plain, pendulum_output, *args, **pend(builds=4, paths=noise)
     )
-    fast = empirical_gramian(F, H, *args, builds=4, noise=noise, **PEND)
+    fast = empirical_gramian(F, H, *args, **pend(builds=4, paths=noise))
     np.testing.assert_allclose(fast.values, plain.values, rtol=1e-12, atol=0)
 
 
 def test_compiled_chunks_give_the_whole_ensemble():
     args = ([0.4, 0.0], T, 1e-3)
-    whole = empirical_gramian(F, H, *args, builds=6, block=64, **PEND)
-    parts = [
-        empirical_gramian(F, H, *args, builds=3, first_build=b, block=64, **PEND) for b in (0, 3)
-    ]
+    whole = empirical_gramian(F, H, *args, **pend(64, builds=6))
+    parts = [empirical_gramian(F, H, *args, **pend(64, builds=3, first_build=b)) for b in (0, 3)]
     np.testing.assert_array_equal(np.concatenate([p.values for p in parts]), whole.values)
 
 
@@ -59,8 +63,12 @@ def test_wrappers_are_plain_vectorised_models_and_serve_rk4():
     np.testing.assert_allclose(F(x, 0.1, 0.0), pendulum_plain(x, 0.1, 0.0), rtol=1e-14)
     np.testing.assert_allclose(H(x), pendulum_output(x), rtol=1e-14)
     args = ([0.4, 0.0], T, 1e-3)
-    plain = empirical_gramian(pendulum_plain, pendulum_output, *args, method="rk4")
-    fast = empirical_gramian(F, H, *args, method="rk4")  # not fused: the wrappers are stepped
+    plain = empirical_gramian(
+        pendulum_plain, pendulum_output, *args, integration=Integration(method="rk4")
+    )
+    fast = empirical_gramian(
+        F, H, *args, integration=Integration(method="rk4")
+    )  # not fused: the wrappers are stepped
     np.testing.assert_allclose(fast.values, plain.values, rtol=1e-12)
 
 

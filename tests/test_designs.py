@@ -6,7 +6,7 @@ import pytest
 from conftest import random_stable_system
 
 import stochgram.placement as placement
-from stochgram import empirical_gramian, measures
+from stochgram import Noise, empirical_gramian, measures
 from stochgram.fisher import fisher_information, gaussian_information
 from stochgram.placement.objectives import DESIGNS
 from stochgram.placement.relax import _value_gradient, relax
@@ -14,12 +14,13 @@ from stochgram.placement.relax import _value_gradient, relax
 pytest.importorskip("cvxpy")
 
 
-def linear_case(n=3, p=6, seed=11, **kw):
+def linear_case(n=3, p=6, seed=11, per_output=False, **noise):
+    """A random stable system's arguments and Gramian; ``noise``: fields of its Noise."""
     rng = np.random.default_rng(seed)
     A, C = random_stable_system(rng, n=n, p=p)
     t = np.linspace(0.0, 2.0, 41)
     args = (lambda x, u, tt: x @ A.T, lambda x: x @ C.T, rng.uniform(-1, 1, n), t, 1e-3)
-    return args, empirical_gramian(*args, **kw)
+    return args, empirical_gramian(*args, noise=Noise(**noise), per_output=per_output)
 
 
 def test_gaussian_information_is_the_gramian_over_sigma_squared_dt_and_the_exact_fisher():
@@ -50,7 +51,7 @@ def test_an_independent_noise_ensemble_is_not_a_sensitivity():
     _, W = linear_case(Q=0.01 * np.eye(3), builds=3)
     with pytest.raises(ValueError, match="noise floor"):
         gaussian_information(W, 0.1)
-    _, Wc = linear_case(Q=0.01 * np.eye(3), builds=3, noise="common")
+    _, Wc = linear_case(Q=0.01 * np.eye(3), builds=3, paths="common")
     assert gaussian_information(Wc, 0.1).sizes["build"] == 3
 
 

@@ -28,7 +28,7 @@ def test_cantilever_examples_integration_matches_the_damped_modes_closed_form():
     + zeta / sqrt(1 - zeta^2) sin w_d t), so W_kk(x) = C_k(x)^2 sum_i phi_k(t_i)^2 dt on the
     same rectangle rule. Tolerance 6 %: explicit Euler adds energy at (w h)^2 / 2 per step
     against the damping's zeta w h, a ratio w h / (2 zeta) = 4.9 % for mode 3."""
-    from stochgram import empirical_gramian
+    from stochgram import Integration, empirical_gramian
 
     ex = runpy.run_path(str(ROOT / "examples/cantilever_strain_gauges.py"))
     t = np.arange(0.0, ex["T1"] + 1e-9, ex["DT"])
@@ -39,8 +39,8 @@ def test_cantilever_examples_integration_matches_the_damped_modes_closed_form():
         t,
         1e-2,
         states=[0, 1, 2],
-        substeps=ex["SUBSTEPS"],
         per_output=True,
+        integration=Integration(substeps=ex["SUBSTEPS"]),
     )
     w, z = ex["OMEGA"], ex["ZETA"]
     wd = w * np.sqrt(1 - z**2)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from conftest import pendulum, random_stable_system
 
-from stochgram import empirical_gramian
+from stochgram import Integration, Noise, empirical_gramian
 from stochgram.fisher import fisher_information
 
 
@@ -47,10 +47,9 @@ def test_kalman_whitening_equals_the_dense_fisher_information(rng, substeps):
         t,
         1e-3,
         states=[0, 2],
-        G=G,
-        Q=Q,
         R=R,
-        substeps=substeps,
+        noise=Noise(Q=Q, G=G),
+        integration=Integration(substeps=substeps),
     ).values[0]
     Fd = dense_fisher(A, C, G, Q, R, [0, 2], t, substeps)
     np.testing.assert_allclose(Fk, Fd, rtol=1e-8, atol=1e-10 * np.abs(Fd).max())
@@ -74,13 +73,17 @@ def test_process_noise_lowers_the_information_while_the_gramian_grows(rng):
     t = np.linspace(0.0, 2.0, 41)
     x0 = np.array([0.3, -0.1, 0.2])
     info = [
-        np.trace(fisher_information(f, h, x0, t, 1e-3, R=0.04, Q=q * np.eye(3)).values[0])
+        np.trace(
+            fisher_information(f, h, x0, t, 1e-3, R=0.04, noise=Noise(Q=q * np.eye(3))).values[0]
+        )
         for q in (0.0, 0.1, 1.0)
     ]
     assert info[0] > info[1] > info[2]
     gram = [
         np.trace(
-            empirical_gramian(f, h, x0, t, 1e-3, Q=q * np.eye(3), builds=20).values.mean(axis=0)
+            empirical_gramian(
+                f, h, x0, t, 1e-3, noise=Noise(Q=q * np.eye(3), builds=20)
+            ).values.mean(axis=0)
         )
         for q in (0.1, 1.0)
     ]
@@ -105,9 +108,11 @@ def test_common_sensitivity_on_a_linear_system_is_the_deterministic_one(rng):
     A, C = random_stable_system(rng, n=3, p=2)
     f, h = (lambda x, u, tt: x @ A.T), (lambda x: x @ C.T)
     t = np.linspace(0.0, 1.0, 21)
-    kw = dict(R=0.04, Q=0.2 * np.eye(3))
-    det = fisher_information(f, h, np.ones(3), t, 1e-3, **kw).values[0]
-    com = fisher_information(f, h, np.ones(3), t, 1e-3, sensitivity="common", builds=3, **kw)
+    kw = dict(R=0.04)
+    det = fisher_information(f, h, np.ones(3), t, 1e-3, noise=Noise(Q=0.2 * np.eye(3)), **kw)
+    det = det.values[0]
+    noise = Noise(Q=0.2 * np.eye(3), builds=3)
+    com = fisher_information(f, h, np.ones(3), t, 1e-3, sensitivity="common", noise=noise, **kw)
     np.testing.assert_allclose(com.values, np.broadcast_to(det, com.shape), rtol=1e-7)
 
 
@@ -119,10 +124,12 @@ def test_heading_noise_makes_the_wind_observable_only_along_the_noisy_path():
     t = np.arange(0.0, 30.0001, 0.05)
     x0 = uav.initial_state({"x_E": 0, "y_N": 0, "theta": 0.5, "W_x": 0.35, "W_y": -0.15})
     Gm, Qm = uav.noise_model(0.1, 1e-2)
-    kw = dict(states=[2, 3, 4], G=Gm, Q=Qm, R=0.25 * np.eye(2))
-    det = fisher_information(uav.dynamics(10.0), uav.output, x0, t, 1e-3, **kw).values[0]
+    kw = dict(states=[2, 3, 4], R=0.25 * np.eye(2))
+    one, three = Noise(Q=Qm, G=Gm), Noise(Q=Qm, G=Gm, builds=3)
+    det = fisher_information(uav.dynamics(10.0), uav.output, x0, t, 1e-3, noise=one, **kw)
+    det = det.values[0]
     com = fisher_information(
-        uav.dynamics(10.0), uav.output, x0, t, 1e-3, sensitivity="common", builds=3, **kw
+        uav.dynamics(10.0), uav.output, x0, t, 1e-3, sensitivity="common", noise=three, **kw
     ).values
     lam_det = np.linalg.eigvalsh(det)
     lam_com = np.linalg.eigvalsh(com)
@@ -163,7 +170,9 @@ def test_compiled_filter_equals_the_dense_fisher_information(substeps):
     Q = np.array([[0.3, 0.05], [0.05, 0.2]])
     R = np.diag([0.02, 0.05])
     t = np.linspace(0.0, 1.5, 31)
-    kw = dict(states=[0, 2], G=G, Q=Q, R=R, substeps=substeps)
+    kw = dict(
+        states=[0, 2], noise=Noise(Q=Q, G=G), R=R, integration=Integration(substeps=substeps)
+    )
     Fk = fisher_information(f, h, np.array([0.3, -0.1, 0.2]), t, 1e-3, **kw).values[0]
     Fd = dense_fisher(A, C, G, Q, R, [0, 2], t, substeps)
     np.testing.assert_allclose(Fk, Fd, rtol=1e-8, atol=1e-10 * np.abs(Fd).max())
@@ -181,13 +190,10 @@ def test_compiled_filter_equals_the_numpy_filter_on_a_nonlinear_model(sensitivit
     t = np.linspace(0.0, 3.0, 301)
     kw = dict(
         u=0.2 * np.sin(t),
-        G=[[0.0], [1.0]],
-        Q=[[0.05]],
+        noise=Noise(Q=[[0.05]], G=[[0.0], [1.0]], builds=3, seed=7),
         R=np.diag([0.01, 0.02]),
-        substeps=3,
+        integration=Integration(substeps=3),
         sensitivity=sensitivity,
-        builds=3,
-        seed=7,
     )
     plain = fisher_information(f, h, [0.4, 0.0], t, 1e-3, **kw).values
     fast = fisher_information(f1, h1, [0.4, 0.0], t, 1e-3, **kw).values

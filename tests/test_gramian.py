@@ -3,7 +3,7 @@ import pytest
 from conftest import random_stable_system
 from scipy.linalg import expm
 
-from stochgram import empirical_gramian
+from stochgram import Integration, Noise, empirical_gramian
 from stochgram.measures import eigenvalues
 
 
@@ -41,7 +41,12 @@ def test_rk4_gramian_converges_at_fourth_order(rng):
     errors = []
     for S in (1, 2, 4, 8):
         W = empirical_gramian(
-            linear(A), lambda x: x @ C.T, np.zeros(3), t, 0.1, method="rk4", substeps=S
+            linear(A),
+            lambda x: x @ C.T,
+            np.zeros(3),
+            t,
+            0.1,
+            integration=Integration(method="rk4", substeps=S),
         )
         errors.append(np.abs(W.values[0] - exact).max())
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
@@ -53,7 +58,9 @@ def test_trapezoid_quadrature_halves_end_samples(rng):
     t = 0.1 * np.arange(11)
     f, h = linear(A), lambda x: x @ C.T
     rect = empirical_gramian(f, h, np.zeros(2), t, 0.1).values[0]
-    trap = empirical_gramian(f, h, np.zeros(2), t, 0.1, quadrature="trapezoid").values[0]
+    trap = empirical_gramian(
+        f, h, np.zeros(2), t, 0.1, integration=Integration(quadrature="trapezoid")
+    ).values[0]
     first = C.T @ C  # sample 0 per unit weight: y+ - y- = 2 eps C e_i
     last_x = np.linalg.matrix_power(np.eye(2) + 0.1 * A, 10)
     last = (C @ last_x).T @ (C @ last_x)
@@ -70,7 +77,12 @@ def test_stochastic_builds_are_psd_and_differ(rng):
     A, C, G = noisy_linear_case(rng)
     t = 0.01 * np.arange(201)
     W = empirical_gramian(
-        linear(A), lambda x: x @ C.T, np.zeros(3), t, 0.05, G=G, Q=[[0.2]], builds=6, seed=4
+        linear(A),
+        lambda x: x @ C.T,
+        np.zeros(3),
+        t,
+        0.05,
+        noise=Noise(Q=[[0.2]], G=G, builds=6, seed=4),
     )
     lam = eigenvalues(W.values)
     assert np.all(lam > -1e-12 * lam.max())
@@ -84,8 +96,8 @@ def test_builds_do_not_depend_on_chunking(rng):
     t = 0.01 * np.arange(101)
     args = (linear(A), lambda x: x @ C.T, np.zeros(3), t, 0.05)
     kw = dict(G=G, Q=[[0.2]], seed=11)
-    full = empirical_gramian(*args, builds=6, **kw)
-    tail = empirical_gramian(*args, builds=3, first_build=3, **kw)
+    full = empirical_gramian(*args, noise=Noise(builds=6, **kw))
+    tail = empirical_gramian(*args, noise=Noise(builds=3, first_build=3, **kw))
     np.testing.assert_array_equal(full.values[3:], tail.values)
     np.testing.assert_array_equal(tail["build"].values, [3, 4, 5])
 
@@ -96,7 +108,7 @@ def test_noise_free_average_of_stochastic_gramian_is_not_needed_for_Q_zero(rng):
     t = 0.01 * np.arange(51)
     args = (linear(A), lambda x: x @ C.T, np.ones(3), t, 0.05)
     det = empirical_gramian(*args)
-    rep = empirical_gramian(*args, Q=np.zeros((3, 3)), builds=4)
+    rep = empirical_gramian(*args, noise=Noise(Q=np.zeros((3, 3)), builds=4))
     assert rep.shape == (4, 3, 3)
     np.testing.assert_array_equal(rep.values, np.repeat(det.values, 4, axis=0))
 
@@ -137,7 +149,7 @@ def test_nonfinite_output_names_build_and_step():
             return np.log(5.0 - x)
 
     with pytest.raises(FloatingPointError, match=r"build 0 at output step 4"):
-        empirical_gramian(f, h, np.ones(1), np.arange(8.0), 0.1, block=3)
+        empirical_gramian(f, h, np.ones(1), np.arange(8.0), 0.1, integration=Integration(block=3))
 
 
 def test_tiny_eps_warns_about_round_off():
@@ -165,9 +177,7 @@ def test_a_chunk_of_builds_equals_the_whole_ensemble_bit_for_bit():
             x0,
             np.arange(4) * 0.01,
             1e-3,
-            builds=builds,
-            first_build=first_build,
-            **kw,
+            noise=Noise(builds=builds, first_build=first_build, **kw),
         ).values
 
     whole = run(2, 0)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from conftest import random_stable_system
 
-from stochgram import empirical_gramian
+from stochgram import Noise, empirical_gramian
 from stochgram.noise import bias_corrected, noise_floor
 
 T1, DT, EPS, Q = 4.0, 0.01, 0.05, 0.02
@@ -32,7 +32,9 @@ def ensemble(rng, noise, builds=300, seed=1):
     A, C, f, h = linear(rng)
     t = np.arange(0, T1 + DT / 2, DT)
     x0 = np.array([0.5, -0.2, 0.1])
-    W = empirical_gramian(f, h, x0, t, EPS, Q=Q * np.eye(3), builds=builds, seed=seed, noise=noise)
+    W = empirical_gramian(
+        f, h, x0, t, EPS, noise=Noise(Q=Q * np.eye(3), builds=builds, seed=seed, paths=noise)
+    )
     W_det = empirical_gramian(f, h, x0, t, EPS).values[0]
     return A, C, t, W, W_det
 
@@ -80,7 +82,8 @@ def test_common_noise_differs_when_the_noise_changes_the_trajectory():
     t = np.arange(0, 10.0001, 0.01)
     kw = dict(G=[[0.0], [1.0]], Q=[[0.05]], builds=4, seed=3)
     W_det = empirical_gramian(f, lambda x: x[..., :1], [1.2, 0.0], t, 1e-3).values[0]
-    W_c = empirical_gramian(f, lambda x: x[..., :1], [1.2, 0.0], t, 1e-3, noise="common", **kw)
+    common = Noise(paths="common", **kw)
+    W_c = empirical_gramian(f, lambda x: x[..., :1], [1.2, 0.0], t, 1e-3, noise=common)
     rel = np.abs(W_c.values - W_det).max(axis=(1, 2)) / np.abs(W_det).max()
     assert np.all(rel > 0.01)
 
@@ -89,8 +92,8 @@ def test_noise_floor_needs_two_builds_and_bad_noise_is_rejected(rng):
     with pytest.raises(ValueError, match="two builds"):
         noise_floor(np.ones((1, 2, 2)), np.ones((2, 2)))
     A, C, f, h = linear(rng)
-    with pytest.raises(ValueError, match="noise must be"):
-        empirical_gramian(f, h, np.zeros(3), np.arange(3.0), 0.1, noise="shared")
+    with pytest.raises(ValueError, match="paths must be one of"):
+        empirical_gramian(f, h, np.zeros(3), np.arange(3.0), 0.1, noise=Noise(paths="shared"))
     with pytest.raises(ValueError, match="noise_floor"):
         bias_corrected(empirical_gramian(f, h, np.ones(3), np.arange(3.0), 0.1))
 

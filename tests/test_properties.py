@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import stochgram.placement as placement
-from stochgram import empirical_gramian
+from stochgram import Noise, empirical_gramian
 from stochgram.geometry import far_enough
 from stochgram.geometry import min_distance as pairwise_min_distance
 
@@ -45,7 +45,8 @@ def linear_systems(draw):
     return A, C, t, x0, eps, q, seed
 
 
-def gramian(system, **kw):
+def gramian(system, per_output: bool = False, **noise):
+    """The system's Gramian; ``noise``: further fields of its :class:`stochgram.Noise`."""
     A, C, t, x0, eps, q, seed = system
     return empirical_gramian(
         lambda x, u, tt: x @ A.T,
@@ -53,16 +54,15 @@ def gramian(system, **kw):
         x0,
         t,
         eps,
-        Q=q * np.eye(len(x0)) if q else None,
-        seed=seed,
-        **kw,
+        noise=Noise(Q=q * np.eye(len(x0)) if q else None, seed=seed, **noise),
+        per_output=per_output,
     )
 
 
 @SETTINGS
 @given(linear_systems(), st.integers(1, 4), st.sampled_from(["independent", "common"]))
 def test_every_build_is_symmetric_positive_semidefinite(system, builds, noise):
-    W = gramian(system, builds=builds, noise=noise).values
+    W = gramian(system, builds=builds, paths=noise).values
     np.testing.assert_array_equal(W, np.swapaxes(W, -1, -2))
     lam = np.linalg.eigvalsh(W)
     scale = np.abs(lam).max(axis=-1, keepdims=True)

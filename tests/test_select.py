@@ -6,7 +6,7 @@ import pytest
 from conftest import random_stable_system
 
 import stochgram.placement as placement
-from stochgram import empirical_gramian
+from stochgram import Noise, empirical_gramian
 from stochgram.placement.pso import SwarmOptions
 from stochgram.placement.select import REGISTRY, methods
 from stochgram.plotting import METHOD_STYLES, method_style
@@ -24,9 +24,7 @@ def gramians():
         t,
         1e-3,
         per_output=True,
-        Q=0.05 * np.eye(3),
-        builds=12,
-        seed=2,
+        noise=Noise(Q=0.05 * np.eye(3), builds=12, seed=2),
     )
 
 
@@ -41,9 +39,7 @@ def test_per_output_gramians_sum_to_the_gramian(gramians):
         np.array([0.4, -0.2, 0.1]),
         t,
         1e-3,
-        Q=0.05 * np.eye(3),
-        builds=12,
-        seed=2,
+        noise=Noise(Q=0.05 * np.eye(3), builds=12, seed=2),
     )
     np.testing.assert_allclose(gramians.sum("output").values, W.values, rtol=1e-12)
     floor = np.asarray(gramians.attrs["noise_floor"])

@@ -5,6 +5,8 @@ Main entry points
 empirical_gramian
     Deterministic or stochastic (Monte Carlo ensemble) empirical observability Gramian
     of any vectorised nonlinear system ``dx = f(x, u, t) dt + G dW``.
+Noise, Integration
+    Its options: the process noise and ensemble, and how it is integrated.
 simulate
     Batched Euler--Maruyama / RK4 simulation.
 measures
@@ -13,9 +15,10 @@ measures
 
 from . import measures
 from .gramian import empirical_gramian
+from .options import Integration, Noise
 from .simulate import simulate
 
-__all__ = ["empirical_gramian", "measures", "simulate"]
+__all__ = ["Integration", "Noise", "empirical_gramian", "measures", "simulate"]
 try:  # the version lives in pyproject.toml only
     from importlib.metadata import PackageNotFoundError, version
 

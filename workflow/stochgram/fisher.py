@@ -29,11 +29,12 @@ from dataclasses import replace
 import numpy as np
 import xarray as xr
 
-from .checks import integer, positive
+from .checks import positive
 from .compiled import core as compiled
 from .compiled import kalman as compiled_kalman
 from .gramian import output_differences
 from .noise_sources import NoiseSource, diffusion_factor, noise_streams
+from .options import Integration, Noise, checked
 from .perturbations import perturbations
 from .simulate import Dynamics, _input_at, array_input
 
@@ -65,27 +66,26 @@ def fisher_information(
     states: Sequence[int | str] | None = None,
     state_names: Sequence[str] | None = None,
     u=None,
-    G=None,
-    Q=None,
-    substeps: int = 1,
+    noise: Noise | None = None,
+    integration: Integration | None = None,
     sensitivity: str = "deterministic",
-    builds: int = 1,
-    seed=0,
     jacobian_step: float = 1e-6,
 ) -> xr.DataArray:
     """Fisher information about the initial states of interest from noisy outputs.
 
     Parameters
     ----------
-    f, h, x0, t, eps, states, state_names, u, G, Q, substeps, seed
-        As in :func:`stochgram.empirical_gramian` (Euler--Maruyama only).
+    f, h, x0, t, eps, states, state_names, u, noise, integration
+        As in :func:`stochgram.empirical_gramian`: Euler--Maruyama only (the integration's
+        ``substeps``; its ``quadrature`` and ``block`` do not apply, nor ``noise.paths``
+        and ``noise.first_build``: the filter follows each build's own path).
     R : (p, p) array_like or float
         Covariance of the measurement noise of each output sample (output units squared);
         must be positive definite.
     sensitivity : {"deterministic", "common"}
         Sensitivity S and linearisation from the noise-free trajectory (one result, the
         first-order information of an estimator that linearises about the nominal motion),
-        or along the noisy trajectory of each of ``builds`` builds (common random numbers:
+        or along the noisy trajectory of each of ``noise.builds`` builds (common random numbers:
         the information an estimator linearising about the true, noise-driven motion
         sees).
     jacobian_step : float
@@ -97,11 +97,14 @@ def fisher_information(
         Dims ``(build, row, col)``: F in 1 / state^2 (the inverse Cramer--Rao bound of an
         unbiased estimate of the initial states of interest).
     """
+    opts, integ = checked(noise, integration)
+    if integ.method != "euler":
+        raise ValueError(f"the Fisher information steps by Euler--Maruyama, not {integ.method!r}")
+    G, Q, seed, substeps = opts.G, opts.Q, opts.seed, integ.substeps
     plan = perturbations(
-        x0, t, eps, states=states, state_names=state_names, G=G, Q=Q, builds=builds
+        x0, t, eps, states=states, state_names=state_names, G=G, Q=Q, builds=opts.builds
     )
     jacobian_step = positive(jacobian_step, "jacobian_step")
-    substeps = integer(substeps, "substeps", 1)
     if sensitivity not in ("deterministic", "common"):
         raise ValueError(f"sensitivity must be 'deterministic' or 'common', got {sensitivity!r}")
     if sensitivity == "common" and not plan.stochastic:
@@ -115,10 +118,10 @@ def fisher_information(
     # unperturbed trajectory along the build's common noise path (the same draws as its
     # 2m perturbed simulations: one path per stream, consumed step by step)
     x = np.tile(plan.x0, (K, 1))
-    noise = None
+    source = None  # the builds' common noise paths
     if sensitivity == "common":
         ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-        noise = NoiseSource(L, (K, 1), noise_streams(ss, K))
+        source = NoiseSource(L, (K, 1), noise_streams(ss, K))
     F_info = np.zeros((K, m, m))
     Xhat = np.zeros((K, n, m))  # the filter's state estimates, fed with the columns of S
     P = np.zeros((K, n, n))  # x0 is the parameter: the noise response starts at zero
@@ -137,9 +140,9 @@ def fisher_information(
     )
     state = (x, Xhat, P, F_info)
     if compiled.fused(f, h, "euler", u):
-        update = _compiled_update(f, h, t, u, substeps, noise, step, LLt, Rm)
+        update = _compiled_update(f, h, t, u, substeps, source, step, LLt, Rm)
     else:
-        update = _numpy_update(f, h, t, u, substeps, noise, _steps(step), LLt, Rm)
+        update = _numpy_update(f, h, t, u, substeps, source, _steps(step), LLt, Rm)
     for ks, D in blocks:  # D (K, m, count, p): the sensitivities, 2 eps S
         update(state, np.moveaxis(D, 1, -1) / (2.0 * plan.eps), ks)  # S (K, count, p, m)
     return xr.DataArray(
@@ -253,7 +256,7 @@ def gaussian_information(W: xr.DataArray, sigma) -> xr.DataArray:
     ----------
     W : xarray.DataArray
         :func:`stochgram.empirical_gramian` with the rectangle rule, deterministic or with
-        ``noise="common"`` (the sensitivity along each build's noisy path), optionally
+        ``Noise(paths="common")`` (the sensitivity along each build's noisy path), optionally
         ``per_output``. An independent-noise ensemble is refused: its Gramian holds the
         energy of two independent noise paths (the noise floor), not a sensitivity.
     sigma : float or (p,) array_like

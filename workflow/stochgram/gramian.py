@@ -6,13 +6,13 @@ output grid ``t_k = t_0 + k dt``, ``k = 0..N``,
 
     W_ij = dt / (4 eps_i eps_j) * sum_k (y^{+i}_k - y^{-i}_k)^T (y^{+j}_k - y^{-j}_k),
 
-the rectangle-rule form of ``(1/4 eps^2) int Phi^T Phi dt`` (``quadrature="trapezoid"``
-halves the two end samples instead). For a stochastic build (``Q`` given) each of the
-``2m`` simulations has its own, independent noise sequence (the "2n-simulation"
-method of the paper), so every build is positive semi-definite by construction. A
-Monte Carlo ensemble of ``builds`` such Gramians is returned; build ``b`` draws its
-noise from child ``b`` of ``SeedSequence(seed)``, so it does not depend on how many
-builds are computed together.
+the rectangle-rule form of ``(1/4 eps^2) int Phi^T Phi dt`` (``Integration(quadrature=
+"trapezoid")`` halves the two end samples instead). For a stochastic build
+(``Noise(Q=...)``) each of the ``2m`` simulations has its own, independent noise
+sequence (the "2n-simulation" method of the paper), so every build is positive
+semi-definite by construction. A Monte Carlo ensemble of ``Noise.builds`` such Gramians is
+returned; build ``b`` draws its noise from child ``b`` of ``SeedSequence(seed)``, so it
+does not depend on how many builds are computed together.
 
 W is accumulated while stepping, in blocks of output samples, so memory does not grow
 with the horizon.
@@ -26,10 +26,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .checks import integer
 from .compiled import core as compiled
 from .noise import noise_floor
 from .noise_sources import noise_streams
+from .options import PATHS, Integration, Noise, checked
 from .perturbations import Perturbations, perturbations, perturbed_initial_states
 from .simulate import Dynamics, iterate
 
@@ -43,8 +43,8 @@ __all__ = [
     "output_differences",
 ]
 
-#: Noise treatments of a stochastic build.
-NOISE = ("independent", "common")
+#: Noise treatments of a stochastic build (:data:`stochgram.options.PATHS`).
+NOISE = PATHS
 
 Output = Callable[[np.ndarray], np.ndarray]
 
@@ -181,18 +181,10 @@ def empirical_gramian(
     eps,
     *,
     states: Sequence[int | str] | None = None,
-    u=None,
-    G=None,
-    Q=None,
-    builds: int = 1,
-    seed=0,
-    method: str = "euler",
-    substeps: int = 1,
     state_names: Sequence[str] | None = None,
-    quadrature: str = "rectangle",
-    first_build: int = 0,
-    block: int = 256,
-    noise: str = "independent",
+    u=None,
+    noise: Noise | None = None,
+    integration: Integration | None = None,
     per_output: bool = False,
 ) -> xr.DataArray:
     """Empirical observability Gramian, deterministic or as a stochastic ensemble.
@@ -213,33 +205,21 @@ def empirical_gramian(
         States of interest (indices, or names from ``state_names``); all by default.
     u : None, callable or array
         Input, as in :func:`stochgram.simulate.iterate`.
-    G : (n, q) array_like, optional
-        Noise input matrix; identity if None.
-    Q : (q, q) array_like, optional
-        Wiener covariance rate (symmetric PSD); None or 0 for the deterministic Gramian.
-    builds : int
-        Number of stochastic builds ``K`` (ignored work-wise when deterministic: the one
-        Gramian is repeated).
-    seed : int, sequence of int or SeedSequence
-        Root seed of the noise streams; build ``b`` uses child ``first_build + b``.
-    method : {"euler", "rk4"}
-        Euler--Maruyama, or RK4 (deterministic only).
-    substeps : int
-        Integration steps per output interval.
     state_names : sequence of str, optional
         Names of all ``n`` states (used for the coordinates).
-    quadrature : {"rectangle", "trapezoid"}
-        Weights of the output samples (rectangle: ``dt`` each, as in the definition).
-    first_build : int
-        Index of the first build's noise stream (to split an ensemble into chunks).
-    block : int
-        Output samples accumulated per batched matrix product.
-    noise : {"independent", "common"}
-        ``"independent"`` (the paper's 2n-simulation method): each of the 2m simulations of
-        a build has its own noise path, so part of W is the energy of the difference of two
-        independent noise responses (the noise floor, :func:`stochgram.noise.noise_floor`).
-        ``"common"``: the 2m simulations of a build share one path (common random numbers):
-        W is the Gramian of the sensitivity along that noisy trajectory.
+    noise : Noise, optional
+        The process noise and the ensemble (:class:`stochgram.Noise`: ``Q``, ``G``,
+        ``builds``, ``seed``, ``first_build`` and ``paths``, independent or common); None
+        for the deterministic Gramian. With ``paths="independent"`` (the paper's
+        2n-simulation method) each of the 2m simulations of a build has its own noise
+        path, so part of W is the energy of the difference of two independent noise
+        responses (the noise floor, :func:`stochgram.noise.noise_floor`); with
+        ``"common"`` the 2m simulations of a build share one path (common random
+        numbers): W is the Gramian of the sensitivity along that noisy trajectory.
+    integration : Integration, optional
+        :class:`stochgram.Integration`: the integrator (Euler--Maruyama, or RK4 when
+        deterministic), the substeps per output interval, the quadrature of the output
+        samples and the block size of the batched sums; its defaults if None.
     per_output : bool
         One Gramian per output: dims ``(build, output, row, col)``; their sum over
         ``output`` is the Gramian of all outputs.
@@ -261,6 +241,8 @@ def empirical_gramian(
         non-uniform grid. ``FloatingPointError`` if a trajectory becomes non-finite
         (the message names the build and output step).
     """
+    opts, integ = checked(noise, integration)
+    G, Q, seed, paths = opts.G, opts.Q, opts.seed, opts.paths
     plan = perturbations(
         x0,
         t,
@@ -269,14 +251,9 @@ def empirical_gramian(
         state_names=state_names,
         G=G,
         Q=Q,
-        builds=builds,
-        quadrature=quadrature,
+        builds=opts.builds,
+        quadrature=integ.quadrature,
     )
-    if noise not in NOISE:
-        raise ValueError(f"noise must be one of {NOISE}, got {noise!r}")
-    substeps = integer(substeps, "substeps", 1)
-    first_build = integer(first_build, "first_build", 0)
-    block = integer(block, "block", 1)
     w, eps = plan.weights, plan.eps
     K, m = plan.K, len(plan.idx)
     W = W_mean = None
@@ -288,11 +265,11 @@ def empirical_gramian(
         G=G,
         Q=Q,
         seed=seed,
-        method=method,
-        substeps=substeps,
-        first_build=first_build,
-        block=block,
-        noise=noise,
+        method=integ.method,
+        substeps=integ.substeps,
+        first_build=opts.first_build,
+        block=integ.block,
+        noise=paths,
     ):
         inc = gramian_from_differences(D, w[ks], eps, per_output=per_output)
         inc_mean = gramian_from_differences(D.mean(axis=0), w[ks], eps, per_output=per_output)
@@ -314,7 +291,7 @@ def empirical_gramian(
         )
     W = 0.5 * (W + np.swapaxes(W, -1, -2))
     floor = None
-    if plan.stochastic and noise == "independent" and K >= 2:
+    if plan.stochastic and paths == "independent" and K >= 2:
         floor = noise_floor(np.moveaxis(W, 0, -3), W_mean)  # builds on axis -3
     if K != plan.builds:
         W = np.repeat(W, plan.builds, axis=0)
@@ -329,19 +306,19 @@ def empirical_gramian(
         "t1": float(plan.t[-1] - plan.t[0]),
         "seed": repr(seed.entropy if isinstance(seed, np.random.SeedSequence) else seed),
         "states": names,
-        "method": method,
-        "substeps": int(substeps),
-        "quadrature": quadrature,
+        "method": integ.method,
+        "substeps": integ.substeps,
+        "quadrature": integ.quadrature,
         "stochastic": int(plan.stochastic),
-        "first_build": int(first_build),
-        "noise": noise if plan.stochastic else "none",
+        "first_build": opts.first_build,
+        "noise": paths if plan.stochastic else "none",
     }
     if floor is not None:
         attrs["noise_floor"] = floor
         attrs["noise_share"] = floor / W.diagonal(axis1=-2, axis2=-1).mean(axis=0)
     dims = ("build", "output", "row", "col") if per_output else ("build", "row", "col")
     coords = {
-        "build": np.arange(first_build, first_build + plan.builds),
+        "build": np.arange(opts.first_build, opts.first_build + plan.builds),
         "row": names,
         "col": names,
     }

@@ -20,11 +20,12 @@ functions and wraps them:
         y[0] = x[0]
 
     f, h = compiled.dynamics(f1), compiled.output(h1, 1)
-    W = empirical_gramian(f, h, x0, t, eps, G=G, Q=Q, builds=100)  # same call as before
+    W = empirical_gramian(f, h, x0, t, eps, noise=Noise(Q=Q, G=G, builds=100))  # as before
 
 ``f`` and ``h`` remain ordinary vectorised callables (everything that accepts a NumPy
 model accepts them). :func:`stochgram.gramian.empirical_gramian` with
-``method="euler"`` and ``u`` None or an array then steps whole blocks of output samples in
+Euler--Maruyama (the default :class:`stochgram.Integration`) and ``u`` None or an array
+then steps whole blocks of output samples in
 one compiled call. The noise comes from the same per-build streams, in the same order
 (:meth:`stochgram.noise_sources.NoiseSource.take`), so builds and chunking behave exactly as in
 the plain path. The input ``u`` reaches ``f1`` as a 1-D float array (empty without

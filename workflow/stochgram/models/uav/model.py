@@ -188,6 +188,7 @@ def gramian_ensemble(
         Dims ``(build, row, col)``.
     """
     from ...gramian import empirical_gramian
+    from ...options import Integration, Noise
 
     Gm, Qm = noise_model(q, heading_noise)
     noisy = Qm is not None
@@ -200,12 +201,8 @@ def gramian_ensemble(
         eps,
         states=list(states_of_interest),
         state_names=STATE_NAMES,
-        G=Gm,
-        Q=Qm,
-        builds=builds if noisy else 1,
-        seed=seed,
-        substeps=substeps,
-        noise=noise,
+        noise=Noise(Q=Qm, G=Gm, builds=builds if noisy else 1, seed=seed, paths=noise),
+        integration=Integration(substeps=substeps),
     )
     W.attrs.update(
         {"q": float(q or 0.0), "heading_noise": float(heading_noise), "airspeed": float(airspeed)}

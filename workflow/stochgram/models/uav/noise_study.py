@@ -26,6 +26,7 @@ import pandas as pd
 from ... import measures
 from ...fisher import fisher_information
 from ...noise import bias_corrected
+from ...options import Integration, Noise
 from .model import (
     STATE_NAMES,
     compiled_model,
@@ -113,12 +114,9 @@ def level_measures(
             R=sigma_position**2 * np.eye(2),
             states=list(p["states_of_interest"]),
             state_names=STATE_NAMES,
-            G=Gm,
-            Q=Qm,
-            substeps=p["substeps"],
             sensitivity=sens,
-            builds=p["builds"],
-            seed=seed,
+            noise=Noise(Q=Qm, G=Gm, builds=p["builds"], seed=seed),
+            integration=Integration(substeps=p["substeps"]),
         )
         for sens in ("deterministic", "common")
     }
