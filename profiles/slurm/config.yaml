@@ -37,145 +37,145 @@ slurm-init-seconds-before-status-checks: 2
 # config/config.yaml (docs/running.md: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  docs_results:  # measured 2 s, 77 MB (largest of 1)
+  docs_results:  # measured 1 s, 76 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_designs:  # measured 114 s, 1864 MB (largest of 2)
-    mem_mb: 3800
-    runtime: 6
-  estimation_figures:  # measured 3 s, 139 MB (largest of 1)
+  estimation_designs:  # measured 83 s, 1794 MB (largest of 2)
+    mem_mb: 3600
+    runtime: 5
+  estimation_figures:  # measured 7 s, 139 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_judge:  # measured 419 s, 830 MB (largest of 2)
+  estimation_judge:  # measured 295 s, 830 MB (largest of 2)
     mem_mb: 1700
-    runtime: 21
-  estimation_placement:  # measured 33 s, 546 MB (largest of 1)
+    runtime: 15
+  estimation_placement:  # measured 36 s, 546 MB (largest of 1)
     mem_mb: 1100
     runtime: 5
-  estimation_runs:  # measured 679 s, 1069 MB (largest of 1)
+  estimation_runs:  # measured 604 s, 1050 MB (largest of 1)
     mem_mb: 2200
-    runtime: 34
-  estimation_truth:  # measured 90 s, 355 MB (largest of 1)
+    runtime: 31
+  estimation_truth:  # measured 68 s, 354 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  estimation_uav:  # measured 7 s, 78 MB (largest of 1)
+  estimation_uav:  # measured 14 s, 78 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 89 s, 1124 MB (largest of 1)
+  estimation_wing:  # measured 53 s, 1119 MB (largest of 1)
     mem_mb: 2300
     runtime: 5
-  literature_figure:  # measured 2 s, 140 MB (largest of 1)
+  literature_figure:  # measured 4 s, 139 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  literature_mohren2018:  # measured 52 s, 1075 MB (largest of 1)
+  literature_mohren2018:  # measured 76 s, 1065 MB (largest of 1)
     mem_mb: 2200
     runtime: 5
-  literature_trials:  # measured 109 s, 492 MB (largest of 1)
-    mem_mb: 1000
-    runtime: 6
-  literature_veins:  # measured 42 s, 411 MB (largest of 1)
-    mem_mb: 900
+  literature_trials:  # measured 138 s, 715 MB (largest of 1)
+    mem_mb: 1500
+    runtime: 7
+  literature_veins:  # measured 32 s, 818 MB (largest of 1)
+    mem_mb: 1700
     runtime: 5
-  literature_weber:  # measured 0.2 s, memory not sampled (jobs under a second; 1)
+  literature_weber:  # measured 1 s, 55 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  literature_weber_profile:  # measured 178 s, 1872 MB (largest of 2)
-    mem_mb: 3800
-    runtime: 9
-  noise_study_uav:  # measured 23 s, 276 MB (largest of 2)
+  literature_weber_profile:  # measured 294 s, 1183 MB (largest of 2)
+    mem_mb: 2400
+    runtime: 15
+  noise_study_uav:  # measured 26 s, 274 MB (largest of 2)
     mem_mb: 600
     runtime: 5
-  noise_study_uav_summary:  # measured 3 s, 153 MB (largest of 1)
+  noise_study_uav_summary:  # measured 6 s, 152 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  noise_study_wing:  # measured 39 s, 1244 MB (largest of 1)
-    mem_mb: 2500
+  noise_study_wing:  # measured 29 s, 1554 MB (largest of 1)
+    mem_mb: 3200
     runtime: 5
-  placement_case:  # measured 34 s, 367 MB (largest of 20)
+  placement_case:  # measured 23 s, 369 MB (largest of 20)
     mem_mb: 800
     runtime: 5
-  placement_certificates:  # measured 0.4 s, memory not sampled (jobs under a second; 1)
+  placement_certificates:  # measured 1 s, 76 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 7 s, 765 MB (largest of 20)
+  placement_evaluate:  # measured 12 s, 766 MB (largest of 20)
     mem_mb: 1600
     runtime: 5
-  placement_figures:  # measured 4 s, 162 MB (largest of 1)
+  placement_figures:  # measured 6 s, 163 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_gap_figure:  # measured 2 s, 135 MB (largest of 1)
+  placement_gap_figure:  # measured 4 s, 136 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 1 s, 107 MB (largest of 20)
+  placement_layouts:  # measured 1 s, 76 MB (largest of 20)
     mem_mb: 500
     runtime: 5
-  placement_node_gramians:  # measured 4 s, 539 MB (largest of 2)
+  placement_node_gramians:  # measured 6 s, 544 MB (largest of 2)
     mem_mb: 1100
     runtime: 5
-  placement_qr_basis:  # measured 21 s, 1037 MB (largest of 1)
-    mem_mb: 2100
+  placement_qr_basis:  # measured 18 s, 1271 MB (largest of 1)
+    mem_mb: 2600
     runtime: 5
-  placement_summary:  # measured 1 s, 82 MB (largest of 1)
+  placement_summary:  # measured 1 s, 90 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 103 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 73 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_deterministic:  # measured 2 s, 230 MB (largest of 1)
+  uav_deterministic:  # measured 3 s, 230 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 2 s, 132 MB (largest of 1)
+  uav_figure:  # measured 3 s, 131 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_gramians:  # measured 3 s, 238 MB (largest of 5)
+  uav_gramians:  # measured 5 s, 238 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 66 s, 703 MB (largest of 11)
-    mem_mb: 1500
-    runtime: 5
-  wing_deterministic:  # measured 17 s, 260 MB (largest of 1)
+  wing_chunk:  # measured 58 s, 268 MB (largest of 11)
     mem_mb: 600
     runtime: 5
-  wing_figures:  # measured 7 s, 383 MB (largest of 1)
+  wing_deterministic:  # measured 7 s, 259 MB (largest of 1)
+    mem_mb: 600
+    runtime: 5
+  wing_figures:  # measured 11 s, 383 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 186 s, 642 MB (largest of 1)
+  wing_full_order:  # measured 108 s, 649 MB (largest of 1)
     mem_mb: 1300
-    runtime: 10
-  wing_maps:  # measured 2 s, 252 MB (largest of 1)
+    runtime: 6
+  wing_maps:  # measured 4 s, 252 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_merge:  # measured 6 s, 738 MB (largest of 4)
-    mem_mb: 1500
+  wing_merge:  # measured 4 s, 684 MB (largest of 4)
+    mem_mb: 1400
     runtime: 5
-  wing_mesh_convergence:  # measured 5 s, 222 MB (largest of 1)
+  wing_mesh_convergence:  # measured 7 s, 222 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_mesh_variant:  # measured 338 s, 4992 MB (largest of 5)
+  wing_mesh_variant:  # measured 178 s, 5371 MB (largest of 5)
     mem_mb: 8000
-    runtime: 17
-  wing_model:  # measured 45 s, 903 MB (largest of 1)
+    runtime: 9
+  wing_model:  # measured 71 s, 920 MB (largest of 1)
     mem_mb: 1900
     runtime: 5
-  wing_model_figures:  # measured 10 s, 289 MB (largest of 1)
+  wing_model_figures:  # measured 18 s, 288 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_nominal:  # measured 10 s, 238 MB (largest of 1)
+  wing_nominal:  # measured 32 s, 237 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_nonlinearity:  # measured 80 s, 275 MB (largest of 1)
+  wing_nonlinearity:  # measured 124 s, 276 MB (largest of 1)
     mem_mb: 600
-    runtime: 5
-  wing_pod_convergence:  # measured 4 s, 217 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_pod_variant:  # measured 216 s, 3134 MB (largest of 3)
-    mem_mb: 6300
-    runtime: 11
-  wing_stiffness:  # measured 126 s, 1740 MB (largest of 1)
-    mem_mb: 3500
     runtime: 7
-  wing_verification:  # measured 6 s, 555 MB (largest of 1)
+  wing_pod_convergence:  # measured 5 s, 217 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_pod_variant:  # measured 184 s, 2611 MB (largest of 3)
+    mem_mb: 5300
+    runtime: 10
+  wing_stiffness:  # measured 108 s, 960 MB (largest of 1)
+    mem_mb: 2000
+    runtime: 6
+  wing_verification:  # measured 9 s, 554 MB (largest of 1)
     mem_mb: 1200
     runtime: 5
 # END set-resources
