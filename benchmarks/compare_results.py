@@ -105,7 +105,8 @@ def main(old: str, new: str) -> None:
         table[str(rel)] = compare(path, other) if other.exists() else "missing"
         print(f"{str(rel):55s} {table[str(rel)]}")
     paths = {"old": str(old_root.resolve()), "new": str(new_root.resolve())}
-    print(f"record: {write_record('compare_results', {**paths, 'files': table})}")
+    record = write_record("compare_results", {**paths, "files": table})
+    print(f"record: {record}", file=sys.stderr)  # stdout stays the table (scripts parse it)
 
 
 if __name__ == "__main__":

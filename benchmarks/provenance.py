@@ -19,7 +19,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-RECORDS = ROOT / "benchmarks" / "records"
+#: Where records go: benchmarks/records/ (git-ignored), or $STOCHGRAM_RECORDS if set.
+RECORDS = Path(os.environ.get("STOCHGRAM_RECORDS", ROOT / "benchmarks" / "records"))
 #: The instruction-set flags that change this code's speed (NumPy's and numba's kernels).
 ISA_FLAGS = ("sse4_2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512vl")
 

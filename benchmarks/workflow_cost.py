@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -81,7 +82,7 @@ def main() -> None:
         "rules": table.round(3).reset_index().to_dict("records"),
         **total.to_dict(),
     }
-    print(f"record: {write_record('workflow_cost', payload)}")
+    print(f"record: {write_record('workflow_cost', payload)}", file=sys.stderr)
     if args.json:
         args.json.write_text(json.dumps(payload, indent=2))
 
