@@ -10,13 +10,15 @@ written by ``benchmarks/reference.py``); the docs' Performance page is rendered 
 from __future__ import annotations
 
 import datetime as dt
-import json
 import os
 import platform
 import re
 import subprocess
 import time
 from pathlib import Path
+
+from stochgram.io import write_json
+from stochgram.pipeline.provenance import checkout_version
 
 ROOT = Path(__file__).resolve().parent.parent
 #: Where records go: benchmarks/records/ (git-ignored), or $STOCHGRAM_RECORDS if set.
@@ -59,9 +61,8 @@ def commit() -> str | None:
 
 
 def version() -> str:
-    """The project's version, from ``pyproject.toml``."""
-    text = (ROOT / "pyproject.toml").read_text()
-    return re.search(r'^version\s*=\s*"([^"]+)"', text, re.M).group(1)
+    """This checkout's version (:func:`stochgram.pipeline.provenance.checkout_version`)."""
+    return checkout_version(ROOT)
 
 
 #: The probe: 3e7 additions at module scope (global names, as in a script run by itself).
@@ -97,9 +98,6 @@ def write_record(stem: str, payload: dict, folder: Path = RECORDS) -> Path:
     ``folder/<stem>_<version>_<UTC stamp>.json`` (the folder is git-ignored); return the path."""
     prov = provenance(probe=False)
     stamp = prov["date"].replace(":", "").replace("+0000", "Z")
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{stem}_{prov['version']}_{stamp}.json"
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"provenance": prov, **payload}, indent=2) + "\n")
-    tmp.replace(path)
+    path = Path(folder) / f"{stem}_{prov['version']}_{stamp}.json"
+    write_json({"provenance": prov, **payload}, path)  # atomic; makes the folder
     return path

@@ -24,12 +24,13 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(var, "1")
 
 import argparse  # noqa: E402
-import json  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import suite  # noqa: E402
 from provenance import ROOT, provenance, version  # noqa: E402
 from workflow_cost import rule_costs  # noqa: E402
+
+from stochgram.io import write_json  # noqa: E402
 
 #: The budget of the full default run with -j2 (developers' guide).
 BUDGET = {"wall_s": 600.0, "job_wall_s": 1000.0}
@@ -82,8 +83,7 @@ def main() -> None:
         ),
         "suite": suite.run(),
     }
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(ref, indent=2) + "\n")
+    write_json(ref, out)  # atomic; makes the folder
     print(f"wrote {out}")
 
 

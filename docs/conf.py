@@ -22,9 +22,9 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "workflow"))
 
 project = "stochgram"
-version = release = re.search(
-    r'^version = "([^"]+)"', (ROOT / "pyproject.toml").read_text(), flags=re.M
-).group(1)
+from stochgram.pipeline.provenance import checkout_version  # noqa: E402
+
+version = release = checkout_version(ROOT)
 author = "the stochgram maintainers"
 copyright = "2026, " + author
 
@@ -71,15 +71,12 @@ GENERATED = HERE / "results"
 
 def _performance_reference() -> None:
     """Render the newest ``benchmarks/reference/<version>.json`` for the Performance page."""
-    from stochgram.pipeline.docs import performance_page
+    from stochgram.pipeline.docs import newest_reference, performance_page
 
-    refs = sorted(
-        (ROOT / "benchmarks" / "reference").glob("*.json"),
-        key=lambda p: tuple(int(x) for x in p.stem.split(".")),
-    )
+    newest = newest_reference(ROOT / "benchmarks" / "reference")
     text = (
-        performance_page(json.loads(refs[-1].read_text()))
-        if refs
+        performance_page(json.loads(newest.read_text()))
+        if newest
         else "No release reference in `benchmarks/reference/` yet.\n"
     )
     (GENERATED / "performance_reference.md").write_text(text)

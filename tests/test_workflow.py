@@ -24,6 +24,7 @@ from workflow_helpers import ROOT, copy_project, planned, snakemake
 from stochgram.geometry import min_distance
 from stochgram.io import read_netcdf
 from stochgram.models.wing.weber_report import CLAIMS
+from stochgram.pipeline.docs import newest_reference
 from stochgram.placement.curves import CurveNetwork
 from stochgram.placement.select import REGISTRY
 
@@ -841,8 +842,7 @@ def test_docs_render_the_runs_results_with_warnings_as_errors(quick_run, tmp_pat
     html = (out / "results/literature.html").read_text()
     assert "Weber" in html and (out / "_images").is_dir()
     # the Performance page shows the newest release reference's figures
-    refs = (ROOT / "benchmarks/reference").glob("*.json")
-    newest = max(refs, key=lambda p: tuple(int(x) for x in p.stem.split(".")))
+    newest = newest_reference(ROOT / "benchmarks/reference")
     ref = json.loads(newest.read_text())
     perf = (out / "performance.html").read_text()
     assert f"{ref['workflow']['job_wall_s']:.0f} job wall-s" in perf, newest

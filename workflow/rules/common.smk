@@ -2,7 +2,6 @@
 import datetime
 import functools
 import os
-import re
 import sys
 from pathlib import Path
 
@@ -13,16 +12,14 @@ sys.path.insert(0, str(ROOT / "workflow"))
 from stochgram.geometry import max_sensors  # noqa: E402
 from stochgram.pipeline.config import refuse_placeholders, validate_config  # noqa: E402
 from stochgram.pipeline.deps import code_stamp, library_modules  # noqa: E402
-from stochgram.pipeline.provenance import use_checkout  # noqa: E402
+from stochgram.pipeline.provenance import checkout_version, use_checkout  # noqa: E402
 
 validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 # What made this run, for the HTML report's home page (workflow/report/workflow.rst); added
 # after validation; no rule reads it but docs_results (the version), so it reruns nothing.
 config["made_by"] = {
     "configfiles": [os.path.relpath(f, ROOT) for f in workflow.configfiles],
-    "version": re.search(
-        r'^version = "([^"]+)"', (ROOT / "pyproject.toml").read_text(), flags=re.M
-    ).group(1),
+    "version": checkout_version(ROOT),
     "date": datetime.date.today().isoformat(),
 }
 refuse_placeholders(getattr(workflow.resource_settings.default_resources, "args", None))

@@ -9,10 +9,18 @@ when the site is built.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["literature_page", "markdown_table", "performance_page", "placement_page", "uav_page"]
+__all__ = [
+    "literature_page",
+    "markdown_table",
+    "newest_reference",
+    "performance_page",
+    "placement_page",
+    "uav_page",
+]
 
 
 def markdown_table(rows: Sequence[Sequence], header: Sequence[str]) -> str:
@@ -131,6 +139,13 @@ def literature_page(comparison: pd.DataFrame, weber: dict, veins: dict, made_by:
 def _clock(seconds: float) -> str:
     m, s = divmod(round(seconds), 60)
     return f"{m}:{s:02d}"
+
+
+def newest_reference(folder: str | Path) -> Path | None:
+    """The newest release reference ``<version>.json`` in ``folder`` (versions compared as
+    numbers: 0.10.0 after 0.9.0), or None if there is none."""
+    refs = list(Path(folder).glob("*.json"))
+    return max(refs, key=lambda p: tuple(int(x) for x in p.stem.split(".")), default=None)
 
 
 def performance_page(reference: dict, top: int = 12) -> str:

@@ -12,12 +12,23 @@ stops a job whose ``stochgram`` came from anywhere else.
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
-__all__ = ["CHECKOUT_ENV", "check_checkout", "use_checkout"]
+__all__ = ["CHECKOUT_ENV", "check_checkout", "checkout_version", "use_checkout"]
 
 #: Environment variable naming the package directory the workflow's jobs must import.
 CHECKOUT_ENV = "STOCHGRAM_CHECKOUT"
+
+
+def checkout_version(root: str | Path) -> str:
+    """The version of the checkout at ``root``: the ``version`` in its ``pyproject.toml``
+    (the one place it is kept), whatever version is installed."""
+    text = (Path(root) / "pyproject.toml").read_text()
+    found = re.search(r'^version\s*=\s*"([^"]+)"', text, flags=re.M)
+    if found is None:
+        raise ValueError(f"{Path(root) / 'pyproject.toml'} names no version")
+    return found.group(1)
 
 
 def use_checkout(package: str | Path) -> None:
