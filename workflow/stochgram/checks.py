@@ -11,7 +11,7 @@ import numbers
 
 import numpy as np
 
-__all__ = ["integer", "nonnegative", "positive", "require", "symmetric_psd"]
+__all__ = ["integer", "nonnegative", "one_of", "positive", "require", "symmetric_psd"]
 
 #: Default relative tolerance of :func:`symmetric_psd`: float32 storage of a Gramian
 #: (relative round-off 6e-8 per entry) moves its eigenvalues by up to about n times that
@@ -46,6 +46,13 @@ def nonnegative(value, name: str) -> float:
     value = _real(value, name)
     if value < 0:
         raise ValueError(f"{name} must be >= 0, got {value}")
+    return value
+
+
+def one_of(value, allowed: tuple, name: str):
+    """``value`` if it is one of ``allowed``; otherwise a ValueError naming ``name``."""
+    if value not in allowed:
+        raise ValueError(f"{name} must be one of {allowed}, got {value!r}")
     return value
 
 

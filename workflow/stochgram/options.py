@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from .checks import integer
+from .checks import integer, one_of
 
 __all__ = ["METHODS", "PATHS", "QUADRATURES", "Integration", "Noise"]
 
@@ -21,12 +21,6 @@ PATHS = ("independent", "common")
 METHODS = ("euler", "rk4")
 #: Weights of the output samples.
 QUADRATURES = ("rectangle", "trapezoid")
-
-
-def _choice(value: str, allowed: tuple[str, ...], name: str) -> str:
-    if value not in allowed:
-        raise ValueError(f"{name} must be one of {allowed}, got {value!r}")
-    return value
 
 
 @dataclass(frozen=True)
@@ -63,7 +57,7 @@ class Noise:
     def __post_init__(self):
         object.__setattr__(self, "builds", integer(self.builds, "builds", 1))
         object.__setattr__(self, "first_build", integer(self.first_build, "first_build", 0))
-        _choice(self.paths, PATHS, "paths")
+        one_of(self.paths, PATHS, "paths")
 
 
 @dataclass(frozen=True)
@@ -89,8 +83,8 @@ class Integration:
     block: int = 256
 
     def __post_init__(self):
-        _choice(self.method, METHODS, "method")
-        _choice(self.quadrature, QUADRATURES, "quadrature")
+        one_of(self.method, METHODS, "method")
+        one_of(self.quadrature, QUADRATURES, "quadrature")
         object.__setattr__(self, "substeps", integer(self.substeps, "substeps", 1))
         object.__setattr__(self, "block", integer(self.block, "block", 1))
 

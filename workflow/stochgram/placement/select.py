@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..checks import integer, require
+from ..checks import integer, one_of, require
 from .candidates import Candidates, candidate_gramians
 from .objectives import RELAXABLE, Objective, make_objective
 
@@ -186,8 +186,7 @@ def register(
     name: str, label: str, fn=None, kind: str = "discrete", stage_of: str | None = None
 ) -> Method:
     """Add a method to the registry (see :class:`Method`) and return its entry."""
-    if kind not in ("discrete", "continuous"):
-        raise ValueError(f"kind must be 'discrete' or 'continuous', got {kind!r}")
+    one_of(kind, ("discrete", "continuous"), "kind")
     REGISTRY[name] = Method(name, label, fn, kind, stage_of)
     return REGISTRY[name]
 

@@ -148,10 +148,10 @@ def placement_gap(certs: pd.DataFrame, shown=None):
                 shown += [(m, w) for w in (weights if m == "pso_ipm" else weights[-1:])]
 
     def rows(g, m, w):
-        return g[(g.method == m) & (g.w_nu.isna() if w != w else g.w_nu == w)]
+        return g[(g.method == m) & (g.w_nu.isna() if np.isnan(w) else g.w_nu == w)]
 
     def label(m, w):
-        return REGISTRY[m].label + ("" if w != w else rf", $w_\nu = {w:g}$")
+        return REGISTRY[m].label + ("" if np.isnan(w) else rf", $w_\nu = {w:g}$")
 
     fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.0), constrained_layout=True, sharex=True)
     for ax, obj in zip(axes.ravel(), objectives, strict=False):
