@@ -22,7 +22,13 @@ from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
 from stochgram.models.wing.membrane import DeflectionMembrane, membrane_fields
 from stochgram.models.wing.model import WingModel, build_wing_model
 from stochgram.models.wing.setup import chunk_range, model_params, setup_from_config
-from stochgram.models.wing.simulate import node_gramians, output_matrix
+from stochgram.models.wing.simulate import (
+    Runs,
+    histories,
+    histories_batch,
+    node_gramians,
+    output_matrix,
+)
 from stochgram.models.wing.study import (
     ensemble_dataset,
     nominal_dataset,
@@ -324,6 +330,34 @@ def test_noise_from_time_zero_runs(small):
     s2 = replace(s, simulation=replace(s.simulation, noise_start="zero"))
     ds = ensemble_dataset(model, s2, nom, builds=1, seed=2)
     assert np.all(np.isfinite(ds["W"].values))
+
+
+@pytest.mark.parametrize("noise_start", ["perturbation", "zero"])
+def test_groups_stepped_as_one_batch_are_the_groups_alone(small, noise_start):
+    """A deterministic group, a common-noise group and an independent-noise group with its
+    own seed, stepped as one batch, each equal their own runs to round-off (the batch
+    changes only the matrix products' blocking): the noise comes from each group's own
+    streams, with noise from t0 or from t = 0."""
+    s, model, nom = small
+    s = replace(s, simulation=replace(s.simulation, noise_start=noise_start))
+    wing, sim = prepare(model, s)
+    groups = [
+        Runs(np.array([[0.0, 0.0], [0.01, 0.0]])),
+        Runs(np.array([[0.1, 0.01]]), Q=s.Q, builds=3, seed=5, noise="common"),
+        Runs(np.zeros((2, 2)), Q=s.Q, builds=2, seed=7, first_build=1),
+    ]
+    together = histories_batch(wing, sim, nom, groups)
+    for g, q in zip(groups, together, strict=True):
+        alone = histories(
+            wing,
+            sim,
+            nom,
+            g.offsets,
+            **{k: getattr(g, k) for k in ("Q", "builds", "seed", "first_build", "noise")},
+        )
+        assert q.shape == alone.shape
+        np.testing.assert_allclose(q, alone, rtol=1e-12, atol=1e-12 * np.abs(alone).max())
+    assert not np.allclose(together[2][0], together[2][1])  # the builds' noise differs
 
 
 def test_bad_parameters_are_rejected(small):

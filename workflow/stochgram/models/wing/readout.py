@@ -35,7 +35,14 @@ from ...geometry import grid_order, patch_domain, patch_weights
 from . import encoder
 from .model import WingModel
 from .setup import WingSetup
-from .simulate import STATES, histories, nominal_run, output_matrix, perturbation_offsets
+from .simulate import (
+    STATES,
+    Runs,
+    histories_batch,
+    nominal_run,
+    output_matrix,
+    perturbation_offsets,
+)
 from .study import prepare
 
 __all__ = ["JUDGE_LABEL", "PROCESS_LABEL", "Readout", "estimation_runs"]
@@ -145,23 +152,25 @@ def estimation_runs(
     J = nom.before.shape[0] - 1
     delta = np.asarray(delta, dtype=float)
 
-    def run(offsets, **kw):
-        q = histories(wing, sim, nom, offsets, **kw)
-        return _filtered(wing, sim, setup.encoder, nom.C_xi, J, q)
-
     D = 2 * np.maximum(np.abs(delta), sim.eps) if model_range is None else model_range
     D = np.asarray(D, dtype=float)
     if D.shape != (2,) or not np.all(D > 0):
         raise ValueError(f"model_range must be two steps > 0 (rad/s), got {D.tolist()}")
     stencil = np.array([[D[0], 0], [-D[0], 0], [0, D[1]], [0, -D[1]], [D[0], D[1]]])
-    det = run(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta, stencil]))[0]
-    truth = run(delta[None], Q=setup.Q, builds=realisations, seed=seed, noise="common")[:, 0]
-    extra = {}
+    groups = [
+        Runs(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta, stencil])),
+        Runs(delta[None], Q=setup.Q, builds=realisations, seed=seed, noise="common"),
+    ]
     if process_builds:
-        proc = run(np.zeros((1, 2)), Q=setup.Q, builds=process_builds, seed=process_seed)[:, 0]
+        groups.append(Runs(np.zeros((1, 2)), Q=setup.Q, builds=process_builds, seed=process_seed))
+    q = histories_batch(wing, sim, nom, groups)
+    det, truth, *proc = (_filtered(wing, sim, setup.encoder, nom.C_xi, J, g) for g in q)
+    det, truth = det[0], truth[:, 0]
+    extra = {}
+    if proc:
         extra["process"] = (
             ("process_build", "time", "coord"),
-            proc,
+            proc[0][:, 0],
             {"long_name": "unperturbed, own process noise (the design's sample)"},
         )
     time = sim.t0 + sim.dt * np.arange(det.shape[1])

@@ -36,6 +36,7 @@ noise) scheme, which for additive noise on the rates converges to the Ito soluti
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -58,6 +59,8 @@ __all__ = [
     "node_gramians",
     "nominal_run",
     "histories",
+    "histories_batch",
+    "Runs",
     "output_matrix",
     "perturbation_offsets",
     "stimulus",
@@ -143,29 +146,14 @@ def nominal_run(
     return NominalRun(z0[0], qa[0, k0 - J :], C_xi, conv[k0 : k1 + 1] / C_xi)
 
 
-def histories(
-    wing: ReducedWing,
-    sim: SimulationParams,
-    nominal: NominalRun,
-    offsets: np.ndarray,
-    *,
-    Q=None,
-    builds: int = 1,
-    seed=0,
-    first_build: int = 0,
-    noise: str = "independent",
-) -> np.ndarray:
-    """Output coordinates of S simulations per build that start at t0 from the nominal state
-    with the rates offset by ``offsets`` (S, 2) (rad/s on phidot, omega).
+@dataclass(frozen=True)
+class Runs:
+    """One group of simulations from t0 (the parameters of :func:`histories`).
 
-    Parameters
+    Attributes
     ----------
-    wing : ReducedWing
-    sim : SimulationParams
-    nominal : NominalRun
-        The shared state at t0 and the filter history before it.
     offsets : (S, 2) array_like
-        The simulations' offsets; :func:`perturbation_offsets` for a Gramian build.
+        The simulations' offsets of (phidot, omega) (rad/s).
     Q : (2, 2) array_like, optional
         Wiener covariance rate of the noise on (phidot, omega) ((rad/s)^2/s); None or 0
         for the deterministic case (one build).
@@ -173,30 +161,94 @@ def histories(
         As in :func:`stochgram.empirical_gramian`: build b uses child ``first_build + b``
         of ``SeedSequence(seed)``; ``noise="common"`` gives the S simulations of a build one
         noise path.
+    """
+
+    offsets: np.ndarray
+    Q: object = None
+    builds: int = 1
+    seed: object = 0
+    first_build: int = 0
+    noise: str = "independent"
+
+
+def histories(wing: ReducedWing, sim: SimulationParams, nominal: NominalRun, offsets, **kw):
+    """Output coordinates (K, S, J + T, coords) of the S simulations per build of
+    ``Runs(offsets, **kw)`` that start at t0 from the nominal state (:func:`histories_batch`
+    of one group)."""
+    return histories_batch(wing, sim, nominal, [Runs(offsets, **kw)])[0]
+
+
+def histories_batch(
+    wing: ReducedWing, sim: SimulationParams, nominal: NominalRun, groups: Sequence[Runs]
+) -> list[np.ndarray]:
+    """Output coordinates of groups of simulations that start at t0 from the nominal state
+    with the rates offset, stepped from t0 as one batch.
+
+    A step of the reduced model costs little more for a larger batch (its matrix products
+    dominate), so one batch of all groups is cheaper than one per group. Each group draws
+    its noise from its own streams, so its histories are those it would have alone.
+
+    Parameters
+    ----------
+    wing : ReducedWing
+    sim : SimulationParams
+    nominal : NominalRun
+        The shared state at t0 and the filter history before it.
+    groups : sequence of Runs
 
     Returns
     -------
-    ndarray, shape (K, S, J + T, coords)
-        ``q`` at ``t0 - N, ..., t0 + t1``; the sample at t0 is the offset state's.
+    list of ndarray, shape (K, S, J + T, coords)
+        Per group, ``q`` at ``t0 - N, ..., t0 + t1``; the sample at t0 is the offset
+        state's.
     """
-    if noise not in ("independent", "common"):
-        raise ValueError(f"noise must be 'independent' or 'common', got {noise!r}")
-    offsets = np.atleast_2d(np.asarray(offsets, dtype=float))
-    S = offsets.shape[0]
-    factor = diffusion_factor(Q, None, 2)
-    K = builds if factor is not None else 1
     k0, k1 = sim.index(sim.t0), sim.index(sim.t0 + sim.t1)
+    starts = [_start(wing, sim, nominal, g, k0) for g in groups]
+    z = np.concatenate([s["z"] for s in starts])
+    rates = np.concatenate([s["rates"] for s in starts])
+
+    def increments():
+        return np.concatenate([s["increments"]() for s in starts])
+
+    _, after, _ = wing.run(z, k0, k1, sim, increments, rates)
+    out, i = [], 0
+    for s in starts:
+        n = s["z"].shape[0]
+        hist = np.concatenate([s["before"][:, :-1], after[i : i + n]], axis=1)
+        out.append(hist.reshape(*s["shape"], *hist.shape[1:]))
+        i += n
+    return out
+
+
+def _start(wing: ReducedWing, sim: SimulationParams, nominal: NominalRun, g: Runs, k0: int):
+    """A group's states at t0 (K S, size), filter histories, noise rates of the step that
+    ended at t0, increments callable (K S, 2) from t0 on, and batch shape (K, S)."""
+    if g.noise not in ("independent", "common"):
+        raise ValueError(f"noise must be 'independent' or 'common', got {g.noise!r}")
+    offsets = np.atleast_2d(np.asarray(g.offsets, dtype=float))
+    S = offsets.shape[0]
+    factor = diffusion_factor(g.Q, None, 2)
+    K = g.builds if factor is not None else 1
     J = nominal.before.shape[0] - 1
-    rates, increments = None, None
-    if factor is not None:
-        ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-        streams = noise_streams(ss, first_build + K)[first_build:]
-        src = NoiseSource(factor, (K, S), streams, common=noise == "common")
+    if factor is None:
+
+        def increments():
+            return np.zeros((K * S, 2))
+
+    else:
+        ss = (
+            g.seed
+            if isinstance(g.seed, np.random.SeedSequence)
+            else np.random.SeedSequence(g.seed)
+        )
+        streams = noise_streams(ss, g.first_build + K)[g.first_build :]
+        src = NoiseSource(factor, (K, S), streams, common=g.noise == "common")
 
         def increments():
             return np.broadcast_to(src(sim.dt), (K, S, 2)).reshape(K * S, 2)
 
-    if increments is None or sim.noise_start == "perturbation":
+    rates = np.zeros((K * S, 2))
+    if factor is None or sim.noise_start == "perturbation":
         z = np.broadcast_to(nominal.z0, (K, S, wing.size)).copy()
         before = np.broadcast_to(nominal.before, (K * S, *nominal.before.shape))
     else:
@@ -204,9 +256,13 @@ def histories(
         z = z.reshape(K, S, wing.size)
         before = warm[:, k0 - J :]
     z[:, :, :2] += offsets
-    _, after, _ = wing.run(z.reshape(K * S, wing.size), k0, k1, sim, increments, rates)
-    hist = np.concatenate([before[:, :-1], after], axis=1)
-    return hist.reshape(K, S, hist.shape[1], hist.shape[2])
+    return {
+        "z": z.reshape(K * S, wing.size),
+        "before": before,
+        "rates": rates,
+        "increments": increments,
+        "shape": (K, S),
+    }
 
 
 def node_gramians(P: np.ndarray, eps: float, dt: float) -> np.ndarray:
