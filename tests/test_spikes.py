@@ -68,3 +68,29 @@ def test_bad_input_is_refused():
     probability, gradient = logistic_sensors(T=10)
     with pytest.raises(ValueError, match="spikes must be an"):
         bernoulli_ml(np.full((1, 10, 3), 2.0), probability, gradient, np.zeros(2))
+
+
+def test_ml_steps_only_the_unconverged_realisations():
+    """Each realisation's estimate is its fit alone (the batch does not couple them), and
+    one that has converged is not evaluated again: half the realisations start at the
+    truth and half far from it, so the rows asked for fall short of every row at every
+    call."""
+    probability, gradient = logistic_sensors(T=300)
+    rng = np.random.default_rng(2)
+    R = 12
+    truth = np.array([0.4, -0.3])
+    spikes = draw_spikes(probability(np.tile(truth, (R, 1))), rng)
+    start = np.where(np.arange(R)[:, None] % 2 == 0, truth, [3.0, -3.0])
+    asked = []
+
+    def counted(theta):
+        asked.append(theta.shape[0])
+        return probability(theta)
+
+    out = bernoulli_ml(spikes, counted, gradient, start)
+    assert out["converged"].all()
+    assert sum(asked) < 0.8 * R * len(asked), asked
+    alone = [bernoulli_ml(spikes[i : i + 1], probability, gradient, start[i]) for i in range(R)]
+    np.testing.assert_allclose(
+        out["theta"], np.vstack([a["theta"] for a in alone]), rtol=1e-12, atol=1e-14
+    )

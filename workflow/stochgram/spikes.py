@@ -87,9 +87,11 @@ def bernoulli_ml(
     spikes : (R, T, s) array_like of bool
         R realisations of the trains of s sensors over T bins.
     probability : callable
-        ``probability(theta)`` for theta (R, m) gives the firing probabilities (R, T, s).
+        ``probability(theta)`` for theta (n, m) gives the firing probabilities (n, T, s),
+        row i from ``theta[i]`` alone: it is called with the rows of the realisations not
+        yet converged, so that each step costs what those rows need.
     gradient : callable
-        ``gradient(theta)`` gives their derivatives (R, m, T, s).
+        ``gradient(theta)`` gives their derivatives (n, m, T, s), likewise row by row.
     theta0 : (m,) or (R, m) array_like
         Starting point (e.g. the nominal states).
     max_iter : int
@@ -119,39 +121,46 @@ def bernoulli_ml(
     theta0 = np.asarray(theta0, dtype=float)
     theta = np.array(np.broadcast_to(theta0, (R, theta0.shape[-1])))
 
-    def loglik(th):
-        """Log-likelihood (R,) at th, and the firing probabilities it used."""
-        p = np.asarray(probability(th), dtype=float)
+    def loglik(th, rows):
+        """Log-likelihood of the realisations ``rows`` at th, and the firing probabilities
+        it used."""
+        p = np.array(probability(th), dtype=float)
         q = np.clip(p, 1e-300, 1 - 1e-16)
-        return (y * np.log(q) + (1 - y) * np.log1p(-q)).sum(axis=(1, 2)), p
+        yr = y[rows]
+        return (yr * np.log(q) + (1 - yr) * np.log1p(-q)).sum(axis=(1, 2)), p
 
     converged = np.zeros(R, dtype=bool)
-    ll, p = loglik(theta)
+    ll, p = loglik(theta, slice(None))
     it = 0
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned
-        p = _probabilities(p)
-        dp = np.asarray(gradient(theta), dtype=float)
-        score = np.einsum("rmtk,rtk->rm", dp, (y - p) / (p * (1 - p)))
-        F = bernoulli_information(p, dp)
+        a = np.flatnonzero(~converged)  # only these realisations are stepped
+        pa = _probabilities(p[a])
+        dp = np.asarray(gradient(theta[a]), dtype=float)
+        score = np.einsum("rmtk,rtk->rm", dp, (y[a] - pa) / (pa * (1 - pa)))
+        F = bernoulli_information(pa, dp)
         step = np.linalg.solve(F, score[..., None])[..., 0]
-        step[converged] = 0.0
-        scale = np.ones(R)
+        scale = np.ones(a.size)
+        trial, ll_trial, p_trial = theta[a], ll[a], pa.copy()
+        pending = np.arange(a.size)  # still without ascent; each halving re-tries only these
         for _ in range(30):
-            trial = theta + scale[:, None] * step
-            ll_trial, p_trial = loglik(trial)
-            worse = ll_trial < ll - 1e-12 * np.abs(ll)
+            rows = a[pending]
+            trial[pending] = theta[rows] + scale[pending, None] * step[pending]
+            ll_trial[pending], p_trial[pending] = loglik(trial[pending], rows)
+            worse = ll_trial[pending] < ll[rows] - 1e-12 * np.abs(ll[rows])
             if not np.any(worse):
+                pending = pending[:0]
                 break
-            scale[worse] *= 0.5
-        theta = np.where(worse[:, None], theta, trial)  # no ascent found: stay
-        ll = np.where(worse, ll, ll_trial)
-        p = np.where(worse[:, None, None], p, p_trial)  # the probabilities at theta
+            pending = pending[worse]
+            scale[pending] *= 0.5
+        ok = np.ones(a.size, dtype=bool)
+        ok[pending] = False  # no ascent found: stay
+        theta[a[ok]], ll[a[ok]], p[a[ok]] = trial[ok], ll_trial[ok], p_trial[ok]
         taken = np.abs(scale[:, None] * step)
-        small = np.all(taken <= tol * (1 + np.abs(theta)), axis=1)
+        small = np.all(taken <= tol * (1 + np.abs(theta[a])), axis=1)
         if se_tol is not None:
             se = np.sqrt(np.abs(np.diagonal(np.linalg.pinv(F), axis1=1, axis2=2)))
             small |= np.all(taken <= se_tol * se, axis=1)
-        converged |= small | worse
+        converged[a] |= small | ~ok
         if np.all(converged):
             break
     info = bernoulli_information(_probabilities(p), np.asarray(gradient(theta), dtype=float))
