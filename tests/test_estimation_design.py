@@ -7,8 +7,19 @@ import xarray as xr
 from stochgram.fisher import gaussian_information
 from stochgram.gramian import gramian_from_differences
 from stochgram.models.wing import encoder
-from stochgram.models.wing.design import EstimationProblem, design_layouts, random_population
-from stochgram.models.wing.judge import error_stats, estimate, noise_free_error, paired_ratio
+from stochgram.models.wing.design import (
+    EstimationProblem,
+    design_layouts,
+    random_population,
+    stimulus_model,
+)
+from stochgram.models.wing.judge import (
+    _gauss_newton,
+    error_stats,
+    estimate,
+    noise_free_error,
+    paired_ratio,
+)
 from stochgram.models.wing.readout import JUDGE_LABEL, Readout
 from stochgram.noise_sources import noise_streams
 from stochgram.seeds import job_seed
@@ -121,6 +132,27 @@ def test_ml_is_unbiased_and_attains_the_cramer_rao_bound_without_process_noise(r
         assert abs(s[f"bias_{name}"]) < 3 * s[f"bias_{name}_se"]
         assert s[f"mse_{name}"] == pytest.approx(crb[i], rel=0.2)
     np.testing.assert_allclose(noise_free_error(p, pos, 0.059)["ml"], 0.0, atol=1e-9)
+
+
+def test_each_gauss_newton_estimate_is_its_realisation_fitted_alone(rng):
+    """Realisations of small and of large measurement noise converge after different
+    numbers of steps; each stops at its own convergence, so the batch's estimates equal
+    the realisations fitted one by one (the batch does not couple them)."""
+    runs = synthetic_runs(rng, nonlinear=0.5)
+    p = EstimationProblem(runs, Readout.from_dataset(runs, 1e-3), spike_bin=2 * DT)
+    xi0, G, H = p.model(p.candidates[[0, 3, 6]])
+    model = lambda th: stimulus_model(xi0, G, H, th)  # noqa: E731
+    truth = np.tile([0.3, 0.2], (8, 1))
+    sigma = np.where(np.arange(8) % 2 == 0, 1e-4, 0.05)[:, None, None]
+    clean = encoder.p_fire(model(truth)[0], p.c, p.d)
+    y = clean + sigma * rng.standard_normal(clean.shape)
+    start = np.zeros((8, 2))
+    batch = _gauss_newton(y, model, p.c, p.d, start)
+    alone = np.vstack(
+        [_gauss_newton(y[i : i + 1], model, p.c, p.d, start[i : i + 1]) for i in range(8)]
+    )
+    np.testing.assert_allclose(batch, alone, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(batch[0::2], truth[0::2], atol=0.01)  # the small-noise ones
 
 
 @pytest.mark.parametrize("nonlinear", [0.0, 0.5])

@@ -39,47 +39,59 @@ def _gauss_newton(y, model, c, d, start, iterations: int = 50) -> np.ndarray:
     """Nonlinear least squares of y (R, T, r) on P_fire of the stimulus model, per
     realisation, from ``start`` (R, 2): Gauss--Newton steps damped as Levenberg--Marquardt
     (a step is taken only where it lowers the residual; the damping grows where it does
-    not, so a far start or a flat direction cannot make it diverge), until each step is
-    below 1e-2 of that realisation's standard error. ``model(theta)``
-    gives the stimulus (R, T, r) and its derivative (R, 2, T, r)
-    (:func:`.design.stimulus_model`)."""
+    not, so a far start or a flat direction cannot make it diverge).
+
+    A realisation has converged when, at its current estimate, the undamped Gauss--Newton
+    step is below 1e-2 of the estimate's standard error (the Gauss--Newton covariance
+    with the residual variance), or when no step lowers its residual at any damping
+    (damping above 1e8); it then takes no further steps, so each estimate is that of its
+    realisation alone, whatever the others in the batch. ``model(theta)`` gives the
+    stimulus (n, T, r) and its derivative (n, 2, T, r) of any n rows theta (n, 2), row by
+    row (:func:`.design.stimulus_model`)."""
     R = y.shape[0]
     yf = y.reshape(R, -1)
+    dof = max(yf.shape[1] - 2, 1)
 
-    def residual(theta):
+    def residual(theta, rows):
         xi, dxi = model(theta)
         p = encoder.p_fire(xi, c, d)
-        J = ((c * p * (1 - p))[:, None] * dxi).reshape(R, 2, -1)  # (R, 2, T r)
-        res = yf - p.reshape(R, -1)
+        J = ((c * p * (1 - p))[:, None] * dxi).reshape(len(theta), 2, -1)  # (n, 2, T r)
+        res = yf[rows] - p.reshape(len(theta), -1)
         return res, J, (res**2).sum(axis=1)
 
-    theta = start.copy()
-    res, J, ss = residual(theta)
+    def normal_equations(rows):
+        A = J[rows] @ np.swapaxes(J[rows], 1, 2)  # (n, 2, 2)
+        return A, (J[rows] @ res[rows][..., None])[..., 0]
+
+    theta = np.array(start, dtype=float)
+    res, J, ss = residual(theta, slice(None))
     mu = np.full(R, 1e-6)
-    done = np.zeros(R, dtype=bool)
+    done = _small_step(*normal_equations(slice(None)), ss, dof)
     for _ in range(iterations):
-        A = J @ np.swapaxes(J, 1, 2)  # (R, 2, 2)
-        scale = np.trace(A, axis1=1, axis2=2)[:, None, None] * np.eye(2)
-        step = np.linalg.solve(A + mu[:, None, None] * scale + 1e-300, J @ res[..., None])[..., 0]
-        trial = theta + step
-        res_t, J_t, ss_t = residual(trial)
-        better = ss_t <= ss
-        settled = np.abs(ss - ss_t) <= 1e-12 * ss  # accepted or not, the fit no longer moves
-        theta = np.where(better[:, None], trial, theta)
-        res = np.where(better[:, None], res_t, res)
-        J = np.where(better[:, None, None], J_t, J)
-        ss = np.where(better, ss_t, ss)
-        mu = np.where(better, mu / 3, mu * 4)
-        # converged: a step below 1e-2 of the estimate's own standard error (Gauss-Newton
-        # covariance with the residual variance), a fit that no longer moves, or no descent
-        # left at any damping
-        var = ss / max(yf.shape[1] - 2, 1)
-        se = np.sqrt(var[:, None] * np.abs(np.diagonal(np.linalg.pinv(A), axis1=1, axis2=2)))
-        small = np.all(np.abs(step) <= 1e-2 * se, axis=1)
-        done |= small | settled | (mu > 1e8)
-        if np.all(done):
+        a = np.flatnonzero(~done)
+        if a.size == 0:
             break
+        A, g = normal_equations(a)
+        scale = np.trace(A, axis1=1, axis2=2)[:, None, None] * np.eye(2)
+        step = np.linalg.solve(A + mu[a, None, None] * scale + 1e-300, g[..., None])[..., 0]
+        res_t, J_t, ss_t = residual(theta[a] + step, a)
+        better = ss_t <= ss[a]
+        b = a[better]
+        theta[b] += step[better]
+        res[b], J[b], ss[b] = res_t[better], J_t[better], ss_t[better]
+        mu[a] = np.where(better, mu[a] / 3, mu[a] * 4)
+        done[a] = mu[a] > 1e8  # no descent left at any damping
+        done[b] |= _small_step(*normal_equations(b), ss[b], dof)
     return theta
+
+
+def _small_step(A, g, ss, dof: int) -> np.ndarray:
+    """Whether the undamped Gauss--Newton step ``A^-1 g`` (n, 2) is below 1e-2 of the
+    standard errors ``sqrt(diag(A^-1) ss / dof)`` in both states."""
+    Ainv = np.linalg.pinv(A)
+    gn = (Ainv @ g[..., None])[..., 0]
+    se = np.sqrt((ss / dof)[:, None] * np.abs(np.diagonal(Ainv, axis1=1, axis2=2)))
+    return np.all(np.abs(gn) <= 1e-2 * se, axis=1)
 
 
 def estimate(
