@@ -5,6 +5,7 @@ from stochgram.io import read_netcdf, write_netcdf
 from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.readout import JUDGE_LABEL, PROCESS_LABEL, estimation_runs
 from stochgram.models.wing.setup import setup_from_config
+from stochgram.models.wing.study import nominal_from_dataset
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
 
@@ -19,7 +20,7 @@ ds = estimation_runs(
     horizon=max(e["horizons"]),
     delta=e["delta"],
     realisations=e["realisations"],
-    C_xi=float(nominal.attrs["C_xi"]),
+    nominal=nominal_from_dataset(nominal),
     seed=job_seed(snakemake.params.seed, *JUDGE_LABEL),
     process_builds=e["process_builds"],
     model_range=e["model_range"],

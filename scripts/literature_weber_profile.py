@@ -33,7 +33,7 @@ else:  # the same trials' disturbances (seed label) on the other wing
 out = profile_study(
     model,
     setup,
-    float(nominal.attrs["C_xi"]),
+    nominal_from_dataset(nominal),
     trials,
     protocol,
     delta=est["delta"],

@@ -142,9 +142,9 @@ def test_profile_study_on_a_small_wing_is_paired_and_reproducible():
         d_allowed=2e-3,
         seed=5,
     )
-    C_xi = float(nominal.attrs["C_xi"])
-    a = profile_study(model, setup, C_xi, trials, protocol, **args)
-    b = profile_study(model, setup, C_xi, trials, protocol, **args)
+    nom = nominal_from_dataset(nominal)
+    a = profile_study(model, setup, nom, trials, protocol, **args)
+    b = profile_study(model, setup, nom, trials, protocol, **args)
     assert a == b
     for r in ("1", "3", "5"):
         e = a["estimation"][r]
@@ -156,7 +156,7 @@ def test_profile_study_on_a_small_wing_is_paired_and_reproducible():
         assert np.shape(c["random"]) == (3, 2) and len(c["sspoc"]) == 2
         assert 0 <= np.min(c["random"]) and np.max(c["sspoc"]) <= 1
     assert sorted(a["spike_designs"]) == ["1", "2"]
-    other = profile_study(model, setup, C_xi, trials, protocol, **{**args, "seed": 6})
+    other = profile_study(model, setup, nom, trials, protocol, **{**args, "seed": 6})
     assert (
         other["estimation"]["3"]["random"]["positions"]
         != a["estimation"]["3"]["random"]["positions"]

@@ -21,6 +21,7 @@ from stochgram.models.wing.kinematics import frame_rates, load_scalars
 from stochgram.models.wing.maps import merge_ensembles, xi_from_dataset
 from stochgram.models.wing.membrane import DeflectionMembrane, membrane_fields
 from stochgram.models.wing.model import WingModel, build_wing_model
+from stochgram.models.wing.readout import estimation_runs
 from stochgram.models.wing.setup import chunk_range, model_params, setup_from_config
 from stochgram.models.wing.simulate import (
     Runs,
@@ -358,6 +359,16 @@ def test_groups_stepped_as_one_batch_are_the_groups_alone(small, noise_start):
         assert q.shape == alone.shape
         np.testing.assert_allclose(q, alone, rtol=1e-12, atol=1e-12 * np.abs(alone).max())
     assert not np.allclose(together[2][0], together[2][1])  # the builds' noise differs
+
+
+def test_estimation_runs_refuse_a_nominal_run_of_another_setup(small):
+    """A nominal run whose filter history does not fit the encoder is refused by name."""
+    s, model, nom = small
+    short = replace(nom, before=nom.before[1:])
+    with pytest.raises(ValueError, match="nominal must be the nominal run"):
+        estimation_runs(
+            model, s, horizon=0.01, delta=[0.1, 0.01], realisations=1, nominal=short, seed=0
+        )
 
 
 def test_bad_parameters_are_rejected(small):

@@ -37,9 +37,9 @@ from .model import WingModel
 from .setup import WingSetup
 from .simulate import (
     STATES,
+    NominalRun,
     Runs,
     histories_batch,
-    nominal_run,
     output_matrix,
     perturbation_offsets,
 )
@@ -108,7 +108,7 @@ def estimation_runs(
     horizon: float,
     delta,
     realisations: int,
-    C_xi: float,
+    nominal: NominalRun,
     seed,
     process_builds: int = 0,
     process_seed=None,
@@ -126,9 +126,11 @@ def estimation_runs(
         True perturbation of (phidot, omega) at t0 (rad/s).
     realisations : int
         Truth realisations R.
-    C_xi : float
-        The stimulus scale of the workflow's nominal run (strain s), so that the stimulus
-        is the one the Gramians saw.
+    nominal : NominalRun
+        The nominal run of this model and setup (:func:`.study.nominal_dataset`): the
+        shared state at t0 and filter history (the nominal's start up to t0 does not
+        depend on the horizon), and its stimulus scale C_xi (strain s), so that the
+        stimulus is the one the Gramians saw.
     seed : SeedSequence or int
         The truth's noise (realisation b: child b).
     process_builds, process_seed
@@ -146,10 +148,14 @@ def estimation_runs(
     """
     sim0 = setup.simulation
     sim = replace(sim0, t1=float(horizon), t_end=sim0.t0 + float(horizon))
-    setup = replace(setup, simulation=sim, encoder=replace(setup.encoder, C_xi=float(C_xi)))
-    wing, sim = prepare(model, setup)
-    nom = nominal_run(wing, sim, setup.encoder, setup.strain)
-    J = nom.before.shape[0] - 1
+    wing, sim = prepare(model, replace(setup, simulation=sim))
+    nom, J = nominal, int(round(setup.encoder.N / sim.dt))
+    if nom.z0.shape != (wing.size,) or nom.before.shape != (J + 1, wing.coords):
+        raise ValueError(
+            f"nominal must be the nominal run of this model and setup: state {nom.z0.shape} "
+            f"and filter history {nom.before.shape}, expected ({wing.size},) and "
+            f"({J + 1}, {wing.coords})"
+        )
     delta = np.asarray(delta, dtype=float)
 
     D = 2 * np.maximum(np.abs(delta), sim.eps) if model_range is None else model_range

@@ -39,6 +39,7 @@ from .model import WingModel
 from .protocols import WeberProtocol
 from .readout import Readout, estimation_runs
 from .setup import WingSetup
+from .simulate import NominalRun
 
 __all__ = ["SEED_LABEL", "profile_study"]
 
@@ -123,7 +124,7 @@ def _classification(
 def profile_study(
     model: WingModel,
     setup: WingSetup,
-    C_xi: float,
+    nominal: NominalRun,
     trials: xr.Dataset,
     protocol: WeberProtocol,
     *,
@@ -142,8 +143,8 @@ def profile_study(
     ----------
     model, setup
         The wing with this profile.
-    C_xi : float
-        Its nominal stimulus scale (strain s).
+    nominal : NominalRun
+        Its nominal run (state at t0, filter history, stimulus scale C_xi).
     trials : xarray.Dataset
         Its rotation trials (:func:`.rotation_trials.rotation_trials`).
     protocol : WeberProtocol
@@ -172,7 +173,7 @@ def profile_study(
         horizon=protocol.horizon,
         delta=delta,
         realisations=protocol.realisations,
-        C_xi=C_xi,
+        nominal=nominal,
         seed=job_seed(seed, *SEED_LABEL, "truth"),
         model_range=model_range,
     )
@@ -195,7 +196,7 @@ def profile_study(
     )
     return {
         "stiffness_orders": setup.plate.stiffness_orders,
-        "C_xi": float(C_xi),
+        "C_xi": float(nominal.C_xi),
         "delta": problem.delta.tolist(),
         "sigma_y": protocol.sigma_y,
         "horizon_s": protocol.horizon,
