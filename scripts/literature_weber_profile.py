@@ -1,11 +1,11 @@
 """Rule literature_weber_profile: one stiffness profile's held-out data for Weber's claims."""
 
 from stochgram.io import read_netcdf, write_json
-from stochgram.models.wing.model import WingModel, build_wing_model
+from stochgram.models.wing.model import WingModel
 from stochgram.models.wing.protocols import RotationTrials, WeberProtocol
 from stochgram.models.wing.rotation_trials import rotation_trials
 from stochgram.models.wing.setup import setup_from_config
-from stochgram.models.wing.study import nominal_dataset, nominal_from_dataset
+from stochgram.models.wing.study import nominal_from_dataset
 from stochgram.models.wing.weber import profile_study
 from stochgram.pipeline.logs import job_logger
 from stochgram.seeds import job_seed
@@ -15,13 +15,11 @@ profile = snakemake.wildcards.profile
 setup = setup_from_config({**snakemake.params.wing, "stiffness": profile})
 mohren, est, sensors = snakemake.params.mohren, snakemake.params.est, snakemake.params.sensors
 protocol = WeberProtocol.from_config(snakemake.params.weber, setup.simulation.dt)
-if "model" in snakemake.input.keys():  # the workflow's own profile: its model, run, trials
-    model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
-    nominal = read_netcdf(snakemake.input.nominal)
+model = WingModel.from_dataset(read_netcdf(snakemake.input.model))
+nominal = read_netcdf(snakemake.input.nominal)
+if "trials" in snakemake.input.keys():  # the workflow's own profile: its trials
     trials = read_netcdf(snakemake.input.trials)
 else:  # the same trials' disturbances (seed label) on the other wing
-    model = build_wing_model(**setup.model_args)
-    nominal = nominal_dataset(model, setup)
     trials = rotation_trials(
         model,
         setup,
@@ -29,7 +27,7 @@ else:  # the same trials' disturbances (seed label) on the other wing
         RotationTrials.from_config(mohren, setup.simulation.dt, setup.encoder.N),
         seed=job_seed(snakemake.params.seed, "literature", "trials"),
     )
-    log.info("%s: built the model, its nominal run and %d trials", profile, trials.sizes["trial"])
+    log.info("%s: simulated %d trials", profile, trials.sizes["trial"])
 out = profile_study(
     model,
     setup,

@@ -16,15 +16,27 @@ from stochgram.seeds import job_seed
 log = job_logger(snakemake.log[0])
 cfg, p = snakemake.params.wing, snakemake.params.placement
 study = cfg["stiffness_study"]
+others = dict(
+    zip(
+        [p for p in STIFFNESS if p != cfg["stiffness"]],
+        zip(snakemake.input.profile_models, snakemake.input.profile_nominals, strict=True),
+        strict=True,
+    )
+)
 variants, modulus = {}, {}
 for profile in STIFFNESS:
     setup = setup_from_config({**cfg, "stiffness": profile})
-    given = {}
     if profile == cfg["stiffness"]:  # the workflow's own profile: its model and builds
         given = {
             "model": WingModel.from_dataset(read_netcdf(snakemake.input.model)),
             "nominal": read_netcdf(snakemake.input.nominal),
             "ensemble": read_netcdf(snakemake.input.ensemble),
+        }
+    else:  # the other profile's model and nominal run (rule wing_profile)
+        model_path, nominal_path = others[profile]
+        given = {
+            "model": WingModel.from_dataset(read_netcdf(model_path)),
+            "nominal": read_netcdf(nominal_path),
         }
     maps, cases = stiffness_variant(
         setup,

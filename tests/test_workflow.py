@@ -129,6 +129,8 @@ def test_default_config_plans_the_paper_jobs(tmp_path):
         "uav_figure": 1,
         "wing_model": 1,
         "wing_nominal": 1,
+        "wing_profile_model": 1,  # the graded wing, for the stiffness study and Weber's claims
+        "wing_profile_nominal": 1,
         "wing_chunk": 2 + 5 + 2 + 2,  # training, test, common-noise and per-step-Q builds
         "wing_deterministic": 1,
         "wing_merge": 4,
@@ -308,6 +310,7 @@ DOCS = {"docs_results": 1}
 WING_AFTER_ENCODER = {
     "all": 1,
     "wing_nominal": 1,
+    "wing_profile_nominal": 1,
     "wing_chunk": 8,
     "wing_deterministic": 1,
     "wing_merge": 4,
@@ -432,7 +435,7 @@ def edited_config(root: Path, edit) -> str:
         (lambda c: c["wing"]["encoder"].update(c=12.0), {**WING_AFTER_ENCODER}),
         (
             lambda c: c["wing"]["basis"].update(modes_per_level=11),
-            {**WING_AFTER_ENCODER, "wing_model": 1},
+            {**WING_AFTER_ENCODER, "wing_model": 1, "wing_profile_model": 1},
         ),
         (lambda c: c["wing"]["full_order"].update(substeps=3), {"all": 1, "wing_full_order": 1}),
         (

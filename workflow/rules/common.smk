@@ -13,6 +13,7 @@ from stochgram.geometry import max_sensors  # noqa: E402
 from stochgram.pipeline.config import refuse_placeholders, validate_config  # noqa: E402
 from stochgram.pipeline.deps import code_stamp, library_modules  # noqa: E402
 from stochgram.pipeline.provenance import checkout_version, use_checkout  # noqa: E402
+from stochgram.models.wing.stiffness_profiles import STIFFNESS  # noqa: E402
 
 validate_config(config, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 # What made this run, for the HTML report's home page (workflow/report/workflow.rst); added
@@ -125,6 +126,8 @@ check_estimation_placement()
 # problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
 SENSORS = canonical({k: config["placement"][k] for k in ("d_allowed", "sensor_size")})
 # The wing's studies: their settings change their own jobs only.
+# The stiffness profiles the workflow does not run (rule wing_profile builds them once).
+OTHER_PROFILES = [p for p in STIFFNESS if p != config["wing"]["stiffness"]]
 WING_STUDIES = (
     "full_order",
     "mesh_study",
@@ -311,16 +314,28 @@ def variant_inputs(script, *, own_model, own_builds):
     return inputs
 
 
+def profile_files(kind):
+    """The model or nominal run ("model", "nominal") of every stiffness profile the workflow
+    does not run, in the order of OTHER_PROFILES."""
+    return expand(
+        f"results/wing/profiles/{{profile}}/{kind}.nc", profile=OTHER_PROFILES
+    )
+
+
 def weber_profile_inputs(wc):
-    """The workflow's own stiffness profile reuses its model, nominal run and trials."""
+    """The workflow's own stiffness profile reuses its model, nominal run and trials; the
+    other profile its model and nominal run (rule wing_profile)."""
     inputs = {"lib": lib("literature_weber_profile.py")}
     if wc.profile == config["wing"]["stiffness"]:
-        inputs |= {
+        return inputs | {
             "model": "results/wing/model.nc",
             "nominal": "results/wing/nominal.nc",
             "trials": "results/literature/mohren2018_trials.nc",
         }
-    return inputs
+    return inputs | {
+        "model": f"results/wing/profiles/{wc.profile}/model.nc",
+        "nominal": f"results/wing/profiles/{wc.profile}/nominal.nc",
+    }
 
 
 def mesh_variant_inputs(wc):

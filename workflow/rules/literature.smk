@@ -1,7 +1,6 @@
 # Checks against other groups' published results (issue 28).
 from stochgram.models.wing.protocols import RotationTrials, WeberProtocol
 from stochgram.models.wing.vein_network import vein_network
-from stochgram.models.wing.stiffness_profiles import STIFFNESS
 
 MOHREN = config["literature"]["mohren2018"]
 WEBER = config["literature"]["weber"]

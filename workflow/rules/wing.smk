@@ -348,6 +348,38 @@ rule wing_pod_convergence:
         "../../scripts/wing_pod_convergence.py"
 
 
+# A stiffness profile the workflow does not run (Weber et al. 2023): its model and nominal
+# run, built once for the stiffness study and the Weber claims, by the same scripts.
+use rule wing_model as wing_profile_model with:
+    output:
+        "results/wing/profiles/{profile}/model.nc",
+    log:
+        "results/logs/wing/model_{profile}.log",
+    benchmark:
+        "results/benchmarks/wing_profile_model/{profile}.tsv"
+    wildcard_constraints:
+        profile="|".join(OTHER_PROFILES),
+    priority: LONG_JOB_PRIORITY
+    params:
+        wing=lambda wc: {**WING_MODEL, "stiffness": wc.profile},
+
+
+use rule wing_nominal as wing_profile_nominal with:
+    input:
+        model="results/wing/profiles/{profile}/model.nc",
+        lib=lib("wing_nominal.py"),
+    output:
+        "results/wing/profiles/{profile}/nominal.nc",
+    log:
+        "results/logs/wing/nominal_{profile}.log",
+    benchmark:
+        "results/benchmarks/wing_profile_nominal/{profile}.tsv"
+    wildcard_constraints:
+        profile="|".join(OTHER_PROFILES),
+    params:
+        wing=lambda wc: {**WING_RUN, "stiffness": wc.profile},
+
+
 rule wing_stiffness:
     """Uniform against graded stiffness (Weber et al. 2023): maps and r-sensor layouts of
     both profiles on the workflow's mesh, the configured one from the workflow's builds.
@@ -356,6 +388,8 @@ rule wing_stiffness:
         model="results/wing/model.nc",
         nominal="results/wing/nominal.nc",
         ensemble="results/wing/ensemble.nc",
+        profile_models=profile_files("model"),
+        profile_nominals=profile_files("nominal"),
         lib=lib("wing_stiffness.py"),
     output:
         json=report(
