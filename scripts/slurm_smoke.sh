@@ -10,18 +10,27 @@
 #    result file by value (benchmarks/compare_results.py; run times excepted).
 # 3. Recomputes the training ensemble's first chunk through the profile, cancels its SLURM
 #    job once it runs, and checks that the retry completes with the same values.
-# 4. Stops the daemons it started. Prints the wall time of both runs and the SLURM job count.
+# 4. Stops the daemons it started, and removes the packages it installed (SMOKE_KEEP_PACKAGES=1
+#    keeps them): with SLURM's client installed and no controller answering, every Snakemake
+#    start waits about 9 s, because the SLURM executor plugin runs `scontrol show config`
+#    when it is imported. Prints the wall time of both runs and the SLURM job count.
 set -euo pipefail
 checkout=$(cd "$(dirname "$0")/.." && pwd)
 work=${SMOKE_DIR:-$(mktemp -d /tmp/slurm_smoke.XXXX)}
 started=()
+installed=0
 cleanup() {
   for d in "${started[@]:-}"; do [[ -n $d ]] && pkill -x "$d" || true; done
+  if (( installed )) && [[ ${SMOKE_KEEP_PACKAGES:-0} != 1 ]]; then
+    DEBIAN_FRONTEND=noninteractive apt-get purge -y -qq 'slurm*' munge libmunge2 >/dev/null || true
+    DEBIAN_FRONTEND=noninteractive apt-get autoremove -y -qq >/dev/null || true
+  fi
 }
 trap cleanup EXIT
 
 if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge
+  installed=1
 fi
 host=$(hostname -s)
 cpus=$(nproc)
