@@ -786,7 +786,9 @@ def test_every_rule_has_resources_in_the_slurm_profile():
     profile = yaml.safe_load((ROOT / "profiles/slurm/config.yaml").read_text())
     rules = set()
     for smk in (ROOT / "workflow/rules").glob("*.smk"):
-        rules |= set(re.findall(r"^rule (\w+):", smk.read_text(), flags=re.M))
+        text = smk.read_text()
+        rules |= set(re.findall(r"^rule (\w+):", text, flags=re.M))
+        rules |= set(re.findall(r"^use rule \w+ as (\w+) with:", text, flags=re.M))
     assert rules - set(profile["set-resources"]) == set()
     for name, res in profile["set-resources"].items():
         assert res["mem_mb"] >= 500 and res["runtime"] >= 5, name

@@ -37,145 +37,151 @@ slurm-init-seconds-before-status-checks: 2
 # config/config.yaml (docs/running.md: scale-out).
 # BEGIN set-resources (scripts/slurm_resources.py)
 set-resources:
-  docs_results:  # measured 1 s, 76 MB (largest of 1)
+  docs_results:  # measured 1 s, 77 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_designs:  # measured 83 s, 1794 MB (largest of 2)
-    mem_mb: 3600
+  estimation_designs:  # measured 85 s, 1849 MB (largest of 2)
+    mem_mb: 3700
     runtime: 5
-  estimation_figures:  # measured 7 s, 139 MB (largest of 1)
+  estimation_figures:  # measured 3 s, 139 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_judge:  # measured 295 s, 830 MB (largest of 2)
+  estimation_judge:  # measured 125 s, 812 MB (largest of 2)
     mem_mb: 1700
-    runtime: 15
-  estimation_placement:  # measured 36 s, 546 MB (largest of 1)
+    runtime: 7
+  estimation_placement:  # measured 34 s, 546 MB (largest of 1)
     mem_mb: 1100
     runtime: 5
-  estimation_runs:  # measured 604 s, 1050 MB (largest of 1)
-    mem_mb: 2200
-    runtime: 31
-  estimation_truth:  # measured 68 s, 354 MB (largest of 1)
+  estimation_runs:  # measured 271 s, 893 MB (largest of 1)
+    mem_mb: 1800
+    runtime: 14
+  estimation_truth:  # measured 60 s, 355 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  estimation_uav:  # measured 14 s, 78 MB (largest of 1)
+  estimation_uav:  # measured 9 s, 78 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  estimation_wing:  # measured 53 s, 1119 MB (largest of 1)
+  estimation_wing:  # measured 64 s, 1123 MB (largest of 1)
     mem_mb: 2300
     runtime: 5
   literature_figure:  # measured 4 s, 139 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  literature_mohren2018:  # measured 76 s, 1065 MB (largest of 1)
+  literature_mohren2018:  # measured 64 s, 1083 MB (largest of 1)
     mem_mb: 2200
     runtime: 5
-  literature_trials:  # measured 138 s, 715 MB (largest of 1)
-    mem_mb: 1500
-    runtime: 7
-  literature_veins:  # measured 32 s, 818 MB (largest of 1)
-    mem_mb: 1700
-    runtime: 5
-  literature_weber:  # measured 1 s, 55 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  literature_weber_profile:  # measured 294 s, 1183 MB (largest of 2)
-    mem_mb: 2400
-    runtime: 15
-  noise_study_uav:  # measured 26 s, 274 MB (largest of 2)
-    mem_mb: 600
-    runtime: 5
-  noise_study_uav_summary:  # measured 6 s, 152 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  noise_study_wing:  # measured 29 s, 1554 MB (largest of 1)
-    mem_mb: 3200
-    runtime: 5
-  placement_case:  # measured 23 s, 369 MB (largest of 20)
+  literature_trials:  # measured 72 s, 373 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  placement_certificates:  # measured 1 s, 76 MB (largest of 1)
+  literature_veins:  # measured 30 s, 723 MB (largest of 1)
+    mem_mb: 1500
+    runtime: 5
+  literature_weber:  # measured 0.4 s, memory not sampled (jobs under a second; 1)
     mem_mb: 500
     runtime: 5
-  placement_evaluate:  # measured 12 s, 766 MB (largest of 20)
+  literature_weber_profile:  # measured 112 s, 908 MB (largest of 2)
+    mem_mb: 1900
+    runtime: 6
+  noise_study_uav:  # measured 19 s, 274 MB (largest of 2)
+    mem_mb: 600
+    runtime: 5
+  noise_study_uav_summary:  # measured 4 s, 152 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  noise_study_wing:  # measured 35 s, 1324 MB (largest of 1)
+    mem_mb: 2700
+    runtime: 5
+  placement_case:  # measured 19 s, 369 MB (largest of 20)
+    mem_mb: 800
+    runtime: 5
+  placement_certificates:  # measured 1 s, 73 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  placement_evaluate:  # measured 8 s, 771 MB (largest of 20)
     mem_mb: 1600
     runtime: 5
-  placement_figures:  # measured 6 s, 163 MB (largest of 1)
+  placement_figures:  # measured 5 s, 163 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   placement_gap_figure:  # measured 4 s, 136 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  placement_layouts:  # measured 1 s, 76 MB (largest of 20)
+  placement_layouts:  # measured 0.4 s, memory not sampled (jobs under a second; 20)
     mem_mb: 500
     runtime: 5
-  placement_node_gramians:  # measured 6 s, 544 MB (largest of 2)
+  placement_node_gramians:  # measured 4 s, 544 MB (largest of 2)
     mem_mb: 1100
     runtime: 5
-  placement_qr_basis:  # measured 18 s, 1271 MB (largest of 1)
+  placement_qr_basis:  # measured 10 s, 1254 MB (largest of 1)
     mem_mb: 2600
     runtime: 5
-  placement_summary:  # measured 1 s, 90 MB (largest of 1)
+  placement_summary:  # measured 1 s, 104 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_aggregate:  # measured 1 s, 73 MB (largest of 1)
+  uav_aggregate:  # measured 1 s, 99 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_deterministic:  # measured 3 s, 230 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  uav_figure:  # measured 3 s, 131 MB (largest of 1)
+  uav_figure:  # measured 2 s, 130 MB (largest of 1)
     mem_mb: 500
     runtime: 5
   uav_gramians:  # measured 5 s, 238 MB (largest of 5)
     mem_mb: 500
     runtime: 5
-  wing_chunk:  # measured 58 s, 268 MB (largest of 11)
+  wing_chunk:  # measured 36 s, 268 MB (largest of 11)
     mem_mb: 600
     runtime: 5
-  wing_deterministic:  # measured 7 s, 259 MB (largest of 1)
+  wing_deterministic:  # measured 8 s, 260 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_figures:  # measured 11 s, 383 MB (largest of 1)
+  wing_figures:  # measured 10 s, 382 MB (largest of 1)
     mem_mb: 800
     runtime: 5
-  wing_full_order:  # measured 108 s, 649 MB (largest of 1)
+  wing_full_order:  # measured 117 s, 642 MB (largest of 1)
     mem_mb: 1300
     runtime: 6
   wing_maps:  # measured 4 s, 252 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_merge:  # measured 4 s, 684 MB (largest of 4)
-    mem_mb: 1400
+  wing_merge:  # measured 2 s, 585 MB (largest of 4)
+    mem_mb: 1200
     runtime: 5
-  wing_mesh_convergence:  # measured 7 s, 222 MB (largest of 1)
+  wing_mesh_convergence:  # measured 6 s, 222 MB (largest of 1)
     mem_mb: 500
     runtime: 5
-  wing_mesh_variant:  # measured 178 s, 5371 MB (largest of 5)
+  wing_mesh_variant:  # measured 153 s, 5552 MB (largest of 5)
     mem_mb: 8000
-    runtime: 9
-  wing_model:  # measured 71 s, 920 MB (largest of 1)
+    runtime: 8
+  wing_model:  # measured 36 s, 908 MB (largest of 1)
     mem_mb: 1900
     runtime: 5
-  wing_model_figures:  # measured 18 s, 288 MB (largest of 1)
+  wing_model_figures:  # measured 5 s, 288 MB (largest of 1)
     mem_mb: 600
     runtime: 5
-  wing_nominal:  # measured 32 s, 237 MB (largest of 1)
-    mem_mb: 500
-    runtime: 5
-  wing_nonlinearity:  # measured 124 s, 276 MB (largest of 1)
+  wing_nominal:  # measured 10 s, 253 MB (largest of 1)
     mem_mb: 600
-    runtime: 7
-  wing_pod_convergence:  # measured 5 s, 217 MB (largest of 1)
-    mem_mb: 500
     runtime: 5
-  wing_pod_variant:  # measured 184 s, 2611 MB (largest of 3)
-    mem_mb: 5300
-    runtime: 10
-  wing_stiffness:  # measured 108 s, 960 MB (largest of 1)
-    mem_mb: 2000
+  wing_nonlinearity:  # measured 112 s, 275 MB (largest of 1)
+    mem_mb: 600
     runtime: 6
-  wing_verification:  # measured 9 s, 554 MB (largest of 1)
+  wing_pod_convergence:  # measured 3 s, 217 MB (largest of 1)
+    mem_mb: 500
+    runtime: 5
+  wing_pod_variant:  # measured 87 s, 2474 MB (largest of 3)
+    mem_mb: 5000
+    runtime: 5
+  wing_profile_model:  # measured 51 s, 2108 MB (largest of 1)
+    mem_mb: 4300
+    runtime: 5
+  wing_profile_nominal:  # measured 8 s, 263 MB (largest of 1)
+    mem_mb: 600
+    runtime: 5
+  wing_stiffness:  # measured 22 s, 608 MB (largest of 1)
+    mem_mb: 1300
+    runtime: 5
+  wing_verification:  # measured 7 s, 554 MB (largest of 1)
     mem_mb: 1200
     runtime: 5
 # END set-resources
