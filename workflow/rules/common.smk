@@ -11,7 +11,11 @@ ROOT = Path(str(workflow.current_basedir)).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow"))
 from stochgram.geometry import max_sensors  # noqa: E402
 from stochgram.pipeline.config import refuse_placeholders, validate_config  # noqa: E402
-from stochgram.pipeline.deps import code_stamp, library_modules  # noqa: E402
+from stochgram.pipeline.deps import (  # noqa: E402
+    code_stamp,
+    library_modules,
+    use_disk_cache,
+)
 from stochgram.pipeline.provenance import checkout_version, use_checkout  # noqa: E402
 from stochgram.models.wing.stiffness_profiles import STIFFNESS  # noqa: E402
 
@@ -48,6 +52,8 @@ wildcard_constraints:
 
 
 CODE_STAMPS = "results/code"
+# what parsing the library gives, kept between Snakemake starts (keyed by the files' bytes)
+use_disk_cache(".snakemake/stochgram_parsed.json")
 stamp = functools.cache(
     lambda module: str(code_stamp(module, ROOT / "workflow", CODE_STAMPS))
 )

@@ -13,19 +13,69 @@ A rule's inputs are not the module files themselves but their *code stamps*
 (:func:`code_fingerprint`: comments, docstrings and formatting removed). A stamp is
 rewritten only when that hash changes, so a comment or docstring edit reruns nothing, and
 any change of code reruns exactly the rules that use the module.
+
+What parsing gives (a module's imported names and its fingerprint) can be kept between
+processes in a JSON file (:func:`use_disk_cache`), keyed by the hash of each file's bytes: a
+Snakemake start otherwise parses the whole library again (about 1.5 s of a 4 s dry run).
 """
 
 from __future__ import annotations
 
 import ast
+import atexit
 import functools
 import hashlib
+import json
 import os
 from pathlib import Path
 
-__all__ = ["code_fingerprint", "code_stamp", "library_modules"]
+__all__ = ["code_fingerprint", "code_stamp", "library_modules", "use_disk_cache"]
 
 IGNORED = {"pipeline.logs"}
+_FORMAT = 1  # of the disk cache's file
+_disk: dict = {"path": None, "entries": {}, "dirty": False}
+
+
+def use_disk_cache(path: str | Path) -> None:
+    """Keep the imported names and fingerprints of parsed modules in the JSON file ``path``
+    between processes; it is read now and written when the process exits, if anything was
+    added.
+
+    An entry is keyed by the hash of a file's bytes (and, for its imports, by where it sits
+    in the package), so an edited module is parsed again. Imported names are kept before
+    the check that they are library modules, which is made at every lookup, so a module
+    file added later is found. A file that cannot be read or has another format is
+    ignored (and replaced on exit).
+    """
+    path = Path(path).resolve()  # the working directory may change before the exit
+    try:
+        data = json.loads(path.read_text())
+        entries = data["entries"] if data.get("format") == _FORMAT else {}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        entries = {}
+    if _disk["path"] is None:
+        atexit.register(_save_disk_cache)
+    _disk.update(path=path, entries=dict(entries), dirty=False)
+
+
+def _save_disk_cache() -> None:
+    path = _disk["path"]
+    if path is None or not _disk["dirty"]:
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps({"format": _FORMAT, "entries": _disk["entries"]}))
+    os.replace(tmp, path)  # atomic: a concurrent reader sees the old or the new file
+    _disk["dirty"] = False
+
+
+def _cached(key: str, compute):
+    """The disk cache's value of ``key``, or ``compute()`` remembered under it."""
+    entries = _disk["entries"]
+    if key not in entries:
+        entries[key] = compute()
+        _disk["dirty"] = _disk["path"] is not None
+    return entries[key]
 
 
 def _file(root: Path, name: str) -> Path | None:
@@ -61,6 +111,18 @@ def _imported(path: Path, root: Path, package: str) -> frozenset[str]:
 
 @functools.lru_cache(maxsize=4096)
 def _imported_cached(path: Path, digest: str, root: Path, package: str):
+    key = f"imports {digest} {path} {root} {package}"
+    names = set()
+    for full in _cached(key, lambda: _import_names(path, digest, root, package)):
+        name = full[len(package) + 1 :]
+        if _file(root, name) is not None:
+            names.add(name)
+    return frozenset(names)
+
+
+def _import_names(path: Path, digest: str, root: Path, package: str) -> list[str]:
+    """Every dotted name under ``package`` that ``path`` imports, or imports from (whether
+    or not it is a module: :func:`_imported_cached` checks that)."""
     try:
         parts = list(path.relative_to(root).with_suffix("").parts)
         current = [package, *parts[:-1]]  # the package that contains ``path``
@@ -81,12 +143,8 @@ def _imported_cached(path: Path, digest: str, root: Path, package: str):
             subs = [f"{mod}.{a.name}" for a in node.names]  # "from pkg import module"
         else:
             continue
-        for full in mods + subs:
-            if full == package or full.startswith(package + "."):
-                name = full[len(package) + 1 :]
-                if _file(root, name) is not None:
-                    names.add(name)
-    return frozenset(names)
+        names.update(full for full in mods + subs if full.startswith(package + "."))
+    return sorted(names)
 
 
 def library_modules(script: str | Path, root: str | Path, package: str = "stochgram"):
@@ -141,8 +199,11 @@ def code_fingerprint(path: str | Path) -> str:
 
 @functools.lru_cache(maxsize=4096)
 def _fingerprint(path: Path, digest: str) -> str:
-    dump = ast.dump(_tree(path, digest), include_attributes=False)
-    return hashlib.sha256(dump.encode()).hexdigest()
+    def compute():
+        dump = ast.dump(_tree(path, digest), include_attributes=False)
+        return hashlib.sha256(dump.encode()).hexdigest()
+
+    return _cached(f"fingerprint {digest}", compute)
 
 
 def code_stamp(module: str | Path, root: str | Path, folder: str | Path) -> Path:
