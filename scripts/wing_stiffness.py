@@ -18,7 +18,7 @@ cfg, p = snakemake.params.wing, snakemake.params.placement
 study = cfg["stiffness_study"]
 others = dict(
     zip(
-        [p for p in STIFFNESS if p != cfg["stiffness"]],
+        [name for name in STIFFNESS if name != cfg["stiffness"]],
         zip(snakemake.input.profile_models, snakemake.input.profile_nominals, strict=True),
         strict=True,
     )
@@ -32,7 +32,7 @@ for profile in STIFFNESS:
             "nominal": read_netcdf(snakemake.input.nominal),
             "ensemble": read_netcdf(snakemake.input.ensemble),
         }
-    else:  # the other profile's model and nominal run (rule wing_profile)
+    else:  # the other profile's (wing_profile_model, wing_profile_nominal)
         model_path, nominal_path = others[profile]
         given = {
             "model": WingModel.from_dataset(read_netcdf(model_path)),

@@ -131,9 +131,10 @@ check_estimation_placement()
 # How a sensor reads the wing and how close two may be: every job that builds a placement
 # problem gets exactly these (stochgram.models.wing.placement.domain.PlacementProblem).
 SENSORS = canonical({k: config["placement"][k] for k in ("d_allowed", "sensor_size")})
-# The wing's studies: their settings change their own jobs only.
-# The stiffness profiles the workflow does not run (rule wing_profile builds them once).
+# The stiffness profiles the workflow does not run (wing_profile_model and
+# wing_profile_nominal build them once).
 OTHER_PROFILES = [p for p in STIFFNESS if p != config["wing"]["stiffness"]]
+# The wing's studies: their settings change their own jobs only.
 WING_STUDIES = (
     "full_order",
     "mesh_study",
@@ -330,7 +331,7 @@ def profile_files(kind):
 
 def weber_profile_inputs(wc):
     """The workflow's own stiffness profile reuses its model, nominal run and trials; the
-    other profile its model and nominal run (rule wing_profile)."""
+    other profile its model and nominal run (wing_profile_model, wing_profile_nominal)."""
     inputs = {"lib": lib("literature_weber_profile.py")}
     if wc.profile == config["wing"]["stiffness"]:
         return inputs | {

@@ -236,12 +236,7 @@ def _start(wing: ReducedWing, sim: SimulationParams, nominal: NominalRun, g: Run
             return np.zeros((K * S, 2))
 
     else:
-        ss = (
-            g.seed
-            if isinstance(g.seed, np.random.SeedSequence)
-            else np.random.SeedSequence(g.seed)
-        )
-        streams = noise_streams(ss, g.first_build + K)[g.first_build :]
+        streams = noise_streams(g.seed, g.first_build + K)[g.first_build :]
         src = NoiseSource(factor, (K, S), streams, common=g.noise == "common")
 
         def increments():
