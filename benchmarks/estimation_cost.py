@@ -38,9 +38,14 @@ from stochgram.io import read_netcdf  # noqa: E402
 from stochgram.models.wing.design import EstimationProblem  # noqa: E402
 from stochgram.models.wing.judge import estimate  # noqa: E402
 from stochgram.models.wing.model import WingModel  # noqa: E402
-from stochgram.models.wing.readout import JUDGE_LABEL, PROCESS_LABEL, Readout  # noqa: E402
+from stochgram.models.wing.readout import (  # noqa: E402
+    JUDGE_LABEL,
+    PROCESS_LABEL,
+    Readout,
+    estimation_groups,
+)
 from stochgram.models.wing.setup import setup_from_config  # noqa: E402
-from stochgram.models.wing.simulate import Runs, histories_batch, perturbation_offsets  # noqa: E402
+from stochgram.models.wing.simulate import histories_batch  # noqa: E402
 from stochgram.models.wing.study import nominal_from_dataset, prepare  # noqa: E402
 from stochgram.seeds import job_seed  # noqa: E402
 
@@ -51,13 +56,17 @@ def simulation(results: Path, cfg: dict, R: int, P: int, horizon: float) -> dict
     nominal = nominal_from_dataset(read_netcdf(results / "wing/nominal.nc"))
     sim = replace(setup.simulation, t1=horizon, t_end=setup.simulation.t0 + horizon)
     wing, sim = prepare(model, replace(setup, simulation=sim))
-    delta = np.asarray(cfg["estimation"]["placement"]["delta"], dtype=float)
-    seed = cfg["seed"]
-    groups = [
-        Runs(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta, np.zeros((5, 2))])),
-        Runs(delta[None], Q=setup.Q, builds=R, seed=job_seed(seed, *JUDGE_LABEL), noise="common"),
-        Runs(np.zeros((1, 2)), Q=setup.Q, builds=P, seed=job_seed(seed, *PROCESS_LABEL)),
-    ]
+    est = cfg["estimation"]["placement"]
+    groups, _ = estimation_groups(
+        setup.Q,
+        sim.eps,
+        delta=est["delta"],
+        realisations=R,
+        seed=job_seed(cfg["seed"], *JUDGE_LABEL),
+        process_builds=P,
+        process_seed=job_seed(cfg["seed"], *PROCESS_LABEL),
+        model_range=est["model_range"],
+    )
     times = {"batched": [], "one_group_at_a_time": []}
     for _ in range(2):
         start = time.perf_counter()

@@ -45,7 +45,7 @@ from .simulate import (
 )
 from .study import prepare
 
-__all__ = ["JUDGE_LABEL", "PROCESS_LABEL", "Readout", "estimation_runs"]
+__all__ = ["JUDGE_LABEL", "PROCESS_LABEL", "Readout", "estimation_groups", "estimation_runs"]
 
 #: The seed label of the held-out realisations (:func:`stochgram.seeds.job_seed`): shared
 #: with no ensemble (training "wing", test "wing-test").
@@ -99,6 +99,36 @@ def _filtered(wing, sim, enc, C_xi: float, J: int, q: np.ndarray) -> np.ndarray:
     """STA-filtered output coordinates (..., T, coords) over the window, scaled by C_xi."""
     taps = encoder.sta_taps(sim.dt, enc.a, enc.b, enc.omega_sta, enc.N)
     return encoder.project(q, taps, sim.dt, C_xi, axis=-2)[..., J:, :]
+
+
+def estimation_groups(
+    Q,
+    eps: float,
+    *,
+    delta,
+    realisations: int,
+    seed,
+    process_builds: int = 0,
+    process_seed=None,
+    model_range=None,
+) -> tuple[list[Runs], np.ndarray]:
+    """The groups of simulations of :func:`estimation_runs` (parameters as there; Q the
+    noise's covariance rate, eps the Gramian's perturbation, rad/s): the noise-free runs
+    (nominal, +/- eps per state, the true delta, the curvature stencil), the truth's
+    realisations and the process realisations; and the stencil's steps D (2,) (rad/s)."""
+    delta = np.asarray(delta, dtype=float)
+    D = 2 * np.maximum(np.abs(delta), eps) if model_range is None else model_range
+    D = np.asarray(D, dtype=float)
+    if D.shape != (2,) or not np.all(D > 0):
+        raise ValueError(f"model_range must be two steps > 0 (rad/s), got {D.tolist()}")
+    stencil = np.array([[D[0], 0], [-D[0], 0], [0, D[1]], [0, -D[1]], [D[0], D[1]]])
+    groups = [
+        Runs(np.vstack([np.zeros(2), perturbation_offsets(eps), delta, stencil])),
+        Runs(delta[None], Q=Q, builds=realisations, seed=seed, noise="common"),
+    ]
+    if process_builds:
+        groups.append(Runs(np.zeros((1, 2)), Q=Q, builds=process_builds, seed=process_seed))
+    return groups, D
 
 
 def estimation_runs(
@@ -157,18 +187,16 @@ def estimation_runs(
             f"({J + 1}, {wing.coords})"
         )
     delta = np.asarray(delta, dtype=float)
-
-    D = 2 * np.maximum(np.abs(delta), sim.eps) if model_range is None else model_range
-    D = np.asarray(D, dtype=float)
-    if D.shape != (2,) or not np.all(D > 0):
-        raise ValueError(f"model_range must be two steps > 0 (rad/s), got {D.tolist()}")
-    stencil = np.array([[D[0], 0], [-D[0], 0], [0, D[1]], [0, -D[1]], [D[0], D[1]]])
-    groups = [
-        Runs(np.vstack([np.zeros(2), perturbation_offsets(sim.eps), delta, stencil])),
-        Runs(delta[None], Q=setup.Q, builds=realisations, seed=seed, noise="common"),
-    ]
-    if process_builds:
-        groups.append(Runs(np.zeros((1, 2)), Q=setup.Q, builds=process_builds, seed=process_seed))
+    groups, D = estimation_groups(
+        setup.Q,
+        sim.eps,
+        delta=delta,
+        realisations=realisations,
+        seed=seed,
+        process_builds=process_builds,
+        process_seed=process_seed,
+        model_range=model_range,
+    )
     q = histories_batch(wing, sim, nom, groups)
     det, truth, *proc = (_filtered(wing, sim, setup.encoder, nom.C_xi, J, g) for g in q)
     det, truth = det[0], truth[:, 0]
