@@ -331,7 +331,8 @@ def profile_files(kind):
 
 def weber_profile_inputs(wc):
     """The workflow's own stiffness profile reuses its model, nominal run and trials; the
-    other profile its model and nominal run (wing_profile_model, wing_profile_nominal)."""
+    other profile its model and nominal run (wing_profile_model, wing_profile_nominal).
+    """
     inputs = {"lib": lib("literature_weber_profile.py")}
     if wc.profile == config["wing"]["stiffness"]:
         return inputs | {
