@@ -30,6 +30,32 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/docs.smk"
 
 
+# Rules that run no model, only read results into merged files, figures, tables and pages
+# (each measured at most 10 s and 600 MB in the default run: profiles/slurm/config.yaml).
+# On a cluster they run on the submit host, from the Snakemake process, instead of as SLURM
+# jobs: a SLURM job starts Snakemake twice (the job and its step), about 3 s, and waits for
+# a status check, which is most of such a job's time. Locally (-j2) this changes nothing.
+localrules:
+    uav_aggregate,
+    uav_figure,
+    wing_merge,
+    wing_model_figures,
+    wing_figures,
+    wing_mesh_convergence,
+    wing_maps,
+    wing_pod_convergence,
+    placement_layouts,
+    placement_summary,
+    placement_certificates,
+    placement_figures,
+    placement_gap_figure,
+    noise_study_uav_summary,
+    estimation_figures,
+    literature_weber,
+    literature_figure,
+    docs_results,
+
+
 rule all:
     default_target: True
     input:

@@ -792,6 +792,29 @@ def test_every_rule_has_resources_in_the_slurm_profile():
     assert rules - set(profile["set-resources"]) == set()
     for name, res in profile["set-resources"].items():
         assert res["mem_mb"] >= 500 and res["runtime"] >= 5, name
+    # SLURM limits the job's cgroup: the rule's measured peak plus the job's two Snakemake
+    # processes and file cache (about 100 MB over the script's peak in scripts/slurm_smoke.sh)
+    text = (ROOT / "profiles/slurm/config.yaml").read_text()
+    for name, mb in re.findall(r"^  (\w+):  # measured [\d.]+ s, (\d+) MB", text, re.M):
+        assert profile["set-resources"][name]["mem_mb"] >= int(mb) + 150, name
+
+
+def test_only_light_rules_run_on_the_submit_host():
+    """The Snakefile's localrules run inside the Snakemake process on a cluster's submit
+    host: each must be measured at most 10 s and 600 MB in the default run (the profile's
+    resource comments, written by scripts/slurm_resources.py)."""
+    block = re.search(r"^localrules:\n((?:    \w+,\n)+)", (ROOT / "Snakefile").read_text(), re.M)
+    local = set(re.findall(r"\w+", block.group(1)))
+    text = (ROOT / "profiles/slurm/config.yaml").read_text()
+    cost = {}
+    for rule, s, mb in re.findall(
+        r"^  (\w+):  # measured ([\d.]+) s, (\d+ MB|memory)", text, re.M
+    ):
+        cost[rule] = (float(s), float(mb.split()[0]) if mb.endswith("MB") else 0.0)
+    assert local <= set(cost), local - set(cost)
+    heavy = {r: cost[r] for r in local if cost[r][0] > 10 or cost[r][1] > 600}
+    assert heavy == {}, heavy
+    assert len(local) >= 10  # the figure, table and page rules of the workflow
 
 
 @pytest.mark.parametrize(
