@@ -120,7 +120,7 @@ for pair in $(seq "${SMOKE_PAIRS:-1}"); do
   kill -TERM "$sampler"; wait "$sampler" || true
   local_s+=($((t1 - t0))); slurm_s+=($((t2 - t1)))
   jobs=$(grep -c "has been submitted with SLURM jobid" "$work/slurm.log")
-  local_jobs=$(grep -c "^localrule " "$work/slurm.log" || true)
+  local_jobs=$(grep "^localrule " "$work/slurm.log" | grep -vc "^localrule all:" || true)  # not the target
   echo "pair $pair: local -j2 $((t1 - t0)) s; SLURM profile $((t2 - t1)) s," \
     "$jobs SLURM jobs and $local_jobs local"
 done
