@@ -9,7 +9,7 @@
 #    slurmctld and slurmd unless they run already.
 # 2. Runs the quick config locally (-j2) and through profiles/slurm, and compares every
 #    result file by value (benchmarks/compare_results.py; run times excepted). While the
-#    SLURM run goes, samples every job's cgroup peak memory and checks it against the job's
+#    SLURM run goes, samples every job's cgroup peak memory, reported against the job's
 #    request.
 # 3. With memory enforced: a job given less memory than it uses is killed, and the run
 #    fails naming OUT_OF_MEMORY; the file is then made again.
@@ -43,17 +43,12 @@ cpus=$(nproc)
 mem=$(( $(awk '/MemTotal/ {print int($2 / 1024)}' /proc/meminfo) * 8 / 10 ))
 # memory enforced by cgroups where the kernel's memory controller can be used (cgroup v1's
 # memory hierarchy, or v2 with the memory controller), else processes tracked without
-cgroup_lines() {
-  if [[ -e /sys/fs/cgroup/memory/memory.limit_in_bytes ]] \
-    || grep -qw memory /sys/fs/cgroup/cgroup.controllers 2>/dev/null; then
-    printf 'ProctrackType=proctrack/cgroup\nTaskPlugin=task/cgroup\n'
-    printf 'CgroupPlugin=autodetect\nConstrainCores=yes\nConstrainRAMSpace=yes\n' > /etc/slurm/cgroup.conf
-    printf 'ConstrainSwapSpace=yes\nAllowedSwapSpace=0\n' >> /etc/slurm/cgroup.conf
-  else
-    printf 'ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n'
-  fi
-}
+tracking=$'ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none'
 mkdir -p /etc/slurm /var/spool/slurmctld /var/spool/slurmd /var/log/slurm /run/munge
+if [[ -e /sys/fs/cgroup/memory/memory.limit_in_bytes ]] \
+  || grep -qw memory /sys/fs/cgroup/cgroup.controllers 2>/dev/null; then
+  tracking=$'ProctrackType=proctrack/cgroup\nTaskPlugin=task/cgroup'
+fi
 if ! pgrep -x munged >/dev/null; then
   [[ -s /etc/munge/munge.key ]] || dd if=/dev/urandom bs=1 count=1024 of=/etc/munge/munge.key 2>/dev/null
   chown munge:munge /etc/munge/munge.key /run/munge; chmod 400 /etc/munge/munge.key
@@ -67,7 +62,7 @@ SlurmUser=root
 AuthType=auth/munge
 StateSaveLocation=/var/spool/slurmctld
 SlurmdSpoolDir=/var/spool/slurmd
-$(cgroup_lines)
+$tracking
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
 AccountingStorageType=accounting_storage/none
@@ -78,6 +73,13 @@ SlurmdLogFile=/var/log/slurm/slurmd.log
 ReturnToService=2
 NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=smoke Nodes=$host Default=YES MaxTime=INFINITE State=UP
+CONF
+  cat > /etc/slurm/cgroup.conf <<CONF
+CgroupPlugin=autodetect
+ConstrainCores=yes
+ConstrainRAMSpace=yes
+ConstrainSwapSpace=yes
+AllowedSwapSpace=0
 CONF
   slurmctld; started+=(slurmctld); sleep 2
   slurmd; started+=(slurmd); sleep 3

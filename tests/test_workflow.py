@@ -794,9 +794,17 @@ def test_every_rule_has_resources_in_the_slurm_profile():
         assert res["mem_mb"] >= 500 and res["runtime"] >= 5, name
     # SLURM limits the job's cgroup: the rule's measured peak plus the job's two Snakemake
     # processes and file cache (about 100 MB over the script's peak in scripts/slurm_smoke.sh)
+    for name, (_, mb) in profile_measured().items():
+        assert profile["set-resources"][name]["mem_mb"] >= mb + 150, name
+
+
+def profile_measured() -> dict[str, tuple[float, float]]:
+    """Each rule's measured wall time (s) and peak memory (MB; 0 where not sampled, for jobs
+    under a second) in the default run, from the SLURM profile's resource comments (written
+    by scripts/slurm_resources.py)."""
     text = (ROOT / "profiles/slurm/config.yaml").read_text()
-    for name, mb in re.findall(r"^  (\w+):  # measured [\d.]+ s, (\d+) MB", text, re.M):
-        assert profile["set-resources"][name]["mem_mb"] >= int(mb) + 150, name
+    found = re.findall(r"^  (\w+):  # measured ([\d.]+) s, (?:(\d+) MB|memory)", text, re.M)
+    return {rule: (float(s), float(mb or 0)) for rule, s, mb in found}
 
 
 def test_only_light_rules_run_on_the_submit_host():
@@ -805,12 +813,7 @@ def test_only_light_rules_run_on_the_submit_host():
     resource comments, written by scripts/slurm_resources.py)."""
     block = re.search(r"^localrules:\n((?:    \w+,\n)+)", (ROOT / "Snakefile").read_text(), re.M)
     local = set(re.findall(r"\w+", block.group(1)))
-    text = (ROOT / "profiles/slurm/config.yaml").read_text()
-    cost = {}
-    for rule, s, mb in re.findall(
-        r"^  (\w+):  # measured ([\d.]+) s, (\d+ MB|memory)", text, re.M
-    ):
-        cost[rule] = (float(s), float(mb.split()[0]) if mb.endswith("MB") else 0.0)
+    cost = profile_measured()
     assert local <= set(cost), local - set(cost)
     heavy = {r: cost[r] for r in local if cost[r][0] > 10 or cost[r][1] > 600}
     assert heavy == {}, heavy
